@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Application
+    emParticleFoam
+
+Description
+    Transient solver for small charged and magnetizable particles carried by
+    an incompressible Newtonian fluid, after T. I. Zohdi, "Embedded
+    electromagnetically sensitive particle motion in functionalized fluids",
+    Comp. Part. Mech. (2014) 1:27-45.
+
+    Each time step: the fluid (incompressibleFluid: PISO, with the particle
+    momentum source particleForce), then the particles (emParticleCloud).
+
+    Case files:
+        constant/transportProperties    nu, rho (incompressibleFluid.H)
+        constant/emCloudProperties      the cloud (emParticleCloud.H)
+        0/U, 0/p                        fluid fields
+        system/fvSolution               PISO dictionary
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "incompressibleFluid.H"
+#include "emParticleCloud.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Charged and magnetizable particles carried by an incompressible"
+        " fluid under electric and magnetic fields"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    incompressibleFluid fluid(mesh);
+    emParticleCloud cloud(mesh);
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        Info<< "Time = " << runTime.timeName()
+            << "  Courant Number max: " << fluid.CourantNumber() << endl;
+
+        fluid.solve();
+        cloud.evolve(fluid.U());
+        cloud.info();
+
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

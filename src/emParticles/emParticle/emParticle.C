@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "emParticleCloud.H"
+#include "transform.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTemplateTypeNameAndDebug(Cloud<emParticle>, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::emParticle::move
+(
+    emParticleCloud& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    td.switchProcessor = false;
+    td.keepParticle = true;
+
+    while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
+    {
+        // Eq. (5.13); recomputed after a patch interaction changed U and U0
+        const vector dr =
+            trackTime*(td.phi()*U_ + (1 - td.phi())*U0_);
+
+        const scalar f = 1 - stepFraction();
+        trackToAndHitFace(f*dr, f, cloud, td);
+    }
+
+    return td.keepParticle;
+}
+
+
+bool Foam::emParticle::hitPatch(emParticleCloud& cloud, trackingData& td)
+{
+    return cloud.patchInteraction().correct(*this, td.keepParticle);
+}
+
+
+void Foam::emParticle::hitProcessorPatch(emParticleCloud&, trackingData& td)
+{
+    td.switchProcessor = true;
+}
+
+
+void Foam::emParticle::hitWallPatch(emParticleCloud&, trackingData&)
+{
+    FatalErrorInFunction
+        << "Particle " << id_ << " reached wall patch "
+        << mesh().boundaryMesh()[patch()].name()
+        << " without a patch interaction" << exit(FatalError);
+}
+
+
+void Foam::emParticle::transformProperties(const tensor& T)
+{
+    particle::transformProperties(T);
+    U_ = transform(T, U_);
+    U0_ = transform(T, U0_);
+}
+
+
+void Foam::emParticle::transformProperties(const vector& separation)
+{
+    particle::transformProperties(separation);
+}
+
+
+// ************************************************************************* //

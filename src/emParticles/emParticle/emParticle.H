@@ -1,0 +1,222 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::emParticle
+
+Description
+    A rigid sphere carried by the fluid: the particle of Zohdi (2014),
+    "Embedded electromagnetically sensitive particle motion in functionalized
+    fluids", Comp. Part. Mech. 1:27-45, Sec. 1 and 5.
+
+    State: velocity U (at the end of the step being computed), velocity U0
+    at the start of that step, radius R, density rho, charge Q, magnetization
+    constant gamma (Eq. 3.15), near-field species sign c (Eq. 11.1) and a
+    persistent id. Written fields: U, R, rho, Q, gamma, c, id.
+
+    Tracking moves the particle along the straight displacement of the
+    phi-scheme (Eq. 5.13), dr = dt (phi U + (1 - phi) U0); the cloud sets U
+    before tracking.
+
+SourceFiles
+    emParticleI.H
+    emParticle.C
+    emParticleIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef emParticle_H
+#define emParticle_H
+
+#include "particle.H"
+#include "IOstream.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class emParticleCloud;
+class emParticle;
+Ostream& operator<<(Ostream&, const emParticle&);
+
+/*---------------------------------------------------------------------------*\
+                         Class emParticle Declaration
+\*---------------------------------------------------------------------------*/
+
+class emParticle
+:
+    public particle
+{
+    // Private Data (the scalar block is read and written as one piece)
+
+        //- Velocity at the end of the step [m/s]
+        vector U_;
+
+        //- Velocity at the start of the step [m/s]
+        vector U0_;
+
+        //- Radius [m]
+        scalar R_;
+
+        //- Density [kg/m^3]
+        scalar rho_;
+
+        //- Charge [C]
+        scalar Q_;
+
+        //- Magnetization constant, Eq. (3.15) [J/T^2]
+        scalar gamma_;
+
+        //- Species sign of the near-field model, Eq. (11.1) [-]
+        scalar c_;
+
+        //- Persistent identifier
+        label id_;
+
+
+public:
+
+    friend class Cloud<emParticle>;
+
+    //- Data passed to the tracking functions
+    class trackingData
+    :
+        public particle::trackingData
+    {
+        //- Weight of the end-of-step velocity in the displacement
+        const scalar phi_;
+
+    public:
+
+        inline trackingData(emParticleCloud& cloud, const scalar phi);
+
+        inline scalar phi() const;
+    };
+
+
+    // Static Data
+
+        //- Size in bytes of the contiguous vector and scalar fields
+        static const std::size_t sizeofFields;
+
+
+    // Constructors
+
+        //- Construct from position and physical properties
+        inline emParticle
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli,
+            const vector& U,
+            const scalar R,
+            const scalar rho,
+            const scalar Q,
+            const scalar gamma,
+            const scalar c,
+            const label id
+        );
+
+        //- Construct from Istream (parallel transfer and old formats)
+        emParticle
+        (
+            const polyMesh& mesh,
+            Istream& is,
+            bool readFields = true,
+            bool newFormat = true
+        );
+
+        virtual autoPtr<particle> clone() const
+        {
+            return autoPtr<particle>(new emParticle(*this));
+        }
+
+        //- Factory class to read-construct particles (parallel transfer)
+        class iNew
+        {
+            const polyMesh& mesh_;
+
+        public:
+
+            iNew(const polyMesh& mesh)
+            :
+                mesh_(mesh)
+            {}
+
+            autoPtr<emParticle> operator()(Istream& is) const
+            {
+                return autoPtr<emParticle>::New(mesh_, is, true);
+            }
+        };
+
+
+    // Member Functions
+
+        // Access
+
+            inline const vector& U() const;
+            inline vector& U();
+            inline const vector& U0() const;
+            inline vector& U0();
+            inline scalar R() const;
+            inline scalar rho() const;
+            inline scalar Q() const;
+            inline scalar gamma() const;
+            inline scalar c() const;
+            inline label id() const;
+
+            //- Volume [m^3]
+            inline scalar volume() const;
+
+            //- Mass [kg]
+            inline scalar mass() const;
+
+
+        // Tracking
+
+            //- Track over trackTime along the phi-scheme displacement
+            bool move(emParticleCloud&, trackingData&, const scalar trackTime);
+
+
+        // Patch interactions
+
+            //- Non-coupled patches: the cloud's patch interaction decides
+            bool hitPatch(emParticleCloud& cloud, trackingData& td);
+
+            void hitProcessorPatch(emParticleCloud&, trackingData& td);
+
+            //- Walls are handled in hitPatch; reaching here is a logic error
+            void hitWallPatch(emParticleCloud&, trackingData&);
+
+            virtual void transformProperties(const tensor& T);
+
+            virtual void transformProperties(const vector& separation);
+
+
+    // I-O
+
+        static void readFields(Cloud<emParticle>& c);
+
+        static void writeFields(const Cloud<emParticle>& c);
+
+        friend Ostream& operator<<(Ostream&, const emParticle&);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "emParticleI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

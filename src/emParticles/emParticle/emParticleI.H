@@ -1,0 +1,128 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+inline Foam::emParticle::trackingData::trackingData
+(
+    emParticleCloud& cloud,
+    const scalar phi
+)
+:
+    particle::trackingData(cloud),
+    phi_(phi)
+{}
+
+
+inline Foam::emParticle::emParticle
+(
+    const polyMesh& mesh,
+    const vector& position,
+    const label celli,
+    const vector& U,
+    const scalar R,
+    const scalar rho,
+    const scalar Q,
+    const scalar gamma,
+    const scalar c,
+    const label id
+)
+:
+    particle(mesh, position, celli),
+    U_(U),
+    U0_(U),
+    R_(R),
+    rho_(rho),
+    Q_(Q),
+    gamma_(gamma),
+    c_(c),
+    id_(id)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+inline Foam::scalar Foam::emParticle::trackingData::phi() const
+{
+    return phi_;
+}
+
+
+inline const Foam::vector& Foam::emParticle::U() const
+{
+    return U_;
+}
+
+
+inline Foam::vector& Foam::emParticle::U()
+{
+    return U_;
+}
+
+
+inline const Foam::vector& Foam::emParticle::U0() const
+{
+    return U0_;
+}
+
+
+inline Foam::vector& Foam::emParticle::U0()
+{
+    return U0_;
+}
+
+
+inline Foam::scalar Foam::emParticle::R() const
+{
+    return R_;
+}
+
+
+inline Foam::scalar Foam::emParticle::rho() const
+{
+    return rho_;
+}
+
+
+inline Foam::scalar Foam::emParticle::Q() const
+{
+    return Q_;
+}
+
+
+inline Foam::scalar Foam::emParticle::gamma() const
+{
+    return gamma_;
+}
+
+
+inline Foam::scalar Foam::emParticle::c() const
+{
+    return c_;
+}
+
+
+inline Foam::label Foam::emParticle::id() const
+{
+    return id_;
+}
+
+
+inline Foam::scalar Foam::emParticle::volume() const
+{
+    return 4.0/3.0*constant::mathematical::pi*pow3(R_);
+}
+
+
+inline Foam::scalar Foam::emParticle::mass() const
+{
+    return rho_*volume();
+}
+
+
+// ************************************************************************* //

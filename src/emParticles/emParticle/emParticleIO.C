@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "emParticle.H"
+#include "IOstreams.H"
+#include "IOField.H"
+#include "Cloud.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+// U_, U0_ and the five scalars are laid out without padding
+const std::size_t Foam::emParticle::sizeofFields
+(
+    2*sizeof(vector) + 5*sizeof(scalar)
+);
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::emParticle::emParticle
+(
+    const polyMesh& mesh,
+    Istream& is,
+    bool readFields,
+    bool newFormat
+)
+:
+    particle(mesh, is, readFields, newFormat),
+    U_(Zero),
+    U0_(Zero),
+    R_(0),
+    rho_(0),
+    Q_(0),
+    gamma_(0),
+    c_(0),
+    id_(-1)
+{
+    if (readFields)
+    {
+        if (is.format() == IOstream::ASCII)
+        {
+            is  >> U_ >> U0_ >> R_ >> rho_ >> Q_ >> gamma_ >> c_ >> id_;
+        }
+        else
+        {
+            is.read(reinterpret_cast<char*>(&U_), sizeofFields);
+            is  >> id_;
+        }
+    }
+
+    is.check(FUNCTION_NAME);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    // Read one written per-particle field, or fail naming it
+    template<class Type>
+    static tmp<IOField<Type>> readCloudField
+    (
+        Cloud<emParticle>& c,
+        const word& name,
+        const bool valid
+    )
+    {
+        tmp<IOField<Type>> tf
+        (
+            new IOField<Type>(c.fieldIOobject(name, IOobject::MUST_READ), valid)
+        );
+        c.checkFieldIOobject(c, tf());
+        return tf;
+    }
+}
+
+
+void Foam::emParticle::readFields(Cloud<emParticle>& c)
+{
+    const bool valid = c.size();
+
+    particle::readFields(c);
+
+    const tmp<IOField<vector>> U(readCloudField<vector>(c, "U", valid));
+    const tmp<IOField<scalar>> R(readCloudField<scalar>(c, "R", valid));
+    const tmp<IOField<scalar>> rho(readCloudField<scalar>(c, "rho", valid));
+    const tmp<IOField<scalar>> Q(readCloudField<scalar>(c, "Q", valid));
+    const tmp<IOField<scalar>> gamma(readCloudField<scalar>(c, "gamma", valid));
+    const tmp<IOField<scalar>> cs(readCloudField<scalar>(c, "c", valid));
+    const tmp<IOField<label>> id(readCloudField<label>(c, "id", valid));
+
+    label i = 0;
+    for (emParticle& p : c)
+    {
+        p.U_ = U()[i];
+        p.U0_ = U()[i];
+        p.R_ = R()[i];
+        p.rho_ = rho()[i];
+        p.Q_ = Q()[i];
+        p.gamma_ = gamma()[i];
+        p.c_ = cs()[i];
+        p.id_ = id()[i];
+        ++i;
+    }
+}
+
+
+void Foam::emParticle::writeFields(const Cloud<emParticle>& c)
+{
+    particle::writeFields(c);
+
+    const label np = c.size();
+
+    IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
+    IOField<scalar> R(c.fieldIOobject("R", IOobject::NO_READ), np);
+    IOField<scalar> rho(c.fieldIOobject("rho", IOobject::NO_READ), np);
+    IOField<scalar> Q(c.fieldIOobject("Q", IOobject::NO_READ), np);
+    IOField<scalar> gamma(c.fieldIOobject("gamma", IOobject::NO_READ), np);
+    IOField<scalar> cs(c.fieldIOobject("c", IOobject::NO_READ), np);
+    IOField<label> id(c.fieldIOobject("id", IOobject::NO_READ), np);
+
+    label i = 0;
+    for (const emParticle& p : c)
+    {
+        U[i] = p.U_;
+        R[i] = p.R_;
+        rho[i] = p.rho_;
+        Q[i] = p.Q_;
+        gamma[i] = p.gamma_;
+        cs[i] = p.c_;
+        id[i] = p.id_;
+        ++i;
+    }
+
+    const bool valid = np > 0;
+    U.write(valid);
+    R.write(valid);
+    rho.write(valid);
+    Q.write(valid);
+    gamma.write(valid);
+    cs.write(valid);
+    id.write(valid);
+}
+
+
+// * * * * * * * * * * * * * * * IOstream Operators  * * * * * * * * * * * * //
+
+Foam::Ostream& Foam::operator<<(Ostream& os, const emParticle& p)
+{
+    if (os.format() == IOstream::ASCII)
+    {
+        os  << static_cast<const particle&>(p)
+            << token::SPACE << p.U_
+            << token::SPACE << p.U0_
+            << token::SPACE << p.R_
+            << token::SPACE << p.rho_
+            << token::SPACE << p.Q_
+            << token::SPACE << p.gamma_
+            << token::SPACE << p.c_
+            << token::SPACE << p.id_;
+    }
+    else
+    {
+        os  << static_cast<const particle&>(p);
+        os.write(reinterpret_cast<const char*>(&p.U_), emParticle::sizeofFields);
+        os  << p.id_;
+    }
+
+    os.check(FUNCTION_NAME);
+    return os;
+}
+
+
+// ************************************************************************* //

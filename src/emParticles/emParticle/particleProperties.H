@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::particleProperties
+
+Description
+    The physical properties of one particle read from a dictionary, checked.
+
+    The charge is given in exactly one of three ways (SPEC.md Sec. 1):
+      - charge          Q [C] per particle
+      - chargeDensity   q [C/m^3], Q = q V        (the paper's Sec. 3)
+      - specificCharge  q [C/kg], Q = q m         (the paper's Sec. 8)
+
+Usage
+    \verbatim
+    radius          1e-3;   // R [m], > 0
+    density         5000;   // rho_p [kg/m^3], > 0
+    chargeDensity   1;      // or charge, or specificCharge
+    gamma           0;      // magnetization constant of Eq. (3.15)
+    species         1;      // near-field sign c of Eq. (11.1): 1 or -1
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleProperties_H
+#define particleProperties_H
+
+#include "checkedRead.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+
+struct particleProperties
+{
+    scalar R;
+    scalar rho;
+    scalar Q;
+    scalar gamma;
+    scalar c;
+
+    explicit particleProperties(const dictionary& dict)
+    :
+        R(readPositive(dict, "radius")),
+        rho(readPositive(dict, "density")),
+        Q(readCharge(dict, 4.0/3.0*constant::mathematical::pi*pow3(R), rho)),
+        gamma(dict.get<scalar>("gamma")),
+        c(dict.get<scalar>("species"))
+    {
+        if (c != 1 && c != -1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'species' in " << dict.name() << " is " << c
+                << ", valid values are 1 and -1" << exit(FatalIOError);
+        }
+    }
+
+    //- Q from exactly one of charge, chargeDensity, specificCharge
+    static scalar readCharge
+    (
+        const dictionary& dict,
+        const scalar V,
+        const scalar rho
+    )
+    {
+        const wordList keys({"charge", "chargeDensity", "specificCharge"});
+        const scalarList factor({1, V, rho*V});
+
+        label found = -1;
+        forAll(keys, k)
+        {
+            if (dict.found(keys[k]))
+            {
+                if (found >= 0)
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Both '" << keys[found] << "' and '" << keys[k]
+                        << "' given in " << dict.name()
+                        << ": give exactly one of " << keys
+                        << exit(FatalIOError);
+                }
+                found = k;
+            }
+        }
+        if (found < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "No charge given in " << dict.name()
+                << ": give exactly one of " << keys << exit(FatalIOError);
+        }
+        return factor[found]*dict.get<scalar>(keys[found]);
+    }
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

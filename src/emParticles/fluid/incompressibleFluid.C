@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "incompressibleFluid.H"
+#include "checkedRead.H"
+#include "IOdictionary.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+#include "adjustPhi.H"
+#include "findRefCell.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    static IOdictionary transportProperties(const fvMesh& mesh)
+    {
+        return IOdictionary
+        (
+            IOobject
+            (
+                "transportProperties",
+                mesh.time().constant(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            )
+        );
+    }
+
+    static IOobject fieldIO(const fvMesh& mesh, const word& name)
+    {
+        return IOobject
+        (
+            name,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
+:
+    mesh_(mesh),
+    piso_(mesh),
+    nu_("nu", dimViscosity, readPositive(transportProperties(mesh), "nu")),
+    rho_(readPositive(transportProperties(mesh), "rho")),
+    p_(fieldIO(mesh, "p"), mesh),
+    U_(fieldIO(mesh, "U"), mesh),
+    phi_
+    (
+        IOobject
+        (
+            "phi",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        fvc::flux(U_)
+    ),
+    particleForce_
+    (
+        IOobject
+        (
+            "particleForce",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimAcceleration, Zero)
+    ),
+    pRefCell_(0),
+    pRefValue_(0)
+{
+    setRefCell(p_, piso_.dict(), pRefCell_, pRefValue_);
+    mesh_.setFluxRequired(p_.name());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::incompressibleFluid::CourantNumber() const
+{
+    const scalarField sumPhi
+    (
+        fvc::surfaceSum(mag(phi_))().primitiveField()
+    );
+    const scalar Co =
+        0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+    return Co;
+}
+
+
+void Foam::incompressibleFluid::solve()
+{
+    fvVectorMatrix UEqn
+    (
+        fvm::ddt(U_)
+      + fvm::div(phi_, U_)
+      - fvm::laplacian(nu_, U_)
+     ==
+        particleForce_
+    );
+
+    if (piso_.momentumPredictor())
+    {
+        Foam::solve(UEqn == -fvc::grad(p_));
+    }
+
+    while (piso_.correct())
+    {
+        const volScalarField rAU(1.0/UEqn.A());
+        volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U_, p_));
+        surfaceScalarField phiHbyA
+        (
+            "phiHbyA",
+            fvc::flux(HbyA) + fvc::interpolate(rAU)*fvc::ddtCorr(U_, phi_)
+        );
+        adjustPhi(phiHbyA, U_, p_);
+        constrainPressure(p_, U_, phiHbyA, rAU);
+
+        while (piso_.correctNonOrthogonal())
+        {
+            fvScalarMatrix pEqn
+            (
+                fvm::laplacian(rAU, p_) == fvc::div(phiHbyA)
+            );
+            pEqn.setReference(pRefCell_, pRefValue_);
+            pEqn.solve(mesh_.solver(p_.select(piso_.finalInnerIter())));
+
+            if (piso_.finalNonOrthogonalIter())
+            {
+                phi_ = phiHbyA - pEqn.flux();
+            }
+        }
+
+        U_ = HbyA - rAU*fvc::grad(p_);
+        U_.correctBoundaryConditions();
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::incompressibleFluid
+
+Description
+    Incompressible Newtonian fluid (SPEC.md Sec. 5) solved with PISO
+    pressure-velocity coupling as in icoFoam, with a momentum source from the
+    particles (Eq. 6.6):
+
+        ddt(U) + div(phi, U) - div(nu grad U) = -grad(p) + particleForce
+
+    p is the kinematic pressure [m^2/s^2]; particleForce is the body force
+    per unit fluid mass [m/s^2], i.e. the force density f of Eq. (6.6)
+    divided by rho.
+
+Usage
+    constant/transportProperties:
+    \verbatim
+    nu      1.3e-4;     // kinematic viscosity [m^2/s], > 0
+    rho     1000;       // fluid density [kg/m^3], > 0 (drag, Eq. 6.5)
+    \endverbatim
+    Fields 0/U and 0/p; system/fvSolution needs a PISO dictionary.
+
+SourceFiles
+    incompressibleFluid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef incompressibleFluid_H
+#define incompressibleFluid_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "pisoControl.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class incompressibleFluid Declaration
+\*---------------------------------------------------------------------------*/
+
+class incompressibleFluid
+{
+    // Private Data
+
+        fvMesh& mesh_;
+
+        pisoControl piso_;
+
+        //- Kinematic viscosity [m^2/s]
+        dimensionedScalar nu_;
+
+        //- Density [kg/m^3]
+        scalar rho_;
+
+        volScalarField p_;
+
+        volVectorField U_;
+
+        surfaceScalarField phi_;
+
+        //- Body force from the particles per unit fluid mass [m/s^2]
+        volVectorField particleForce_;
+
+        label pRefCell_;
+
+        scalar pRefValue_;
+
+
+public:
+
+    //- Read transportProperties and the fields of the current time
+    explicit incompressibleFluid(fvMesh& mesh);
+
+
+    // Member Functions
+
+        const fvMesh& mesh() const
+        {
+            return mesh_;
+        }
+
+        scalar nu() const
+        {
+            return nu_.value();
+        }
+
+        scalar rho() const
+        {
+            return rho_;
+        }
+
+        const volVectorField& U() const
+        {
+            return U_;
+        }
+
+        const volScalarField& p() const
+        {
+            return p_;
+        }
+
+        volVectorField& particleForce()
+        {
+            return particleForce_;
+        }
+
+        //- Maximum Courant number of the current flux
+        scalar CourantNumber() const;
+
+        //- Advance U, p and phi over the current time step
+        void solve();
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::particlePatchInteraction
+
+Description
+    What a particle does when it reaches a non-coupled boundary patch.
+    Coupled (cyclic, processor), symmetry, wedge and empty patches keep
+    OpenFOAM's own behaviour; every other patch must be named (a patch name
+    or a regular expression), else the run stops before the first step.
+
+    Types:
+      - rebound: reflect the normal velocity with restitution e in [0, 1]
+        (e = 1 elastic); tangential velocity is kept.
+      - escape:  the particle leaves the domain and is removed.
+      - stick:   the particle deposits on the face and is removed; the
+        number and mass deposited per face are accumulated in the fields
+        depositedNumber and depositedMass (written with the fluid fields,
+        boundary values on the patch; ParaView shows them on the patch).
+
+Usage
+    In constant/<cloud>Properties:
+    \verbatim
+    patchInteraction
+    {
+        walls       { type rebound; e 0.9; }
+        outlet      { type escape; }
+        "bottom.*"  { type stick; }
+    }
+    \endverbatim
+
+SourceFiles
+    particlePatchInteraction.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particlePatchInteraction_H
+#define particlePatchInteraction_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "Enum.H"
+
+namespace Foam
+{
+
+class emParticle;
+
+/*---------------------------------------------------------------------------*\
+                      Class particlePatchInteraction Declaration
+\*---------------------------------------------------------------------------*/
+
+class particlePatchInteraction
+{
+public:
+
+    enum class interactionType { none, rebound, escape, stick };
+
+    static const Enum<interactionType> interactionTypeNames;
+
+
+private:
+
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Per patch: the interaction type (none for OpenFOAM-handled)
+        List<interactionType> type_;
+
+        //- Per patch: restitution coefficient (rebound only)
+        scalarList e_;
+
+        //- Number of particles deposited per face
+        volScalarField depositedNumber_;
+
+        //- Mass deposited per face [kg]
+        volScalarField depositedMass_;
+
+        //- Particles removed by escape since the start of the run
+        label nEscaped_;
+
+
+    // Private Member Functions
+
+        //- Does OpenFOAM's particle class handle this patch itself?
+        static bool handledByOpenFOAM(const polyPatch& pp);
+
+        void readPatch(const label patchi, const dictionary& dict);
+
+        volScalarField depositField(const word& name, const dimensionSet&);
+
+
+public:
+
+    //- Construct from the cloud's patchInteraction dictionary
+    particlePatchInteraction(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Apply the interaction of the particle's current patch.
+        //  Returns false when OpenFOAM's own handling is to be used.
+        bool correct(emParticle& p, bool& keepParticle);
+
+        label nEscaped() const
+        {
+            return nEscaped_;
+        }
+
+        //- Total number of deposited particles (all processors)
+        scalar nDeposited() const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
