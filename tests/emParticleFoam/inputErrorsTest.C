@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Malformed cloud input stops with an error that names the file, the key
+    (or the particles) and what would be valid, before anything is written.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include "emParticleCloud.H"
+
+using namespace emptest;
+
+namespace
+{
+
+const std::string defaults =
+    "radius 1e-3; density 5000; charge 0; gamma 0; species 1;";
+
+//- Construct the cloud of a case with the given properties and return the
+//  error message it stops with ("" if it does not stop)
+std::string cloudError
+(
+    const std::string& name,
+    const std::string& properties
+)
+{
+    testCase tc
+    (
+        name,
+        {{"constant/emCloudProperties", {"dictionary", properties}}}
+    );
+    foamCase c(tc.dir());
+    try
+    {
+        Foam::emParticleCloud cloud(c.mesh);
+    }
+    catch (const Foam::error& err)
+    {
+        return err.message();
+    }
+    return "";
+}
+
+std::string withParticle(const std::string& particle, const std::string& d)
+{
+    return cloudProperties("ballistic", particle, "walls { type rebound; e 1; }", d);
+}
+
+const std::string oneParticle = "{ position (1 0.5 0.5); U (0 0 0); }";
+
+} // End anonymous namespace
+
+
+// The message names the key, the file and the valid range
+TEST(inputErrors, negativeRadius)
+{
+    const std::string msg = cloudError("negativeRadius", withParticle
+        ("{ position (1 0.5 0.5); U (0 0 0); radius -1e-3; }", defaults));
+    EXPECT_NE(msg.find("'radius'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be > 0"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, missingDensity)
+{
+    const std::string msg = cloudError("missingDensity", withParticle
+        (oneParticle, "radius 1e-3; charge 0; gamma 0; species 1;"));
+    EXPECT_NE(msg.find("density"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, twoChargeSpecifications)
+{
+    const std::string msg = cloudError("twoCharges", withParticle
+        (oneParticle, defaults + " specificCharge 1;"));
+    EXPECT_NE(msg.find("'charge'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'specificCharge'"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, noChargeSpecification)
+{
+    const std::string msg = cloudError("noCharge", withParticle
+        (oneParticle, "radius 1e-3; density 5000; gamma 0; species 1;"));
+    EXPECT_NE(msg.find("No charge"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("chargeDensity"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, speciesSignOutOfRange)
+{
+    const std::string msg = cloudError("species", withParticle
+        (oneParticle, "radius 1e-3; density 5000; charge 0; gamma 0; species 2;"));
+    EXPECT_NE(msg.find("'species'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("1 and -1"), std::string::npos) << msg;
+}
+
+
+// Both particles of the overlapping pair are named
+TEST(inputErrors, overlappingParticles)
+{
+    const std::string msg = cloudError("overlap", withParticle
+        (
+            "{ position (1 0.5 0.5); U (0 0 0); }\n"
+            "{ position (1.2 0.5 0.5); U (0 0 0); }\n"
+            "{ position (1.0015 0.5 0.5); U (0 0 0); }",
+            defaults
+        ));
+    EXPECT_NE(msg.find("particles 0 and 2"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("particles 0 and 1"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, particleOutsideMesh)
+{
+    const std::string msg = cloudError("outside", withParticle
+        ("{ position (1 1.5 0.5); U (0 0 0); }", defaults));
+    EXPECT_NE(msg.find("Particle 0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside the mesh"), std::string::npos) << msg;
+}
+
+
+// Every wall must say what particles do there; the valid types are listed
+TEST(inputErrors, missingPatchInteraction)
+{
+    const std::string msg = cloudError("noPatch", cloudProperties
+        ("ballistic", oneParticle, "", defaults));
+    EXPECT_NE(msg.find("walls"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("rebound"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, restitutionOutOfRange)
+{
+    const std::string msg = cloudError("restitution", cloudProperties
+        ("ballistic", oneParticle, "walls { type rebound; e 1.5; }", defaults));
+    EXPECT_NE(msg.find("'e'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("[0, 1]"), std::string::npos) << msg;
+}
+
+
+TEST(inputErrors, unknownMotionModel)
+{
+    const std::string msg = cloudError("motion", cloudProperties
+        ("swimming", oneParticle, "walls { type rebound; e 1; }", defaults));
+    EXPECT_NE(msg.find("swimming"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("tracer"), std::string::npos) << msg;
+}
+
+
+// ************************************************************************* //

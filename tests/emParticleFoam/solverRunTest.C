@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The emParticleFoam executable on whole cases: a restart from a written
+    time reproduces the continuous run; bad input stops the run before any
+    time folder is written.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include "emParticleCloud.H"
+#include <map>
+#include <fstream>
+#include <iterator>
+
+using namespace emptest;
+
+namespace
+{
+
+std::pair<std::string, std::string> controlDict(const std::string& endTime)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom latestTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT 0.05;\n"
+        "writeControl timeStep; writeInterval 5; writeFormat ascii;\n"
+        "writePrecision 17; timeFormat general; timePrecision 6;\n"
+        "runTimeModifiable false;"
+    };
+}
+
+// A decaying channel flow (no-slip walls) carrying tracers: both the fluid
+// and the particles carry state across the restart
+std::map<std::string, std::pair<std::string, std::string>> restartFiles
+(
+    const std::string& endTime
+)
+{
+    return
+    {
+        {"system/controlDict", controlDict(endTime)},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0.3 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type noSlip; } }"}},
+        {"constant/emCloudProperties", {"dictionary", cloudProperties
+            ("tracer",
+             "{ position (0.1 0.5 0.5); U (0 0 0); }\n"
+             "{ position (1.5 0.15 0.3); U (0 0 0); }\n"
+             "{ position (1.9 0.8 0.9); U (0 0 0); }")}}
+    };
+}
+
+std::map<Foam::label, Foam::vector> positionsById(const Foam::fileName& dir)
+{
+    foamCase c(dir);
+    Foam::emParticleCloud cloud(c.mesh);
+    std::map<Foam::label, Foam::vector> x;
+    for (const Foam::emParticle& p : cloud)
+    {
+        x[p.id()] = p.position();
+    }
+    return x;
+}
+
+} // End anonymous namespace
+
+
+// Stopping at t = 0.5 and restarting to t = 1 must give what one run to
+// t = 1 gives: written with 17 digits, the state round-trips exactly, so
+// only round-off of the position lookup remains (1e-12).
+TEST(solverRun, restartReproducesContinuousRun)
+{
+    testCase continuous("continuous", restartFiles("1"));
+    ASSERT_EQ(runInCase(continuous.dir(), "emParticleFoam"), 0);
+
+    testCase restarted("restarted", restartFiles("0.5"));
+    ASSERT_EQ(runInCase(restarted.dir(), "emParticleFoam"), 0);
+    ASSERT_TRUE(Foam::isDir(restarted.dir()/"0.5"/"lagrangian"/"emCloud"));
+    ASSERT_FALSE(Foam::isDir(restarted.dir()/"1"));
+    writeFoamFile
+    (
+        restarted.dir()/"system"/"controlDict",
+        "dictionary",
+        controlDict("1").second
+    );
+    ASSERT_EQ(runInCase(restarted.dir(), "emParticleFoam"), 0);
+
+    const auto a = positionsById(continuous.dir());
+    const auto b = positionsById(restarted.dir());
+    ASSERT_EQ(a.size(), 3u);
+    ASSERT_EQ(b.size(), 3u);
+    for (const auto& ia : a)
+    {
+        const Foam::vector& xb = b.at(ia.first);
+        EXPECT_LT(Foam::mag(ia.second - xb), 1e-12)
+            << "particle " << ia.first << ": " << ia.second << " vs " << xb;
+    }
+    // The particles did move with the flow (the test is not vacuous)
+    EXPECT_GT(Foam::mag(a.at(0) - Foam::vector(0.1, 0.5, 0.5)), 0.1);
+}
+
+
+// A negative radius stops the solver with the key in the log and nothing
+// written beyond the initial time
+TEST(solverRun, badInputStopsBeforeWriting)
+{
+    auto files = restartFiles("1");
+    files["constant/emCloudProperties"] = {"dictionary", cloudProperties
+        ("tracer", "{ position (0.1 0.5 0.5); U (0 0 0); radius -1; }")};
+    testCase bad("badInput", files);
+
+    EXPECT_NE(runInCase(bad.dir(), "emParticleFoam"), 0);
+    EXPECT_FALSE(Foam::isDir(bad.dir()/"0.25"));
+    EXPECT_FALSE(Foam::isDir(bad.dir()/"1"));
+
+    std::ifstream log((bad.dir()/"log.test").c_str());
+    const std::string text
+    (
+        (std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>()
+    );
+    EXPECT_NE(text.find("'radius'"), std::string::npos) << text;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,131 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "testCase.H"
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    Foam::fileName sourceCase()
+    {
+        const char* top = std::getenv("EMP_PROJECT_DIR");
+        if (!top)
+        {
+            throw std::runtime_error
+            (
+                "EMP_PROJECT_DIR is not set: source etc/bashrc"
+            );
+        }
+        return Foam::fileName(top)/"tests/emParticleFoam/case";
+    }
+}
+
+
+Foam::fileName emptest::scratchRoot()
+{
+    static Foam::fileName root;
+    if (root.empty())
+    {
+        char pattern[] = "/tmp/emParticleFoamTests.XXXXXX";
+        const char* made = mkdtemp(pattern);
+        if (!made)
+        {
+            throw std::runtime_error("cannot create a temporary folder");
+        }
+        root = made;
+    }
+    return root;
+}
+
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+void emptest::writeFoamFile
+(
+    const Foam::fileName& path,
+    const std::string& className,
+    const std::string& body
+)
+{
+    std::ofstream os(path.c_str());
+    os  << "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        << "    class " << className << ";\n    object " << path.name()
+        << ";\n}\n" << body << "\n";
+}
+
+
+int emptest::runInCase(const Foam::fileName& dir, const std::string& command)
+{
+    const std::string cmd =
+        "cd '" + dir + "' && " + command + " > log.test 2>&1";
+    return std::system(cmd.c_str());
+}
+
+
+emptest::testCase::testCase
+(
+    const std::string& name,
+    const std::map<std::string, std::pair<std::string, std::string>>& files
+)
+:
+    dir_(scratchRoot()/name)
+{
+    if (Foam::isDir(dir_))
+    {
+        Foam::rmDir(dir_);
+    }
+    if (!Foam::cp(sourceCase(), dir_))
+    {
+        throw std::runtime_error("cannot copy the test case to " + dir_);
+    }
+    for (const auto& f : files)
+    {
+        writeFoamFile(dir_/f.first, f.second.first, f.second.second);
+    }
+    if (runInCase(dir_, "blockMesh") != 0)
+    {
+        throw std::runtime_error("blockMesh failed in " + dir_);
+    }
+}
+
+
+emptest::foamCase::foamCase(const Foam::fileName& dir)
+:
+    runTime(Foam::Time::controlDictName, dir.path(), Foam::fileName(dir.name())),
+    mesh
+    (
+        Foam::IOobject
+        (
+            Foam::fvMesh::defaultRegion,
+            runTime.timeName(),
+            runTime,
+            Foam::IOobject::MUST_READ
+        )
+    )
+{}
+
+
+std::string emptest::cloudProperties
+(
+    const std::string& motion,
+    const std::string& particles,
+    const std::string& walls,
+    const std::string& defaults
+)
+{
+    return
+        "motion " + motion + ";\n"
+        "initialParticles\n{\n    " + defaults + "\n"
+        "    particles\n    (\n" + particles + "\n    );\n}\n"
+        "patchInteraction\n{\n    " + walls + "\n}\n";
+}
+
+
+// ************************************************************************* //

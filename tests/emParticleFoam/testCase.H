@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Test fixture: a fresh copy of tests/emParticleFoam/case (a 2 x 1 x 1 box,
+    10 x 5 x 5 cells, cyclic in x1, walls elsewhere) in a temporary folder,
+    meshed by blockMesh, with files replaced as a test asks; and the
+    Time + fvMesh of it.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef testCase_H
+#define testCase_H
+
+#include "fvCFD.H"
+#include <string>
+#include <map>
+#include <ostream>
+
+namespace Foam
+{
+    //- Let GoogleTest print OpenFOAM vectors in failure messages
+    inline std::ostream& operator<<(std::ostream& os, const vector& v)
+    {
+        return os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+    }
+}
+
+namespace emptest
+{
+
+//- The temporary folder holding this run's cases
+Foam::fileName scratchRoot();
+
+//- Write an OpenFOAM dictionary file with a standard header
+void writeFoamFile
+(
+    const Foam::fileName& path,
+    const std::string& className,
+    const std::string& body
+);
+
+//- Run a shell command in the case folder; returns its exit status
+int runInCase(const Foam::fileName& dir, const std::string& command);
+
+class testCase
+{
+    Foam::fileName dir_;
+
+public:
+
+    //- Copy the case to a new folder, write the given files
+    //  (path relative to the case -> {class, body}), run blockMesh
+    testCase
+    (
+        const std::string& name,
+        const std::map<std::string, std::pair<std::string, std::string>>&
+            files
+    );
+
+    const Foam::fileName& dir() const
+    {
+        return dir_;
+    }
+};
+
+
+//- Time and mesh of a case, as a solver creates them
+struct foamCase
+{
+    Foam::Time runTime;
+    Foam::fvMesh mesh;
+
+    explicit foamCase(const Foam::fileName& dir);
+};
+
+
+//- The emCloudProperties body for the given motion, particles and walls
+std::string cloudProperties
+(
+    const std::string& motion,
+    const std::string& particles,
+    const std::string& walls = "walls { type rebound; e 1; }",
+    const std::string& defaults =
+        "radius 1e-3; density 5000; charge 0; gamma 0; species 1;"
+);
+
+} // End namespace emptest
+
+#endif
+
+// ************************************************************************* //
