@@ -1,0 +1,673 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+-------------------------------------------------------------------------------
+Description
+    O(N) neighbour search for particle pairs in an axis-aligned box with
+    per-direction periodicity: a cell (bin) list feeding a Verlet pair list
+    that is kept between rebuilds (Sec. 7.3, Remark 1).
+
+    Pair list. A build lists every pair closer than range + skin, range the
+    interaction range (pair forces are zero beyond it, see
+    interactionRange() in pairForces.H). update() rebuilds when any
+    particle has moved more than skin/2 since the last build: a pair now
+    closer than range was then closer than range + skin, so no interacting
+    pair is ever missed. An optional refreshInterval > 0 rebuilds in
+    addition every refreshInterval calls of update(), the paper's
+    fixed-interval refresh; correctness never needs it. Displacements are
+    measured by minimum image, so a particle the caller wraps through a
+    periodic face has not moved.
+
+    Cells. The cell size is at least range + skin (larger for dilute
+    systems, to keep about one cell per particle at most), so a pair
+    partner lies in the same or one of the 26 neighbouring cells. Each
+    cell is paired with itself and the 13 cells of a half shell: every
+    pair is found exactly once. A periodic direction needs a box length of
+    at least 3 (range + skin), so that the neighbouring cells are distinct
+    and the minimum image is the only image in range; the constructor
+    checks it and throws std::invalid_argument. Outside a periodic
+    direction, particles beyond the box go to the edge cells.
+
+    Layout. A build counting-sorts the particles by cell index and stores
+    the list compressed by row over the particles in cell order: the
+    evaluation streams through it. Its reads of the caller's arrays are
+    sequential too when these are in cell order: reorder them with
+    inCellOrder() after a build, then build again (as MD codes sort their
+    particles every few hundred steps).
+
+    Indices refer to the positions given at the last build: call build()
+    after adding, removing or reordering particles (update() rebuilds by
+    itself only when the number changes). Indices are int.
+
+    forEachPairDirect() and accumulatePairForcesDirect() are the O(N^2)
+    all-pairs reference (Remark 1: results must not depend on the list).
+
+Usage
+    \verbatim
+    const emp::Box box(lower, upper, {true, false, true});
+    emp::NeighbourSearch search(box, range, skin);
+
+    // each evaluation
+    search.update(x);
+    std::fill(F.begin(), F.end(), Eigen::Vector3d::Zero());
+    search.accumulatePairForces
+    (
+        x,
+        [&](const int i, const int j, const Eigen::Vector3d& rij)
+        {
+            return emp::pairForce(rij, v[j] - v[i], R[i], R[j], s[i]*s[j], c);
+        },
+        F
+    );
+    \endverbatim
+
+Reference
+    T. I. Zohdi, Embedded electromagnetically sensitive particle motion in
+    functionalized fluids, Comp. Part. Mech. 1 (2014) 27-45.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef emp_neighbourSearch_H
+#define emp_neighbourSearch_H
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace emp
+{
+
+/*---------------------------------------------------------------------------*\
+                              Class Box Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Axis-aligned box [lower, upper) with per-direction periodicity
+class Box
+{
+    Eigen::Vector3d lower_;
+    Eigen::Vector3d length_;
+    Eigen::Vector3d invLength_;
+    std::array<bool, 3> periodic_;
+
+public:
+
+    Box
+    (
+        const Eigen::Vector3d& lower,
+        const Eigen::Vector3d& upper,
+        const std::array<bool, 3>& periodic
+    )
+    :
+        lower_(lower),
+        length_(upper - lower),
+        invLength_(length_.cwiseInverse()),
+        periodic_(periodic)
+    {
+        if (!(length_.minCoeff() > 0))
+        {
+            std::ostringstream msg;
+            msg << "Box: upper (" << upper.transpose() << ") must exceed "
+                << "lower (" << lower.transpose() << ") in every direction";
+            throw std::invalid_argument(msg.str());
+        }
+    }
+
+    const Eigen::Vector3d& lower() const
+    {
+        return lower_;
+    }
+
+    const Eigen::Vector3d& length() const
+    {
+        return length_;
+    }
+
+    bool periodic(const int dir) const
+    {
+        return periodic_[dir];
+    }
+
+    //- Position x in box units: (x - lower)/length per direction
+    Eigen::Vector3d local(const Eigen::Vector3d& x) const
+    {
+        return (x - lower_).cwiseProduct(invLength_);
+    }
+
+    //- Separation xj - xi, by minimum image in the periodic directions
+    //  (any distance; rint rounds half to even, so swapping xi and xj
+    //  negates the result exactly)
+    Eigen::Vector3d separation
+    (
+        const Eigen::Vector3d& xi,
+        const Eigen::Vector3d& xj
+    ) const
+    {
+        Eigen::Vector3d r = xj - xi;
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            if (periodic_[dir])
+            {
+                r[dir] -= length_[dir]*std::rint(r[dir]*invLength_[dir]);
+            }
+        }
+        return r;
+    }
+};
+
+
+//- Pair visitor adding the force of a pair on i to F[i] and its negative
+//  to F[j]: Newton's third law by construction
+template<class PairForce>
+class PairForceSum
+{
+    PairForce force_;
+    std::vector<Eigen::Vector3d>& F_;
+
+public:
+
+    PairForceSum(const PairForce& force, std::vector<Eigen::Vector3d>& F)
+    :
+        force_(force),
+        F_(F)
+    {}
+
+    void operator()(const int i, const int j, const Eigen::Vector3d& rij)
+    {
+        const Eigen::Vector3d f = force_(i, j, rij);
+        F_[i] += f;
+        F_[j] -= f;
+    }
+};
+
+
+//- Call visit(i, j, rij) once for every pair i < j closer than range,
+//  rij = x_j - x_i by minimum image: the O(N^2) reference
+template<class Visitor>
+void forEachPairDirect
+(
+    const Box& box,
+    const double range,
+    const std::vector<Eigen::Vector3d>& x,
+    Visitor visit
+)
+{
+    const double range2 = range*range;
+    const int n = static_cast<int>(x.size());
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = i + 1; j < n; ++j)
+        {
+            const Eigen::Vector3d rij = box.separation(x[i], x[j]);
+            if (rij.squaredNorm() < range2)
+            {
+                visit(i, j, rij);
+            }
+        }
+    }
+}
+
+
+//- Add force(i, j, rij) to F[i] and its negative to F[j] for every pair
+//  closer than range: the O(N^2) reference
+template<class PairForce>
+void accumulatePairForcesDirect
+(
+    const Box& box,
+    const double range,
+    const std::vector<Eigen::Vector3d>& x,
+    const PairForce& force,
+    std::vector<Eigen::Vector3d>& F
+)
+{
+    forEachPairDirect(box, range, x, PairForceSum<PairForce>(force, F));
+}
+
+
+/*---------------------------------------------------------------------------*\
+                        Class NeighbourSearch Declaration
+\*---------------------------------------------------------------------------*/
+
+class NeighbourSearch
+{
+    // Settings
+
+        Box box_;
+        double range_;
+        double skin_;
+        int refreshInterval_;
+
+
+    // Cell list of the last build
+
+        //- Number of cells per direction
+        std::array<int, 3> nCells_;
+
+        //- Start of each cell's particles in cell order, size nCells + 1
+        std::vector<int> cellStart_;
+
+        //- Caller's index of each particle in cell order
+        std::vector<int> order_;
+
+        //- Positions in cell order
+        std::vector<Eigen::Vector3d> sorted_;
+
+        //- Scratch of the counting sort: cell of each particle, next slot
+        std::vector<int> cellOf_;
+        std::vector<int> next_;
+
+
+    // Pair list of the last build, by row over the particles in cell order
+
+        //- Start of particle a's partners in partners_, size N + 1
+        std::vector<int> first_;
+
+        //- Caller's index of each partner
+        std::vector<int> partners_;
+
+
+    // Rebuild bookkeeping
+
+        std::vector<Eigen::Vector3d> x0_;
+        int nBuilds_;
+        int updatesSinceBuild_;
+
+
+    // Private member functions
+
+        //- Choose the cells for n particles
+        void sizeCells(const int n)
+        {
+            const Eigen::Vector3d& L = box_.length();
+            const double h = std::max
+            (
+                range_ + skin_,
+                std::cbrt(L.prod()/std::max(n, 1))
+            );
+
+            double total = 1;
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double fit = std::max(std::floor(L[dir]/h), 1.0);
+                const double cells = std::min
+                (
+                    box_.periodic(dir) ? std::max(fit, 3.0) : fit,
+                    double(INT_MAX)
+                );
+                nCells_[dir] = static_cast<int>(cells);
+                total *= cells;
+            }
+
+            if (total >= INT_MAX)
+            {
+                std::ostringstream msg;
+                msg << "NeighbourSearch: " << total << " cells for box "
+                    << L.transpose() << " and cell size " << h
+                    << " overflow int; shrink the box";
+                throw std::invalid_argument(msg.str());
+            }
+        }
+
+        //- Cell index of position x
+        int cellIndex(const Eigen::Vector3d& x) const
+        {
+            const Eigen::Vector3d t = box_.local(x);
+
+            int index = 0;
+            int stride = 1;
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double s =
+                    box_.periodic(dir) ? t[dir] - std::floor(t[dir]) : t[dir];
+                const double n = nCells_[dir];
+                index += stride*static_cast<int>
+                (
+                    std::min(std::max(s*n, 0.0), n - 1)
+                );
+                stride *= nCells_[dir];
+            }
+            return index;
+        }
+
+        //- The cell itself and its 13 half-shell neighbours, -1 for a
+        //  neighbour beyond a non-periodic face
+        std::array<int, 14> stencil(const int cell) const
+        {
+            static const int offsets[14][3] =
+            {
+                {0, 0, 0}, {1, 0, 0},
+                {-1, 1, 0}, {0, 1, 0}, {1, 1, 0},
+                {-1, -1, 1}, {0, -1, 1}, {1, -1, 1},
+                {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+                {-1, 1, 1}, {0, 1, 1}, {1, 1, 1}
+            };
+
+            const int c[3] =
+            {
+                cell % nCells_[0],
+                (cell/nCells_[0]) % nCells_[1],
+                cell/(nCells_[0]*nCells_[1])
+            };
+
+            std::array<int, 14> cells;
+            for (int s = 0; s < 14; ++s)
+            {
+                int index = 0;
+                int stride = 1;
+                for (int dir = 0; dir < 3; ++dir)
+                {
+                    const int n = nCells_[dir];
+                    const int k = c[dir] + offsets[s][dir];
+                    if ((k < 0 || k >= n) && !box_.periodic(dir))
+                    {
+                        index = -1;
+                        break;
+                    }
+                    index += stride*((k + n) % n);
+                    stride *= n;
+                }
+                cells[s] = index;
+            }
+            return cells;
+        }
+
+        //- Counting sort of the particles by cell
+        void sortIntoCells(const std::vector<Eigen::Vector3d>& x)
+        {
+            const int n = static_cast<int>(x.size());
+            cellOf_.resize(n);
+            cellStart_.assign(nCells_[0]*nCells_[1]*nCells_[2] + 1, 0);
+            for (int i = 0; i < n; ++i)
+            {
+                if (!x[i].allFinite())
+                {
+                    std::ostringstream msg;
+                    msg << "NeighbourSearch: position of particle " << i
+                        << " is not finite: " << x[i].transpose();
+                    throw std::invalid_argument(msg.str());
+                }
+                cellOf_[i] = cellIndex(x[i]);
+                ++cellStart_[cellOf_[i] + 1];
+            }
+            std::partial_sum
+            (
+                cellStart_.begin(), cellStart_.end(), cellStart_.begin()
+            );
+
+            next_.assign(cellStart_.begin(), cellStart_.end() - 1);
+            order_.resize(n);
+            sorted_.resize(n);
+            for (int i = 0; i < n; ++i)
+            {
+                const int a = next_[cellOf_[i]]++;
+                order_[a] = i;
+                sorted_[a] = x[i];
+            }
+        }
+
+        //- List the pairs closer than range + skin, cell by cell
+        void findPairs()
+        {
+            const double listRange2 = (range_ + skin_)*(range_ + skin_);
+            const int nCells = static_cast<int>(cellStart_.size()) - 1;
+
+            first_.assign(1, 0);
+            partners_.clear();
+            for (int cell = 0; cell < nCells; ++cell)
+            {
+                if (cellStart_[cell] == cellStart_[cell + 1])
+                {
+                    continue;
+                }
+                const std::array<int, 14> cells = stencil(cell);
+
+                for (int a = cellStart_[cell]; a < cellStart_[cell + 1]; ++a)
+                {
+                    for (int s = 0; s < 14; ++s)
+                    {
+                        if (cells[s] < 0)
+                        {
+                            continue;
+                        }
+                        const int end = cellStart_[cells[s] + 1];
+                        for
+                        (
+                            int b = s == 0 ? a + 1 : cellStart_[cells[s]];
+                            b < end;
+                            ++b
+                        )
+                        {
+                            const Eigen::Vector3d r =
+                                box_.separation(sorted_[a], sorted_[b]);
+                            if (r.squaredNorm() < listRange2)
+                            {
+                                partners_.push_back(order_[b]);
+                            }
+                        }
+                    }
+                    first_.push_back(static_cast<int>(partners_.size()));
+                }
+            }
+        }
+
+        //- Whether update() must rebuild for positions x
+        bool needsBuild(const std::vector<Eigen::Vector3d>& x) const
+        {
+            if (nBuilds_ == 0 || x.size() != x0_.size())
+            {
+                return true;
+            }
+            if (refreshInterval_ > 0 && updatesSinceBuild_ >= refreshInterval_)
+            {
+                return true;
+            }
+
+            const double limit2 = 0.25*skin_*skin_;
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                if (box_.separation(x0_[i], x[i]).squaredNorm() > limit2)
+                {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        //- Throw unless a build was made for n particles
+        void checkSize(const std::size_t n) const
+        {
+            if (nBuilds_ == 0 || n != x0_.size())
+            {
+                std::ostringstream msg;
+                msg << "NeighbourSearch: data for " << n << " particles, "
+                    << "the list was built for " << x0_.size() << " ("
+                    << nBuilds_ << " builds); call build() or update() first";
+                throw std::logic_error(msg.str());
+            }
+        }
+
+
+public:
+
+    // Constructor
+
+        //- Search box, interaction range, skin (>= 0) and the optional
+        //  fixed refresh interval in updates (0: none)
+        NeighbourSearch
+        (
+            const Box& box,
+            const double range,
+            const double skin,
+            const int refreshInterval = 0
+        )
+        :
+            box_(box),
+            range_(range),
+            skin_(skin),
+            refreshInterval_(refreshInterval),
+            nCells_{{1, 1, 1}},
+            nBuilds_(0),
+            updatesSinceBuild_(0)
+        {
+            if (!(range > 0) || !(skin >= 0) || refreshInterval < 0)
+            {
+                std::ostringstream msg;
+                msg << "NeighbourSearch: need range > 0, skin >= 0 and "
+                    << "refreshInterval >= 0, have range = " << range
+                    << ", skin = " << skin
+                    << ", refreshInterval = " << refreshInterval;
+                throw std::invalid_argument(msg.str());
+            }
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double L = box.length()[dir];
+                if (box.periodic(dir) && L < 3*(range + skin))
+                {
+                    std::ostringstream msg;
+                    msg << "NeighbourSearch: periodic direction " << dir
+                        << " has box length " << L << " < 3 (range + skin)"
+                        << " = " << 3*(range + skin) << "; enlarge the box,"
+                        << " reduce the skin or make it non-periodic";
+                    throw std::invalid_argument(msg.str());
+                }
+            }
+        }
+
+
+    // Member functions
+
+        //- Build the cell and pair lists for positions x
+        void build(const std::vector<Eigen::Vector3d>& x)
+        {
+            if (x.size() >= std::size_t(INT_MAX))
+            {
+                throw std::invalid_argument
+                (
+                    "NeighbourSearch: too many particles for int indices"
+                );
+            }
+            sizeCells(static_cast<int>(x.size()));
+            sortIntoCells(x);
+            findPairs();
+            x0_ = x;
+            updatesSinceBuild_ = 0;
+            ++nBuilds_;
+        }
+
+        //- Rebuild if needed for positions x (see Description); true if
+        //  it rebuilt
+        bool update(const std::vector<Eigen::Vector3d>& x)
+        {
+            ++updatesSinceBuild_;
+            if (needsBuild(x))
+            {
+                build(x);
+                return true;
+            }
+            return false;
+        }
+
+        //- Call visit(i, j, rij) once for every pair closer than range,
+        //  rij = x_j - x_i by minimum image, from the pair list
+        template<class Visitor>
+        void forEachPair
+        (
+            const std::vector<Eigen::Vector3d>& x,
+            Visitor visit
+        ) const
+        {
+            checkSize(x.size());
+            const double range2 = range_*range_;
+            const int n = static_cast<int>(order_.size());
+            for (int a = 0; a < n; ++a)
+            {
+                const int i = order_[a];
+                const Eigen::Vector3d xi = x[i];
+                for (int p = first_[a]; p < first_[a + 1]; ++p)
+                {
+                    const int j = partners_[p];
+                    const Eigen::Vector3d rij = box_.separation(xi, x[j]);
+                    if (rij.squaredNorm() < range2)
+                    {
+                        visit(i, j, rij);
+                    }
+                }
+            }
+        }
+
+        //- Add force(i, j, rij) (the force on i) to F[i] and its negative
+        //  to F[j] for every pair closer than range
+        template<class PairForce>
+        void accumulatePairForces
+        (
+            const std::vector<Eigen::Vector3d>& x,
+            const PairForce& force,
+            std::vector<Eigen::Vector3d>& F
+        ) const
+        {
+            checkSize(F.size());
+            forEachPair(x, PairForceSum<PairForce>(force, F));
+        }
+
+        //- Per-particle data in the cell order of the last build
+        template<class T>
+        std::vector<T> inCellOrder(const std::vector<T>& data) const
+        {
+            checkSize(data.size());
+            std::vector<T> result;
+            result.reserve(data.size());
+            for (const int i : order_)
+            {
+                result.push_back(data[i]);
+            }
+            return result;
+        }
+
+
+    // Access
+
+        const Box& box() const
+        {
+            return box_;
+        }
+
+        double range() const
+        {
+            return range_;
+        }
+
+        double skin() const
+        {
+            return skin_;
+        }
+
+        //- Number of builds so far
+        int nBuilds() const
+        {
+            return nBuilds_;
+        }
+
+        //- Number of listed pairs (closer than range + skin at the build)
+        std::size_t nPairs() const
+        {
+            return partners_.size();
+        }
+
+        //- Number of cells per direction of the last build
+        const std::array<int, 3>& nCells() const
+        {
+            return nCells_;
+        }
+};
+
+} // End namespace emp
+
+#endif
+
+// ************************************************************************* //
