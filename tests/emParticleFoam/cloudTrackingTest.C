@@ -35,11 +35,10 @@ std::pair<std::string, std::string> uniformU(const std::string& U0)
 //- Run the solver's time loop (fluid, then particles) to endTime
 void runLoop(foamCase& c, Foam::emParticleCloud& cloud)
 {
-    Foam::incompressibleFluid fluid(c.mesh);
     while (c.runTime.loop())
     {
-        fluid.solve();
-        cloud.evolve(fluid.U());
+        c.fluid.solve();
+        cloud.evolve();
     }
 }
 
@@ -77,7 +76,7 @@ TEST(cloudTracking, tracerInUniformFlowLandsOnClosedForm)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
@@ -103,7 +102,7 @@ TEST(cloudTracking, periodicCrossingKeepsVelocity)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
@@ -131,7 +130,7 @@ TEST(cloudTracking, wallHitsReboundAndDoNotHang)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
@@ -162,7 +161,7 @@ TEST(cloudTracking, inelasticReboundScalesNormalVelocity)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
@@ -187,7 +186,7 @@ TEST(cloudTracking, stickRemovesAndRecordsDeposition)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     EXPECT_EQ(cloud.nTotal(), 0);
@@ -236,7 +235,7 @@ TEST(cloudTracking, escapeRemovesParticle)
         }
     );
     foamCase c(tc.dir());
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     runLoop(c, cloud);
 
     EXPECT_EQ(cloud.nTotal(), 1);

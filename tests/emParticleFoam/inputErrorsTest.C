@@ -37,7 +37,7 @@ std::string cloudError
     foamCase c(tc.dir());
     try
     {
-        Foam::emParticleCloud cloud(c.mesh);
+        Foam::emParticleCloud cloud(c.fluid);
     }
     catch (const Foam::error& err)
     {

@@ -60,7 +60,7 @@ std::map<std::string, std::pair<std::string, std::string>> restartFiles
 std::map<Foam::label, Foam::vector> positionsById(const Foam::fileName& dir)
 {
     foamCase c(dir);
-    Foam::emParticleCloud cloud(c.mesh);
+    Foam::emParticleCloud cloud(c.fluid);
     std::map<Foam::label, Foam::vector> x;
     for (const Foam::emParticle& p : cloud)
     {

@@ -108,7 +108,8 @@ emptest::foamCase::foamCase(const Foam::fileName& dir)
             runTime,
             Foam::IOobject::MUST_READ
         )
-    )
+    ),
+    fluid(mesh)
 {}
 
 

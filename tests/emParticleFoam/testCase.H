@@ -15,6 +15,7 @@ Description
 #define testCase_H
 
 #include "fvCFD.H"
+#include "incompressibleFluid.H"
 #include <string>
 #include <map>
 #include <ostream>
@@ -67,11 +68,12 @@ public:
 };
 
 
-//- Time and mesh of a case, as a solver creates them
+//- Time, mesh and fluid of a case, as the solver creates them
 struct foamCase
 {
     Foam::Time runTime;
     Foam::fvMesh mesh;
+    Foam::incompressibleFluid fluid;
 
     explicit foamCase(const Foam::fileName& dir);
 };

@@ -13,7 +13,9 @@ Description
     Comp. Part. Mech. (2014) 1:27-45.
 
     Each time step: the fluid (incompressibleFluid: PISO, with the particle
-    momentum source particleForce), then the particles (emParticleCloud).
+    momentum source particleForce, or a prescribed flow), then the particles
+    (emParticleCloud: the forces the case names, integrated with the
+    phi-scheme). The parity ratio L of Eqs. (3.4), (3.5) is printed at start.
 
     Case files:
         constant/transportProperties    nu, rho (incompressibleFluid.H)
@@ -42,7 +44,8 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     incompressibleFluid fluid(mesh);
-    emParticleCloud cloud(mesh);
+    emParticleCloud cloud(fluid);
+    cloud.printParityRatio();
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -52,7 +55,7 @@ int main(int argc, char *argv[])
             << "  Courant Number max: " << fluid.CourantNumber() << endl;
 
         fluid.solve();
-        cloud.evolve(fluid.U());
+        cloud.evolve();
         cloud.info();
 
         runTime.write();

@@ -10,29 +10,57 @@ Description
     The cloud of emParticles: reads constant/<cloudName>Properties, creates
     the particles (from the current time's lagrangian/<cloudName>/ folder if
     it holds a cloud, else from the initialParticles list), advances them
-    over a time step, and writes them with each write time.
+    over a time step in the fluid's velocity, and writes them with each
+    write time.
 
-    Particle motion models (key 'motion'):
-      - tracer: each particle moves with the fluid velocity of the cell it
-        is in (massless tracer).
-      - ballistic: each particle keeps its own velocity (no force acts);
-        it only changes at patches (rebound).
+    Motion models ('motion'):
+      - tracer:    each particle moves with the fluid velocity of its cell.
+      - ballistic: each particle keeps its velocity; only patches change it.
+      - dynamic:   Newton's law under the named forces, integrated with the
+                   phi-scheme of Eqs. (5.11)-(5.13) (kernels/particleUpdate.H):
+                   per particle, a fixed-point iteration over the nonlinear
+                   forces with the linear part (Q v x B, drag's beta v)
+                   solved exactly, so any omega dt is stable.
+
+    Effects are opt-in: only the forces named in 'forces' are constructed,
+    and only the external fields they use are read.
+
+    Mesh fields (fluid velocity, volField external fields) are taken at the
+    cell the particle starts the step in, with the linear reconstruction of
+    volField; analytic fields at the iterate's own position.
 
 Usage
     constant/emCloudProperties:
     \verbatim
-    motion          tracer;
+    motion          dynamic;
+
+    integration                     // dynamic only
+    {
+        phi             0.5;        // [0, 1]: 0 explicit, 0.5 trapezoidal
+        tolerance       1e-12;      // relative velocity change, (0, 1)
+        maxIterations   50;         // per particle and step, >= 1
+    }
+
+    forces                          // any of; each built only when named
+    {
+        lorentz         {}                      // lorentzParticleForce.H
+        magnetization   {}                      // magnetizationParticleForce.H
+        drag            { law Chow; }           // dragParticleForce.H
+    }
+
+    electricField   { type uniform; value constant (0 0 1); }
+    magneticField   { type uniform; value constant (0 0 1000); }
+                                    // types: externalField.H
 
     initialParticles
     {
         // defaults for every particle; each entry may override any of them
-        radius          1e-3;       // [m], > 0
-        density         5000;       // [kg/m^3], > 0
-        charge          0;          // exactly one of charge [C],
-                                    // chargeDensity [C/m^3], specificCharge
-                                    // [C/kg]
-        gamma           0;          // magnetization constant (Eq. 3.15)
-        species         1;          // near-field sign c, +1 or -1
+        // (keys: emParticle/particleProperties.H)
+        radius          1e-3;
+        density         5000;
+        chargeDensity   1;
+        gamma           0;
+        species         1;
 
         particles
         (
@@ -41,7 +69,7 @@ Usage
         );
     }
 
-    patchInteraction                // see particlePatchInteraction.H
+    patchInteraction                // particlePatchInteraction.H
     {
         walls       { type rebound; e 1; }
     }
@@ -59,7 +87,11 @@ SourceFiles
 #include "emParticle.H"
 #include "IOdictionary.H"
 #include "particlePatchInteraction.H"
-#include "volFields.H"
+#include "particleForce.H"
+#include "externalField.H"
+#include "incompressibleFluid.H"
+#include "HashPtrTable.H"
+#include "PtrList.H"
 #include "Enum.H"
 
 namespace Foam
@@ -75,9 +107,17 @@ class emParticleCloud
 {
 public:
 
-    enum class motionType { tracer, ballistic };
+    enum class motionType { tracer, ballistic, dynamic };
 
     static const Enum<motionType> motionTypeNames;
+
+    //- Settings of the per-particle iteration of the phi-scheme
+    struct integrationControls
+    {
+        scalar phi;
+        scalar tolerance;
+        label maxIterations;
+    };
 
 
 private:
@@ -86,11 +126,27 @@ private:
 
         const fvMesh& mesh_;
 
+        const incompressibleFluid& fluid_;
+
         IOdictionary properties_;
 
         motionType motion_;
 
+        integrationControls controls_;
+
+        //- External fields by dictionary name, constructed on first use
+        HashPtrTable<externalField> fields_;
+
+        //- The named forces
+        PtrList<particleForce> forces_;
+
         particlePatchInteraction patchInteraction_;
+
+        //- Largest number of iterations a particle needed in the last step
+        label maxIterationsUsed_;
+
+        //- Particles whose iteration did not converge in the last step
+        label nNotConverged_;
 
 
     // Private Member Functions
@@ -104,14 +160,39 @@ private:
         //- Stop with an error naming every overlapping pair
         void checkOverlaps() const;
 
-        //- Set each particle's end-of-step velocity
-        void updateVelocities(const volVectorField& Uf);
+        void readIntegrationControls();
+
+        void constructForces();
+
+        //- Print the active effects and those not simulated
+        void describeEffects() const;
+
+        void setTime(const scalar t);
+
+        //- The linearized total force on p at the iterate (x, v)
+        emp::LinearizedForce linearizedForce
+        (
+            const emParticle& p,
+            const vector& x,
+            const vector& v,
+            const vector& Uf
+        ) const;
+
+        //- Dynamic motion: set U0 and U of every particle for this step
+        void integrateParticles();
+
+        //- Tracer and ballistic motion
+        void prescribeVelocities();
 
 
 public:
 
-    //- Construct for the mesh, reading properties and particles
-    emParticleCloud(const fvMesh& mesh, const word& cloudName = "emCloud");
+    //- Construct for the fluid's mesh, reading properties and particles
+    emParticleCloud
+    (
+        const incompressibleFluid& fluid,
+        const word& cloudName = "emCloud"
+    );
 
     //- No copy
     emParticleCloud(const emParticleCloud&) = delete;
@@ -125,10 +206,34 @@ public:
             return properties_;
         }
 
+        const incompressibleFluid& fluid() const
+        {
+            return fluid_;
+        }
+
         particlePatchInteraction& patchInteraction()
         {
             return patchInteraction_;
         }
+
+        const integrationControls& controls() const
+        {
+            return controls_;
+        }
+
+        //- The external field of the given dictionary name, constructed on
+        //  first use; nullptr when the dictionary is absent
+        externalField* externalFieldPtr(const word& dictName);
+
+        //- As externalFieldPtr, but the field is required by 'user'
+        externalField& externalFieldRef
+        (
+            const word& dictName,
+            const word& user
+        );
+
+        //- The force of the given name, or nullptr if not named
+        const particleForce* forcePtr(const word& name) const;
 
         //- Number of particles on all processors
         label nTotal() const
@@ -136,11 +241,13 @@ public:
             return returnReduce(size(), sumOp<label>());
         }
 
-        //- Advance every particle over the current time step in the fluid
-        //  velocity Uf
-        void evolve(const volVectorField& Uf);
+        //- Advance every particle over the current time step
+        void evolve();
 
-        //- Print a one-line summary
+        //- Print the parity ratio L of Eqs. (3.4), (3.5) of the particles
+        void printParityRatio() const;
+
+        //- Print a one-line summary of the last step
         void info() const;
 };
 

@@ -34,18 +34,33 @@ namespace Foam
         );
     }
 
-    static IOobject fieldIO(const fvMesh& mesh, const word& name)
+    static IOobject fieldIO
+    (
+        const fvMesh& mesh,
+        const word& name,
+        const bool optional = false
+    )
     {
         return IOobject
         (
             name,
             mesh.time().timeName(),
             mesh,
-            IOobject::MUST_READ,
+            optional ? IOobject::READ_IF_PRESENT : IOobject::MUST_READ,
             IOobject::AUTO_WRITE
         );
     }
 }
+
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::incompressibleFluid::flowType>
+Foam::incompressibleFluid::flowTypeNames
+({
+    { flowType::solved, "solved" },
+    { flowType::prescribed, "prescribed" },
+});
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -53,10 +68,22 @@ namespace Foam
 Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
 :
     mesh_(mesh),
+    flow_
+    (
+        flowTypeNames.getOrDefault
+        (
+            "flow", transportProperties(mesh), flowType::solved
+        )
+    ),
     piso_(mesh),
     nu_("nu", dimViscosity, readPositive(transportProperties(mesh), "nu")),
     rho_(readPositive(transportProperties(mesh), "rho")),
-    p_(fieldIO(mesh, "p"), mesh),
+    p_
+    (
+        fieldIO(mesh, "p", true),
+        mesh,
+        dimensionedScalar(sqr(dimVelocity), Zero)
+    ),
     U_(fieldIO(mesh, "U"), mesh),
     phi_
     (
@@ -86,8 +113,21 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
     pRefCell_(0),
     pRefValue_(0)
 {
-    setRefCell(p_, piso_.dict(), pRefCell_, pRefValue_);
-    mesh_.setFluxRequired(p_.name());
+    if (flow_ == flowType::solved)
+    {
+        if (!fieldIO(mesh, "p").typeHeaderOk<volScalarField>(true))
+        {
+            FatalErrorInFunction
+                << "Missing pressure field " << p_.objectPath() << nl
+                << "    (flow 'solved' needs it; set 'flow prescribed;' in "
+                << "constant/transportProperties to move particles in a "
+                << "given U)" << exit(FatalError);
+        }
+        setRefCell(p_, piso_.dict(), pRefCell_, pRefValue_);
+        mesh_.setFluxRequired(p_.name());
+    }
+    Info<< "Fluid: " << flowTypeNames[flow_] << " flow, nu " << nu_.value()
+        << " m^2/s, rho " << rho_ << " kg/m^3" << endl;
 }
 
 
@@ -107,6 +147,12 @@ Foam::scalar Foam::incompressibleFluid::CourantNumber() const
 
 void Foam::incompressibleFluid::solve()
 {
+    if (flow_ == flowType::prescribed)
+    {
+        U_.correctBoundaryConditions();
+        return;
+    }
+
     fvVectorMatrix UEqn
     (
         fvm::ddt(U_)

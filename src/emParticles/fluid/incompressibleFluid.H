@@ -17,13 +17,20 @@ Description
     per unit fluid mass [m/s^2], i.e. the force density f of Eq. (6.6)
     divided by rho.
 
+    With 'flow prescribed' the fluid is not solved: U keeps the field read
+    from the start time (uniform or not; boundary conditions may vary in
+    time and are re-evaluated each step), p is optional, and the particles
+    feel this flow without acting on it (the paper's Sec. 3.1).
+
 Usage
     constant/transportProperties:
     \verbatim
     nu      1.3e-4;     // kinematic viscosity [m^2/s], > 0
     rho     1000;       // fluid density [kg/m^3], > 0 (drag, Eq. 6.5)
+    flow    solved;     // solved (default) | prescribed
     \endverbatim
-    Fields 0/U and 0/p; system/fvSolution needs a PISO dictionary.
+    Fields 0/U and 0/p (p optional when prescribed); system/fvSolution
+    needs a PISO dictionary when solved.
 
 SourceFiles
     incompressibleFluid.C
@@ -37,6 +44,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "pisoControl.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -47,9 +55,20 @@ namespace Foam
 
 class incompressibleFluid
 {
+public:
+
+    enum class flowType { solved, prescribed };
+
+    static const Enum<flowType> flowTypeNames;
+
+
+private:
+
     // Private Data
 
         fvMesh& mesh_;
+
+        flowType flow_;
 
         pisoControl piso_;
 
@@ -106,6 +125,16 @@ public:
             return p_;
         }
 
+        flowType flow() const
+        {
+            return flow_;
+        }
+
+        bool prescribed() const
+        {
+            return flow_ == flowType::prescribed;
+        }
+
         volVectorField& particleForce()
         {
             return particleForce_;
@@ -114,7 +143,8 @@ public:
         //- Maximum Courant number of the current flux
         scalar CourantNumber() const;
 
-        //- Advance U, p and phi over the current time step
+        //- Advance U, p and phi over the current time step (prescribed
+        //  flow: only the boundary conditions are re-evaluated)
         void solve();
 };
 

@@ -13,6 +13,8 @@
 #include "wedgePolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "calculatedFvPatchFields.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -22,6 +24,7 @@ Foam::particlePatchInteraction::interactionTypeNames
     { interactionType::rebound, "rebound" },
     { interactionType::escape, "escape" },
     { interactionType::stick, "stick" },
+    { interactionType::reinsert, "reinsert" },
 });
 
 
@@ -49,6 +52,101 @@ void Foam::particlePatchInteraction::readPatch
     {
         e_[patchi] = readInRange(dict, "e", 0, 1);
     }
+    else if (type_[patchi] == interactionType::reinsert)
+    {
+        readReinsert(patchi, dict);
+    }
+}
+
+
+Foam::vector Foam::particlePatchInteraction::planeNormal
+(
+    const polyPatch& pp,
+    const dictionary& dict
+) const
+{
+    const vectorField Sf(pp.faceAreas());
+    const vectorField Cf(pp.faceCentres());
+    if (Sf.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Patch " << pp.name() << " of " << dict.name()
+            << " has no faces" << exit(FatalIOError);
+    }
+    const vector Stot(sum(Sf));
+    const vector n(Stot/mag(Stot));
+    const scalar tol = 1e-6*mag(mesh_.bounds().span());
+    forAll(Sf, facei)
+    {
+        if
+        (
+            ((Sf[facei]/mag(Sf[facei])) & n) < 1 - 1e-6
+         || mag((Cf[facei] - Cf[0]) & n) > tol
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch " << pp.name() << " (" << dict.name() << ") is not"
+                << " planar at face " << facei << ": type reinsert needs a"
+                << " plane patch" << exit(FatalIOError);
+        }
+    }
+    return n;
+}
+
+
+void Foam::particlePatchInteraction::readReinsert
+(
+    const label patchi,
+    const dictionary& dict
+)
+{
+    if (Pstream::parRun())
+    {
+        FatalIOErrorInFunction(dict)
+            << "type reinsert in " << dict.name() << " is not supported in"
+            << " parallel runs; use a cyclic patch pair" << exit(FatalIOError);
+    }
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const word nbrName = dict.get<word>("neighbourPatch");
+    const label nbri = pbm.findPatchID(nbrName);
+    if (nbri < 0 || nbri == patchi)
+    {
+        FatalIOErrorInFunction(dict)
+            << "neighbourPatch '" << nbrName << "' in " << dict.name()
+            << " is not another patch of the mesh; patches: "
+            << flatOutput(pbm.names()) << exit(FatalIOError);
+    }
+    const vector n = planeNormal(pbm[patchi], dict);
+    const vector nNbr = planeNormal(pbm[nbri], dict);
+    if ((n & nNbr) > -1 + 1e-6)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Patches " << pbm[patchi].name() << " and " << nbrName
+            << " (" << dict.name() << ") are not parallel and opposite:"
+            << " normals " << n << " and " << nNbr << exit(FatalIOError);
+    }
+    normal_[patchi] = n;
+    translation_[patchi] =
+        ((pbm[nbri].faceCentres()[0] - pbm[patchi].faceCentres()[0]) & n)*n;
+}
+
+
+void Foam::particlePatchInteraction::reinsert(emParticle& p) const
+{
+    const label patchi = p.patch();
+    const point x =
+        p.position() + translation_[patchi] + nudge_*normal_[patchi];
+    const label celli = mesh_.cellTree().findInside(x);
+    if (celli < 0)
+    {
+        FatalErrorInFunction
+            << "Particle " << p.id() << " leaving patch "
+            << mesh_.boundaryMesh()[patchi].name() << " at " << p.position()
+            << " maps to " << x << ", outside the mesh: the reinsert pair"
+            << " must be the two faces of a box-like domain"
+            << exit(FatalError);
+    }
+    p.relocate(x, celli);
 }
 
 
@@ -86,6 +184,10 @@ Foam::particlePatchInteraction::particlePatchInteraction
     mesh_(mesh),
     type_(mesh.boundaryMesh().size(), interactionType::none),
     e_(mesh.boundaryMesh().size(), Zero),
+    translation_(mesh.boundaryMesh().size(), Zero),
+    normal_(mesh.boundaryMesh().size(), Zero),
+    nudge_(1e-9*mag(mesh.bounds().span())),
+    nReinserted_(0),
     depositedNumber_(depositField("depositedNumber", dimless)),
     depositedMass_(depositField("depositedMass", dimMass)),
     nEscaped_(0)
@@ -144,6 +246,12 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
                     *Up -= (1 + e)*Un*n;
                 }
             }
+            return true;
+        }
+        case interactionType::reinsert:
+        {
+            reinsert(p);
+            ++nReinserted_;
             return true;
         }
         case interactionType::escape:

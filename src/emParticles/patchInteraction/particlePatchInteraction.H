@@ -15,6 +15,12 @@ Description
     Types:
       - rebound: reflect the normal velocity with restitution e in [0, 1]
         (e = 1 elastic); tangential velocity is kept.
+      - reinsert: periodic re-insertion (the paper's RVE): a particle that
+        leaves through this planar patch re-enters through the parallel,
+        opposite patch 'neighbourPatch' at the translated position, with
+        its exit velocity. The fluid sees ordinary patches there (e.g. a
+        fixed velocity). Give the pair both ways. Serial runs only (a
+        parallel run stops with an error; use a cyclic pair there).
       - escape:  the particle leaves the domain and is removed.
       - stick:   the particle deposits on the face and is removed; the
         number and mass deposited per face are accumulated in the fields
@@ -28,6 +34,8 @@ Usage
     {
         walls       { type rebound; e 0.9; }
         outlet      { type escape; }
+        left        { type reinsert; neighbourPatch right; }
+        right       { type reinsert; neighbourPatch left; }
         "bottom.*"  { type stick; }
     }
     \endverbatim
@@ -57,7 +65,7 @@ class particlePatchInteraction
 {
 public:
 
-    enum class interactionType { none, rebound, escape, stick };
+    enum class interactionType { none, rebound, escape, stick, reinsert };
 
     static const Enum<interactionType> interactionTypeNames;
 
@@ -73,6 +81,17 @@ private:
 
         //- Per patch: restitution coefficient (rebound only)
         scalarList e_;
+
+        //- Per patch: the translation onto the neighbour patch and the
+        //  outward unit normal (reinsert only)
+        vectorField translation_;
+        vectorField normal_;
+
+        //- Small inward shift of a re-inserted particle [m]
+        scalar nudge_;
+
+        //- Particles re-inserted since the start of the run
+        label nReinserted_;
 
         //- Number of particles deposited per face
         volScalarField depositedNumber_;
@@ -90,6 +109,15 @@ private:
         static bool handledByOpenFOAM(const polyPatch& pp);
 
         void readPatch(const label patchi, const dictionary& dict);
+
+        //- The outward unit normal of a planar patch; error otherwise
+        vector planeNormal(const polyPatch& pp, const dictionary& dict) const;
+
+        //- Check and store the translation of a reinsert patch
+        void readReinsert(const label patchi, const dictionary& dict);
+
+        //- Move the particle onto the neighbour patch of its patch
+        void reinsert(emParticle& p) const;
 
         volScalarField depositField(const word& name, const dimensionSet&);
 
@@ -109,6 +137,11 @@ public:
         label nEscaped() const
         {
             return nEscaped_;
+        }
+
+        label nReinserted() const
+        {
+            return nReinserted_;
         }
 
         //- Total number of deposited particles (all processors)

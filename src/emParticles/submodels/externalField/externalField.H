@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::externalField
+
+Description
+    An applied field F(x, t), electric E [V/m] or magnetic B [T], at the
+    particle positions, with the gradient of F.F that the magnetization force
+    of Eq. (3.15) needs. Runtime selectable by 'type':
+
+      - uniform:         F(t), a Function1 of time (constant, table, sine...)
+      - linearGradient:  F = F0 + G (x - x0), G_ij = dF_i/dx_j
+      - dipole:          the field of a point magnetic dipole
+      - volField:        a volVectorField read from the case's start time,
+                         optionally scaled by a Function1 of time
+
+    setTime(t) is called once per time level; value and gradMagSqr are then
+    evaluated per particle and iterate. celli is the cell the particle
+    started the step in (used by volField only).
+
+SourceFiles
+    externalField.C
+    externalFieldNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef externalField_H
+#define externalField_H
+
+#include "fvMesh.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class externalField Declaration
+\*---------------------------------------------------------------------------*/
+
+class externalField
+{
+protected:
+
+    //- Name of the field ("E" or "B"), for messages
+    const word name_;
+
+    //- Its dictionary (for error messages)
+    const dictionary dict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("externalField");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        externalField,
+        dictionary,
+        (
+            const word& name,
+            const fvMesh& mesh,
+            const dictionary& dict
+        ),
+        (name, mesh, dict)
+    );
+
+
+    // Constructors
+
+        externalField(const word& name, const dictionary& dict);
+
+        //- Select by dict's 'type'
+        static autoPtr<externalField> New
+        (
+            const word& name,
+            const fvMesh& mesh,
+            const dictionary& dict
+        );
+
+
+    virtual ~externalField() = default;
+
+
+    // Member Functions
+
+        const word& name() const
+        {
+            return name_;
+        }
+
+        //- Evaluate the time dependence at time t
+        virtual void setTime(const scalar t)
+        {}
+
+        //- Field value at x
+        virtual vector value(const vector& x, const label celli) const = 0;
+
+        //- grad(F.F) at x
+        virtual vector gradMagSqr(const vector& x, const label celli) const
+            = 0;
+
+        //- One line for the log
+        virtual void describe(Ostream& os) const = 0;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

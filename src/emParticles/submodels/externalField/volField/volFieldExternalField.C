@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "volFieldExternalField.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fvcGrad.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(volFieldExternalField, 0);
+    addToRunTimeSelectionTable
+    (
+        externalField,
+        volFieldExternalField,
+        dictionary
+    );
+}
+
+
+Foam::volFieldExternalField::volFieldExternalField
+(
+    const word& name,
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    externalField(name, dict),
+    field_
+    (
+        IOobject
+        (
+            dict.get<word>("field"),
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh
+    ),
+    grad_(fvc::grad(field_)),
+    scaleFunction_
+    (
+        dict.found("scale")
+      ? Function1<scalar>::New("scale", dict)
+      : autoPtr<Function1<scalar>>()
+    ),
+    scale_(1)
+{
+    setTime(mesh.time().value());
+}
+
+
+// ************************************************************************* //

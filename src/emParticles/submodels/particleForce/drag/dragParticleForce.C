@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "dragParticleForce.H"
+#include "emParticleCloud.H"
+#include "eigenVector.H"
+#include "checkedRead.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dragParticleForce, 0);
+    addToRunTimeSelectionTable(particleForce, dragParticleForce, dictionary);
+}
+
+
+emp::DragLaw Foam::dragParticleForce::readLaw(const dictionary& dict)
+{
+    const word name(dict.get<word>("law"));
+    try
+    {
+        const emp::DragLawType type = emp::dragLawType(name);
+        if (type == emp::DragLawType::constant)
+        {
+            return emp::DragLaw(readInRange(dict, "Cd", 0, GREAT));
+        }
+        return emp::DragLaw(type);
+    }
+    catch (const std::invalid_argument& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'law' in " << dict.name() << ": " << err.what()
+            << exit(FatalIOError);
+    }
+    return emp::DragLaw(emp::DragLawType::Stokes);
+}
+
+
+Foam::dragParticleForce::dragParticleForce
+(
+    emParticleCloud& cloud,
+    const dictionary& dict
+)
+:
+    law_(readLaw(dict)),
+    rhoF_(cloud.fluid().rho()),
+    mu_(cloud.fluid().rho()*cloud.fluid().nu())
+{}
+
+
+void Foam::dragParticleForce::add
+(
+    const particleForceInput& in,
+    emp::LinearizedForce& F
+) const
+{
+    const scalar slip = mag(in.Uf - in.v);
+    F.beta += emp::dragCoefficientBeta(law_, in.p.R(), rhoF_, mu_, slip);
+    F.u = toEigen(in.Uf);
+}
+
+
+void Foam::dragParticleForce::describe(Ostream& os) const
+{
+    os  << "drag 1/2 rho C_D |u - v| (u - v) A, Eq. (6.5), C_D law ";
+    switch (law_.type())
+    {
+        case emp::DragLawType::constant: os << "constant " << law_.Cd(1); break;
+        case emp::DragLawType::Chow: os << "Chow"; break;
+        case emp::DragLawType::Stokes: os << "Stokes"; break;
+    }
+}
+
+
+// ************************************************************************* //

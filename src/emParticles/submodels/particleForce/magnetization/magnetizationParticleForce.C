@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "magnetizationParticleForce.H"
+#include "emParticleCloud.H"
+#include "eigenVector.H"
+#include "magnetizationForce.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(magnetizationParticleForce, 0);
+    addToRunTimeSelectionTable
+    (
+        particleForce,
+        magnetizationParticleForce,
+        dictionary
+    );
+}
+
+
+Foam::magnetizationParticleForce::magnetizationParticleForce
+(
+    emParticleCloud& cloud,
+    const dictionary&
+)
+:
+    B_(cloud.externalFieldRef("magneticField", "magnetization"))
+{}
+
+
+void Foam::magnetizationParticleForce::add
+(
+    const particleForceInput& in,
+    emp::LinearizedForce& F
+) const
+{
+    F.Fexplicit += emp::magnetizationForce
+    (
+        in.p.gamma(),
+        toEigen(B_.gradMagSqr(in.x, in.celli))
+    );
+}
+
+
+// ************************************************************************* //

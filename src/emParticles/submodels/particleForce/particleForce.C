@@ -1,0 +1,40 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "particleForce.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(particleForce, 0);
+    defineRunTimeSelectionTable(particleForce, dictionary);
+}
+
+
+Foam::autoPtr<Foam::particleForce> Foam::particleForce::New
+(
+    const word& name,
+    emParticleCloud& cloud,
+    const dictionary& dict
+)
+{
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "particle force",
+            name,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return cstrIter()(cloud, dict);
+}
+
+
+// ************************************************************************* //

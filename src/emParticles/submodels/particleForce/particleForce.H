@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::particleForce
+
+Description
+    A force on one particle, contributed to the new-time force of the
+    phi-scheme in its linearized form (emp::LinearizedForce, kernels/
+    particleUpdate.H): F(v) = Q v x B + beta (u - v) + Fexplicit. The parts
+    linear in the velocity (Q B from the Lorentz force, beta from drag) are
+    solved exactly per particle; everything else goes into Fexplicit.
+
+    Runtime selectable by the keyword of its sub-dictionary in the cloud's
+    'forces' dictionary; a force that is not named is not constructed.
+
+SourceFiles
+    particleForce.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleForce_H
+#define particleForce_H
+
+#include "emParticle.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "particleUpdate.H"
+
+namespace Foam
+{
+
+class emParticleCloud;
+
+//- What a force may use of one particle at one iterate
+struct particleForceInput
+{
+    //- The particle (radius, density, charge, gamma, ...)
+    const emParticle& p;
+
+    //- Position of the iterate
+    const vector& x;
+
+    //- Velocity of the iterate
+    const vector& v;
+
+    //- The cell the particle started the step in
+    const label celli;
+
+    //- Mean fluid velocity over the particle, Eq. (6.5) <v_f>_i
+    const vector& Uf;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                        Class particleForce Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleForce
+{
+public:
+
+    TypeName("particleForce");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        particleForce,
+        dictionary,
+        (
+            emParticleCloud& cloud,
+            const dictionary& dict
+        ),
+        (cloud, dict)
+    );
+
+
+    // Constructors
+
+        particleForce() = default;
+
+        //- Select by name (the sub-dictionary keyword)
+        static autoPtr<particleForce> New
+        (
+            const word& name,
+            emParticleCloud& cloud,
+            const dictionary& dict
+        );
+
+
+    virtual ~particleForce() = default;
+
+
+    // Member Functions
+
+        //- Evaluate time dependences (fields) at time t
+        virtual void setTime(const scalar t)
+        {}
+
+        //- Add this force to the linearized force F
+        virtual void add
+        (
+            const particleForceInput& in,
+            emp::LinearizedForce& F
+        ) const = 0;
+
+        //- One line for the log: what this force is and uses
+        virtual void describe(Ostream& os) const = 0;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
