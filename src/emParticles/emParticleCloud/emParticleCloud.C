@@ -207,16 +207,18 @@ void Foam::emParticleCloud::describeEffects() const
         Info<< nl;
     }
 
-    wordList inactive;
+    Info<< "    not simulated:";
+    label nInactive = 0;
     for (const word& name : particleForce::dictionaryConstructorTablePtr_
         ->sortedToc())
     {
         if (!active.found(name))
         {
-            inactive.append(name);
+            Info<< ' ' << name;
+            ++nInactive;
         }
     }
-    Info<< "    not simulated: " << flatOutput(inactive) << endl;
+    Info<< (nInactive ? "" : " -") << endl;
 }
 
 

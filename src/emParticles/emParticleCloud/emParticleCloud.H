@@ -232,6 +232,12 @@ public:
             const word& user
         );
 
+        //- Number of external fields constructed so far
+        label nExternalFields() const
+        {
+            return fields_.size();
+        }
+
         //- The force of the given name, or nullptr if not named
         const particleForce* forcePtr(const word& name) const;
 

@@ -1,0 +1,593 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The forces, fields and integrator wired through the OpenFOAM cloud
+    (the kernels have their own tests in tests/kernels): closed-form
+    trajectories of SPEC.md Sec. 1 in a prescribed flow, magnetization
+    against a finite difference of the field, volField against the
+    analytic field it samples, opt-in construction of effects, and the
+    reinsert patch.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include "emParticleCloud.H"
+#include "externalField.H"
+#include "particleCells.H"
+#include "fixedValueFvPatchFields.H"
+#include <cmath>
+
+using namespace emptest;
+
+namespace
+{
+
+typedef std::pair<std::string, std::string> foamFile;
+
+const double pi = 3.14159265358979323846;
+
+foamFile controlDict(const std::string& endTime, const std::string& deltaT)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom startTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
+        "writeControl timeStep; writeInterval 100000; writeFormat ascii;\n"
+        "writePrecision 17; timeFormat general; timePrecision 10;\n"
+        "runTimeModifiable false;\n"
+    };
+}
+
+//- Fluid that is not solved: U is the given uniform velocity
+foamFile prescribedFlow(const std::string& nu = "1e-2")
+{
+    return
+    {
+        "dictionary",
+        "nu " + nu + "; rho 1000; flow prescribed;\n"
+    };
+}
+
+foamFile uniformU(const std::string& U0)
+{
+    return
+    {
+        "volVectorField",
+        "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform " + U0 + ";\n"
+        "boundaryField { left { type cyclic; } right { type cyclic; }"
+        " walls { type slip; } }"
+    };
+}
+
+//- Dynamic cloud: one particle, the given forces and fields, phi-scheme
+foamFile dynamicCloud
+(
+    const std::string& particle,
+    const std::string& forces,
+    const std::string& fields,
+    const std::string& phi = "0.5",
+    const std::string& defaults =
+        "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;"
+)
+{
+    return
+    {
+        "dictionary",
+        cloudProperties("dynamic", particle, "walls { type rebound; e 1; }",
+            defaults)
+      + "integration { phi " + phi + "; tolerance 1e-14; maxIterations 50; }\n"
+        "forces { " + forces + " }\n" + fields
+    };
+}
+
+//- Run the time loop (prescribed fluid, then particles) to endTime
+void run(foamCase& c, Foam::emParticleCloud& cloud)
+{
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+        cloud.evolve();
+    }
+}
+
+const Foam::emParticle& only(const Foam::emParticleCloud& cloud)
+{
+    EXPECT_EQ(cloud.size(), 1);
+    return *cloud.begin();
+}
+
+} // End anonymous namespace
+
+
+// Helix, E = 0 (SPEC.md Sec. 1): q/m = 1 C/kg, B = 10 T along z gives
+// omega = 10 rad/s; v0 = 2 m/s along x gives the gyration radius 0.2 m.
+// x = x0 + r sin(wt), y = y0 + r (cos(wt) - 1). The trapezoidal rule
+// (phi = 0.5) rotates by 2 atan(w dt/2) per step: over 500 steps of
+// w dt = 0.01 the phase lags 4.2e-5 rad, 8.3e-6 m; tolerance 2e-5 m.
+// Speed is conserved to round-off (1e-12).
+TEST(particlePhysics, helixInUniformMagneticField)
+{
+    testCase tc
+    (
+        "helix",
+        {
+            {"system/controlDict", controlDict("0.5", "1e-3")},
+            {"constant/transportProperties", prescribedFlow()},
+            {"0/U", uniformU("(0 0 0)")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1 0.7 0.5); U (2 0 0); }",
+                "lorentz {}",
+                "magneticField { type uniform; value constant (0 0 10); }"
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    run(c, cloud);
+
+    const Foam::emParticle& p = only(cloud);
+    const double w = 10, r = 0.2, t = 0.5;
+    EXPECT_NEAR(p.position().x(), 1 + r*std::sin(w*t), 2e-5);
+    EXPECT_NEAR(p.position().y(), 0.7 + r*(std::cos(w*t) - 1), 2e-5);
+    EXPECT_NEAR(p.position().z(), 0.5, 1e-14);
+    EXPECT_NEAR(Foam::mag(p.U()), 2, 2e-12);
+}
+
+
+// B = 0 (SPEC.md Sec. 1): a constant force q E gives x = x0 + a t^2/2.
+// phi = 0.5 integrates it exactly (1e-12); phi = 1 moves with the new
+// velocity and overshoots by exactly a t dt/2 (1e-12): phi reaches the
+// tracking, not only the velocity.
+TEST(particlePhysics, uniformElectricFieldAccelerates)
+{
+    for (const std::string phi : {"0.5", "1"})
+    {
+        testCase tc
+        (
+            "electric" + phi,
+            {
+                {"system/controlDict", controlDict("1", "0.01")},
+                {"constant/transportProperties", prescribedFlow()},
+                {"0/U", uniformU("(0 0 0)")},
+                {"constant/emCloudProperties", dynamicCloud
+                (
+                    "{ position (0.5 0.5 0.5); U (0 0 0); }",
+                    "lorentz {}",
+                    "electricField { type uniform; value constant (1 0 0); }",
+                    phi
+                )}
+            }
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        run(c, cloud);
+
+        const Foam::emParticle& p = only(cloud);
+        const double overshoot = (phi == "1") ? 0.5*1*0.01 : 0;
+        EXPECT_NEAR(p.position().x(), 0.5 + 0.5 + overshoot, 1e-12) << phi;
+        EXPECT_NEAR(p.U().x(), 1, 1e-12) << phi;
+    }
+}
+
+
+// Stokes relaxation (SPEC.md Sec. 1): in a uniform flow u, with Stokes drag
+// 6 pi mu R (u - v), v = u (1 - exp(-t/tau)), tau = m/(6 pi mu R).
+// rho_p = 5000, R = 1 mm, mu = 1000*1e-5 = 0.01: tau = 0.1111 s. Over
+// t = 0.3 with dt = 1e-3 the trapezoidal rule errs by about
+// (t/tau)(dt/tau)^2/12 |u - v| = 2e-5 |u - v|; tolerance 1e-5 * |u|.
+TEST(particlePhysics, stokesRelaxationToFlowVelocity)
+{
+    testCase tc
+    (
+        "stokes",
+        {
+            {"system/controlDict", controlDict("0.3", "1e-3")},
+            {"constant/transportProperties", prescribedFlow("1e-5")},
+            {"0/U", uniformU("(0.2 0 0)")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1 0.5 0.5); U (0 0 0); }",
+                "drag { law Stokes; }",
+                ""
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    run(c, cloud);
+
+    const Foam::emParticle& p = only(cloud);
+    const double m = 5000*4.0/3.0*pi*1e-9;
+    const double tau = m/(6*pi*0.01*1e-3);
+    EXPECT_NEAR(p.U().x(), 0.2*(1 - std::exp(-0.3/tau)), 0.2e-5);
+    EXPECT_NEAR(p.U().y(), 0, 1e-15);
+}
+
+
+// The fluid velocity a particle sees (footnote 8 of the paper): the mean
+// over the cells whose centres lie inside it, else its own cell's value.
+// Checked against a brute-force scan of all cells, to round-off.
+TEST(particlePhysics, fluidVelocityIsMeanOverCellsInsideParticle)
+{
+    testCase tc("meanOverParticle", {});
+    foamCase c(tc.dir());
+    Foam::volVectorField U
+    (
+        Foam::IOobject("Utest", c.runTime.timeName(), c.mesh),
+        c.mesh,
+        Foam::dimensionedVector(Foam::dimVelocity, Foam::Zero)
+    );
+    const Foam::volVectorField& C = c.mesh.C();
+    forAll(U, celli)
+    {
+        U[celli] = Foam::vector(C[celli].z(), C[celli].x()*C[celli].y(), 1);
+    }
+
+    Foam::DynamicList<Foam::label> work;
+    for (const double R : {0.05, 0.25, 0.45})
+    {
+        const Foam::point x(0.93, 0.47, 0.52);
+        const Foam::label celli = c.mesh.findCell(x);
+        Foam::vector sum(Foam::Zero);
+        int n = 0;
+        forAll(C, i)
+        {
+            if (Foam::mag(C[i] - x) < R)
+            {
+                sum += U[i];
+                ++n;
+            }
+        }
+        const Foam::vector expected = n ? sum/n : U[celli];
+        const Foam::vector mean =
+            Foam::meanOverParticle(U, x, R, celli, work);
+        EXPECT_LT(Foam::mag(mean - expected), 1e-14) << "R " << R << " n " << n;
+    }
+}
+
+
+// Magnetization, Eq. (3.15), F = -gamma grad(B.B): for the dipole field
+// the force the cloud applies equals a central difference of gamma B.B
+// taken from the same field object (h = 1e-5 m, relative error of the
+// difference ~ (h/d)^2 = 1e-8 at distance d ~ 0.1 m; tolerance 1e-6
+// relative). In a uniform field it is exactly zero.
+TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
+{
+    const std::string particle = "{ position (1.03 0.41 0.37); U (0 0 0); }";
+    const std::string defaults =
+        "radius 1e-3; density 5000; charge 0; gamma 2e-3; species 1;";
+    testCase tc
+    (
+        "magnetization",
+        {
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                particle,
+                "magnetization {}",
+                "magneticField { type dipole; moment (0 0 1e5);"
+                " origin (1 0.5 -0.3); }",
+                "0.5",
+                defaults
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    const Foam::emParticle& p = only(cloud);
+    Foam::externalField& B = *cloud.externalFieldPtr("magneticField");
+    B.setTime(0);
+
+    const Foam::vector x = p.position(), v = Foam::Zero, Uf = Foam::Zero;
+    emp::LinearizedForce F;
+    F.Q = 0;
+    F.B.setZero();
+    F.beta = 0;
+    F.u.setZero();
+    F.Fexplicit.setZero();
+    cloud.forcePtr("magnetization")->add({p, x, v, p.cell(), Uf}, F);
+
+    const double h = 1e-5, gamma = 2e-3;
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        Foam::vector dx(Foam::Zero);
+        dx[dir] = h;
+        const double BBplus = Foam::magSqr(B.value(x + dx, p.cell()));
+        const double BBminus = Foam::magSqr(B.value(x - dx, p.cell()));
+        const double fd = -gamma*(BBplus - BBminus)/(2*h);
+        EXPECT_NEAR(F.Fexplicit[dir], fd, 1e-6*F.Fexplicit.norm()) << dir;
+    }
+    EXPECT_GT(F.Fexplicit.norm(), 0);
+
+    // Uniform field: exactly zero
+    testCase tcu
+    (
+        "magnetizationUniform",
+        {
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                particle,
+                "magnetization {}",
+                "magneticField { type uniform; value constant (0.3 -2 7); }",
+                "0.5",
+                defaults
+            )}
+        }
+    );
+    foamCase cu(tcu.dir());
+    Foam::emParticleCloud cloudU(cu.fluid);
+    const Foam::emParticle& pu = only(cloudU);
+    F.Fexplicit.setZero();
+    cloudU.forcePtr("magnetization")->add({pu, x, v, pu.cell(), Uf}, F);
+    EXPECT_EQ(F.Fexplicit.norm(), 0);
+}
+
+
+// A volField external field sampled from a linear field reproduces the
+// analytic linearGradient field and its grad(B.B) anywhere in a cell, to
+// round-off (1e-11 relative): the cell reconstruction is exact for linear
+// fields. The field does not vary along the cyclic x1 direction.
+TEST(particlePhysics, volFieldMatchesAnalyticLinearField)
+{
+    const std::string fields =
+        "magneticField { type volField; field B0; }\n"
+        "electricField { type linearGradient; value (1 2 3);"
+        " origin (0.5 0.5 0.5); gradient (0 1 2  0 0 3  0 -1 0.5); }\n";
+    testCase tc
+    (
+        "volField",
+        {
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1 0.5 0.5); U (0 0 0); }",
+                "lorentz {}",
+                fields
+            )}
+        }
+    );
+
+    // Write constant/B0 = the linear field at cell and face centres
+    {
+        foamCase c(tc.dir());
+        const Foam::tensor G(0, 1, 2, 0, 0, 3, 0, -1, 0.5);
+        auto f = [&G](const Foam::vector& x)
+        {
+            return Foam::vector(1, 2, 3) + (G & (x - Foam::vector::uniform(0.5)));
+        };
+        Foam::wordList types(c.mesh.boundary().size(), "fixedValue");
+        forAll(c.mesh.boundary(), patchi)
+        {
+            if (c.mesh.boundary()[patchi].coupled())
+            {
+                types[patchi] = c.mesh.boundary()[patchi].type();
+            }
+        }
+        Foam::volVectorField B0
+        (
+            Foam::IOobject("B0", "constant", c.mesh),
+            c.mesh,
+            Foam::dimensionedVector(Foam::dimless, Foam::Zero),
+            types
+        );
+        forAll(B0, celli)
+        {
+            B0[celli] = f(c.mesh.C()[celli]);
+        }
+        forAll(B0.boundaryField(), patchi)
+        {
+            if (!c.mesh.boundary()[patchi].coupled())
+            {
+                B0.boundaryFieldRef()[patchi] ==
+                    Foam::vectorField(c.mesh.boundary()[patchi].Cf().size());
+                Foam::fvPatchVectorField& pf = B0.boundaryFieldRef()[patchi];
+                forAll(pf, facei)
+                {
+                    pf[facei] = f(c.mesh.boundary()[patchi].Cf()[facei]);
+                }
+            }
+        }
+        B0.correctBoundaryConditions();
+        ASSERT_TRUE(B0.write());
+    }
+
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    Foam::externalField& sampled = *cloud.externalFieldPtr("magneticField");
+    Foam::externalField& exact = *cloud.externalFieldPtr("electricField");
+    sampled.setTime(0);
+    exact.setTime(0);
+
+    const Foam::volVectorField& C = c.mesh.C();
+    for (const Foam::label celli : {0, 7, 61, 124, 249})
+    {
+        const Foam::point x = C[celli] + Foam::vector(0.07, -0.05, 0.09);
+        ASSERT_EQ(c.mesh.findCell(x), celli);
+        const Foam::vector F0 = exact.value(x, -1);
+        const Foam::vector g0 = exact.gradMagSqr(x, -1);
+        EXPECT_LT(Foam::mag(sampled.value(x, celli) - F0), 1e-11*Foam::mag(F0))
+            << celli;
+        EXPECT_LT
+        (
+            Foam::mag(sampled.gradMagSqr(x, celli) - g0),
+            1e-11*Foam::mag(g0)
+        ) << celli;
+    }
+}
+
+
+// A field file of the wrong size stops the run with the file's name and
+// both sizes.
+TEST(particlePhysics, volFieldOfWrongSizeIsAnError)
+{
+    testCase tc
+    (
+        "volFieldWrongSize",
+        {
+            {"constant/B0", {"volVectorField",
+                "dimensions [0 0 0 0 0 0 0];\n"
+                "internalField nonuniform List<vector> 2((0 0 1) (0 0 2));\n"
+                "boundaryField { left { type cyclic; } right { type cyclic; }"
+                " walls { type zeroGradient; } }"}},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1 0.5 0.5); U (0 0 0); }",
+                "lorentz {}",
+                "magneticField { type volField; field B0; }"
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    std::string message;
+    try
+    {
+        Foam::emParticleCloud cloud(c.fluid);
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message() + " " + err.sourceFileName();
+        const Foam::IOerror* io = dynamic_cast<const Foam::IOerror*>(&err);
+        if (io)
+        {
+            message += " " + io->ioFileName();
+        }
+    }
+    EXPECT_NE(message.find("B0"), std::string::npos) << message;
+    EXPECT_NE(message.find("250"), std::string::npos) << message;
+}
+
+
+// Effects are opt-in: a case naming only drag builds no Lorentz or
+// magnetization force and reads no field, even if field dictionaries (here
+// one whose file does not exist) are present; the log says what is not
+// simulated.
+TEST(particlePhysics, unnamedEffectsAreNotConstructed)
+{
+    testCase tc
+    (
+        "optIn",
+        {
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1 0.5 0.5); U (0 0 0); }",
+                "drag { law Chow; }",
+                "magneticField { type volField; field doesNotExist; }\n"
+                "electricField { type uniform; value constant (0 0 1); }\n"
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    testing::internal::CaptureStdout();
+    Foam::emParticleCloud cloud(c.fluid);
+    std::cout.flush();
+    const std::string text = testing::internal::GetCapturedStdout();
+
+    EXPECT_EQ(cloud.forcePtr("lorentz"), nullptr);
+    EXPECT_EQ(cloud.forcePtr("magnetization"), nullptr);
+    EXPECT_NE(cloud.forcePtr("drag"), nullptr);
+    EXPECT_EQ(cloud.nExternalFields(), 0);
+    EXPECT_NE(text.find("not simulated: lorentz magnetization"),
+        std::string::npos) << text;
+}
+
+
+// Periodic re-insertion (the paper's RVE): plain patches at x = 0 and 2;
+// a particle leaving one re-enters through the other with its velocity,
+// nothing is lost, and the count of re-insertions is kept. Ballistic
+// flight over t = 1 (20 steps): x = wrap(x0 + u t), to 1e-8.
+TEST(particlePhysics, reinsertAtOppositePatchKeepsVelocity)
+{
+    const std::string patchU =
+        "boundaryField { left { type fixedValue; value uniform (0 0 0); }"
+        " right { type fixedValue; value uniform (0 0 0); }"
+        " walls { type slip; } }";
+    const std::string blockMesh =
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 5 5) simpleGrading (1 1 1));\n"
+        "boundary (\n"
+        " left { type patch; faces ((0 4 7 3)); }\n"
+        " right { type patch; faces ((1 2 6 5)); }\n"
+        " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }\n"
+        ");\n";
+    testCase tc
+    (
+        "reinsert",
+        {
+            {"system/blockMeshDict", {"dictionary", blockMesh}},
+            {"constant/transportProperties", prescribedFlow()},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+                + patchU}},
+            {"0/p", {"volScalarField",
+                "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+                "boundaryField { left { type zeroGradient; }"
+                " right { type zeroGradient; } walls { type zeroGradient; } }"}},
+            {"constant/emCloudProperties", {"dictionary", cloudProperties
+            (
+                "ballistic",
+                "{ position (1.9 0.5 0.5); U (1 0.1 0); }\n"
+                "{ position (0.3 0.3 0.7); U (-1.5 0 0.05); }",
+                "walls { type rebound; e 1; }\n"
+                "left { type reinsert; neighbourPatch right; }\n"
+                "right { type reinsert; neighbourPatch left; }"
+            )}}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    run(c, cloud);
+
+    ASSERT_EQ(cloud.size(), 2);
+    for (const Foam::emParticle& p : cloud)
+    {
+        const Foam::vector U0 =
+            p.id() == 0 ? Foam::vector(1, 0.1, 0) : Foam::vector(-1.5, 0, 0.05);
+        const Foam::point x0 =
+            p.id() == 0 ? Foam::point(1.9, 0.5, 0.5) : Foam::point(0.3, 0.3, 0.7);
+        Foam::point x = x0 + U0*1.0;
+        x.x() -= 2*std::floor(x.x()/2);
+        EXPECT_LT(Foam::mag(p.position() - x), 1e-8) << p.id();
+        EXPECT_EQ(p.U(), U0) << p.id();
+    }
+    EXPECT_EQ(cloud.patchInteraction().nReinserted(), 2);
+}
+
+
+// A reinsert pair must be two parallel opposite planes: naming a curved or
+// folded patch (the four walls) is an error that names it.
+TEST(particlePhysics, reinsertOntoNonPlanarPatchIsAnError)
+{
+    testCase tc
+    (
+        "reinsertBad",
+        {
+            {"constant/emCloudProperties", {"dictionary", cloudProperties
+            (
+                "ballistic",
+                "{ position (1 0.5 0.5); U (0 0 0); }",
+                "walls { type reinsert; neighbourPatch left; }"
+            )}}
+        }
+    );
+    foamCase c(tc.dir());
+    std::string message;
+    try
+    {
+        Foam::emParticleCloud cloud(c.fluid);
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    EXPECT_NE(message.find("walls"), std::string::npos) << message;
+    EXPECT_NE(message.find("not planar"), std::string::npos) << message;
+}
+
+
+// ************************************************************************* //
