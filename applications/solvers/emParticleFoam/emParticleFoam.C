@@ -22,12 +22,15 @@ Description
         constant/emCloudProperties      the cloud (emParticleCloud.H)
         0/U, 0/p                        fluid fields
         system/fvSolution               PISO dictionary
+        system/controlDict              as usual, plus
+            logInterval  1;             // steps between log lines (>= 1)
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "incompressibleFluid.H"
 #include "emParticleCloud.H"
+#include "checkedRead.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,19 +50,30 @@ int main(int argc, char *argv[])
     emParticleCloud cloud(fluid);
     cloud.printParityRatio();
 
+    const label logInterval =
+        label(readInRange(runTime.controlDict(), "logInterval", 1, labelMax, 1));
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
-        Info<< "Time = " << runTime.timeName()
-            << "  Courant Number max: " << fluid.CourantNumber() << endl;
+        const bool log =
+            runTime.timeIndex() % logInterval == 0 || runTime.writeTime();
+        if (log)
+        {
+            Info<< "Time = " << runTime.timeName()
+                << "  Courant Number max: " << fluid.CourantNumber() << endl;
+        }
 
         fluid.solve();
         cloud.evolve();
-        cloud.info();
 
         runTime.write();
-        runTime.printExecutionTime(Info);
+        if (log)
+        {
+            cloud.info();
+            runTime.printExecutionTime(Info);
+        }
     }
 
     Info<< "End\n" << endl;

@@ -250,8 +250,15 @@ Foam::emParticleCloud::emParticleCloud
     forces_(),
     patchInteraction_(mesh_, properties_.subDict("patchInteraction")),
     maxIterationsUsed_(0),
-    nNotConverged_(0)
+    nNotConverged_(0),
+    trajectoryInterval_(0),
+    trajectoryFile_()
 {
+    if (const dictionary* dict = properties_.findDict("trajectories"))
+    {
+        trajectoryInterval_ =
+            label(readInRange(*dict, "interval", 1, labelMax));
+    }
     readIntegrationControls();
     constructForces();
 
@@ -269,6 +276,7 @@ Foam::emParticleCloud::emParticleCloud
             << " particles from " << properties_.name() << endl;
     }
     describeEffects();
+    writeTrajectories();
 }
 
 
@@ -447,6 +455,66 @@ void Foam::emParticleCloud::prescribeVelocities()
 }
 
 
+void Foam::emParticleCloud::writeTrajectories()
+{
+    if
+    (
+        trajectoryInterval_ <= 0
+     || mesh_.time().timeIndex() % trajectoryInterval_ != 0
+    )
+    {
+        return;
+    }
+
+    const label me = Pstream::myProcNo();
+    List<labelList> ids(Pstream::nProcs());
+    List<List<vector>> x(Pstream::nProcs()), U(Pstream::nProcs());
+    for (const emParticle& p : *this)
+    {
+        ids[me].append(p.id());
+        x[me].append(p.position());
+        U[me].append(p.U());
+    }
+    Pstream::gatherList(ids);
+    Pstream::gatherList(x);
+    Pstream::gatherList(U);
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    if (!trajectoryFile_.valid())
+    {
+        const fileName dir
+        (
+            mesh_.time().globalPath()/"postProcessing"/name()
+           /mesh_.time().timeName()
+        );
+        mkDir(dir);
+        trajectoryFile_.reset(new OFstream(dir/"trajectories.dat"));
+        trajectoryFile_().precision(12);
+        trajectoryFile_()
+            << "# Trajectories of cloud " << name() << ": one row per particle"
+            << " every " << trajectoryInterval_ << " time steps" << nl
+            << "# t id x y z Ux Uy Uz" << nl;
+    }
+    OFstream& os = trajectoryFile_();
+    const scalar t = mesh_.time().value();
+    forAll(ids, proci)
+    {
+        forAll(ids[proci], i)
+        {
+            const vector& xi = x[proci][i];
+            const vector& Ui = U[proci][i];
+            os  << t << ' ' << ids[proci][i] << ' '
+                << xi.x() << ' ' << xi.y() << ' ' << xi.z() << ' '
+                << Ui.x() << ' ' << Ui.y() << ' ' << Ui.z() << nl;
+        }
+    }
+    os.flush();
+}
+
+
 void Foam::emParticleCloud::evolve()
 {
     if (motion_ == motionType::dynamic)
@@ -459,6 +527,7 @@ void Foam::emParticleCloud::evolve()
     }
     emParticle::trackingData td(*this, controls_.phi);
     Cloud<emParticle>::move(*this, td, mesh_.time().deltaTValue());
+    writeTrajectories();
 }
 
 

@@ -73,7 +73,17 @@ Usage
     {
         walls       { type rebound; e 1; }
     }
+
+    trajectories                    // optional: per-particle time series
+    {
+        interval        100;        // every 100 time steps (>= 1)
+    }
     \endverbatim
+
+    With 'trajectories', postProcessing/<cloudName>/<startTime>/
+    trajectories.dat receives one row per particle every 'interval' steps
+    (and at the start): t, id, position, velocity. Meant for a few
+    particles (tutorials, debugging); each row costs a gather.
 
 SourceFiles
     emParticleCloud.C
@@ -93,6 +103,7 @@ SourceFiles
 #include "HashPtrTable.H"
 #include "PtrList.H"
 #include "Enum.H"
+#include "OFstream.H"
 
 namespace Foam
 {
@@ -148,6 +159,12 @@ private:
         //- Particles whose iteration did not converge in the last step
         label nNotConverged_;
 
+        //- Steps between trajectory rows; 0: no trajectories
+        label trajectoryInterval_;
+
+        //- The trajectory file (master only), opened on first write
+        autoPtr<OFstream> trajectoryFile_;
+
 
     // Private Member Functions
 
@@ -183,6 +200,9 @@ private:
 
         //- Tracer and ballistic motion
         void prescribeVelocities();
+
+        //- Append the particles' state to the trajectory file
+        void writeTrajectories();
 
 
 public:

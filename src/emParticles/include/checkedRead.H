@@ -19,6 +19,27 @@ Description
 namespace Foam
 {
 
+//- Require lower <= value <= upper for the value of 'key'
+inline scalar checkInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const scalar lower,
+    const scalar upper
+)
+{
+    if (!(value >= lower && value <= upper))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name()
+            << " is " << value << ", valid range is ["
+            << lower << ", " << upper << "]" << exit(FatalIOError);
+    }
+    return value;
+}
+
+
 //- Read scalar 'key' and require lower <= value <= upper
 inline scalar readInRange
 (
@@ -28,15 +49,24 @@ inline scalar readInRange
     const scalar upper
 )
 {
-    const scalar value = dict.get<scalar>(key);
-    if (!(value >= lower && value <= upper))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << key << "' in " << dict.name()
-            << " is " << value << ", valid range is ["
-            << lower << ", " << upper << "]" << exit(FatalIOError);
-    }
-    return value;
+    return checkInRange(dict, key, dict.get<scalar>(key), lower, upper);
+}
+
+
+//- As readInRange, with a default for an absent key
+inline scalar readInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar lower,
+    const scalar upper,
+    const scalar deflt
+)
+{
+    return checkInRange
+    (
+        dict, key, dict.getOrDefault<scalar>(key, deflt), lower, upper
+    );
 }
 
 
