@@ -1,0 +1,479 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Application
+    emPlaceParticles
+
+Description
+    Places N non-overlapping particles at random in a box inside the mesh
+    (random sequential addition, seeded and reproducible: randomPacking.H)
+    and writes them to constant/emCloudPositions, a fragment to #include
+    inside the initialParticles dictionary of constant/emCloudProperties:
+
+        particles ( { position (x y z); U (u v w); } ... );
+
+    with 'radius r;' in each entry when the radii differ; equal particles
+    take the radius of initialParticles, which must then be the one placed
+    (the file's header says which). Positions are written with 17
+    significant digits (exact round trip).
+
+    A centre is kept only if it lies in a mesh cell (polyMesh::findCell),
+    and lies at least R from the region's faces in the non-periodic
+    directions. Volume fractions refer to the mesh volume inside the
+    region (cells' bounding boxes clipped to the region: exact for
+    axis-aligned hexahedra). The utility runs serial only; every bad entry
+    fails with a FatalIOError naming the file, the entry and the valid
+    range, before anything is written, and so does a packing that cannot
+    be reached (see randomPacking.H).
+
+Usage
+    system/emPlaceParticlesDict:
+    \verbatim
+    nParticles      200;            // > 0
+    seed            1;              // >= 0
+    radius                          // [m]
+    {
+        type        constant;       // constant | uniform | normal
+        value       1e-3;           // constant: R > 0
+        // uniform: min (> 0), max (>= min)
+        // normal:  mean, sd (> 0), min (> 0), max (>= min): truncated
+    }
+    minGap          0;              // optional, >= 0 [m]: least gap
+    region          box (0 0 0) (2 1 1);  // optional, default: mesh bounds
+    velocity        (0 0 0);        // optional, U of every particle [m/s]
+    periodic        (true false false);   // optional, per direction; a
+                                    // periodic direction's region spans
+                                    // the mesh (one period)
+    maxAttempts     100000;         // optional, >= 1: consecutive failed
+                                    // trials for one particle
+    \endverbatim
+
+    constant/emCloudProperties:
+    \verbatim
+    initialParticles
+    {
+        radius      1e-3;
+        density     5000;
+        ...
+        #include "emCloudPositions"
+    }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "Switch.H"
+#include "checkedRead.H"
+#include "eigenVector.H"
+#include "randomPacking.H"
+
+#include <limits>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Fail on an entry of dict not in valid
+void checkKeys(const dictionary& dict, const wordList& valid)
+{
+    for (const word& key : dict.toc())
+    {
+        if (!valid.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << key << "' in " << dict.name()
+                << ", valid entries are " << valid << exit(FatalIOError);
+        }
+    }
+}
+
+
+//- Read label 'key' and require value >= lower
+label readLabelAtLeast
+(
+    const dictionary& dict,
+    const word& key,
+    const label lower
+)
+{
+    const label value = dict.get<label>(key);
+    if (value < lower)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << " is " << value
+            << ", valid range is [" << lower << ", " << labelMax << "]"
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+//- The radius distribution of sub-dictionary 'radius'
+emp::RadiusDistribution readRadius(const dictionary& parent)
+{
+    const dictionary& dict = parent.subDict("radius");
+    const word type = dict.get<word>("type");
+
+    if (type == "constant")
+    {
+        checkKeys(dict, {"type", "value"});
+        return emp::RadiusDistribution::constant(readPositive(dict, "value"));
+    }
+    if (type != "uniform" && type != "normal")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'type' in " << dict.name() << " is '" << type
+            << "', valid types are constant, uniform and normal"
+            << exit(FatalIOError);
+    }
+
+    const scalar Rmin = readPositive(dict, "min");
+    const scalar Rmax = readInRange(dict, "max", Rmin, GREAT);
+    if (type == "uniform")
+    {
+        checkKeys(dict, {"type", "min", "max"});
+        return emp::RadiusDistribution::uniform(Rmin, Rmax);
+    }
+
+    checkKeys(dict, {"type", "mean", "sd", "min", "max"});
+    const scalar mean = dict.get<scalar>("mean");
+    const scalar sd = readPositive(dict, "sd");
+    try
+    {
+        return emp::RadiusDistribution::normal(mean, sd, Rmin, Rmax);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries mean, sd, min, max of " << dict.name() << ": "
+            << e.what() << exit(FatalIOError);
+    }
+    return emp::RadiusDistribution::constant(Rmin);
+}
+
+
+//- The region: the mesh bounds, or 'region box (lower) (upper);'
+boundBox readRegion(const dictionary& dict, const boundBox& bounds)
+{
+    if (!dict.found("region"))
+    {
+        return bounds;
+    }
+
+    ITstream& is = dict.lookup("region");
+    const token type(is);
+    if (type.isWord() && type.wordToken() == "mesh"
+     && !is.nRemainingTokens())
+    {
+        return bounds;
+    }
+    if (!type.isWord() || type.wordToken() != "box")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'region' in " << dict.name() << " must be "
+            << "'box (xmin ymin zmin) (xmax ymax zmax)' or 'mesh'"
+            << exit(FatalIOError);
+    }
+
+    const point lower(is);
+    const point upper(is);
+    if (is.nRemainingTokens())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'region' in " << dict.name() << " has extra tokens "
+            << "after 'box (lower) (upper)'" << exit(FatalIOError);
+    }
+    if (!(lower.x() < upper.x() && lower.y() < upper.y()
+        && lower.z() < upper.z()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'region' in " << dict.name() << ": lower " << lower
+            << " must be below upper " << upper << " in every direction"
+            << exit(FatalIOError);
+    }
+    return boundBox(lower, upper);
+}
+
+
+//- Per-direction periodicity, 'periodic (x y z);' of true/false; a
+//  periodic direction's region must be the mesh bounds (the period)
+std::array<bool, 3> readPeriodic
+(
+    const dictionary& dict,
+    const boundBox& region,
+    const boundBox& bounds
+)
+{
+    std::array<bool, 3> periodic{{false, false, false}};
+    if (!dict.found("periodic"))
+    {
+        return periodic;
+    }
+
+    const wordList flags(dict.get<wordList>("periodic"));
+    forAll(flags, dir)
+    {
+        const Switch flag(flags[dir], true);
+        if (flags.size() != 3 || !flag.valid())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'periodic' in " << dict.name() << " is " << flags
+                << ", valid is three of true/false, e.g. (true false false)"
+                << exit(FatalIOError);
+        }
+        periodic[dir] = flag;
+
+        const scalar tol = 1e-9*bounds.span()[dir];
+        if
+        (
+            flag
+         && (
+                mag(region.min()[dir] - bounds.min()[dir]) > tol
+             || mag(region.max()[dir] - bounds.max()[dir]) > tol
+            )
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'periodic' in " << dict.name() << " makes "
+                << "direction " << dir << " periodic: the region must then "
+                << "span the mesh in it, [" << bounds.min()[dir] << ", "
+                << bounds.max()[dir] << "], not [" << region.min()[dir]
+                << ", " << region.max()[dir] << "]" << exit(FatalIOError);
+        }
+    }
+    return periodic;
+}
+
+
+//- Mesh volume inside region: each cell's volume times the fraction of
+//  its bounding box inside the region
+scalar meshVolumeIn(const polyMesh& mesh, const boundBox& region)
+{
+    const scalarField& V = mesh.cellVolumes();
+    scalar total = 0;
+    forAll(V, celli)
+    {
+        const boundBox cell(mesh.points(), mesh.cellPoints()[celli], false);
+        scalar fraction = 1;
+        for (direction dir = 0; dir < vector::nComponents; ++dir)
+        {
+            const scalar inside =
+                min(cell.max()[dir], region.max()[dir])
+              - max(cell.min()[dir], region.min()[dir]);
+            fraction *= max(inside, scalar(0))/max(cell.span()[dir], VSMALL);
+        }
+        total += V[celli]*min(fraction, scalar(1));
+    }
+    return total;
+}
+
+
+//- "constant 0.001", "uniform in [a, b], mean m", "normal(mu, sd) in
+//  [a, b], mean m"
+std::string describe(const emp::RadiusDistribution& radius)
+{
+    typedef emp::RadiusDistribution::Type Type;
+    OStringStream os;
+    if (radius.type() == Type::constant)
+    {
+        os  << "constant " << radius.Rmin();
+        return os.str();
+    }
+    if (radius.type() == Type::normal)
+    {
+        os  << "normal(" << radius.normalMean() << ", " << radius.normalSd()
+            << ") in ";
+    }
+    else
+    {
+        os  << "uniform in ";
+    }
+    os  << "[" << radius.Rmin() << ", " << radius.Rmax() << "], mean "
+        << radius.mean();
+    return os.str();
+}
+
+
+//- Everything read from system/emPlaceParticlesDict, checked (call
+//  checkKeys(dict, placementInput::keys()) first)
+struct placementInput
+{
+    static wordList keys()
+    {
+        return
+        {
+            "nParticles", "seed", "radius", "minGap", "region", "velocity",
+            "periodic", "maxAttempts"
+        };
+    }
+
+    label n;
+    emp::RadiusDistribution radius;
+    emp::PackingControls controls;
+    boundBox region;
+    std::array<bool, 3> periodic;
+    vector U;
+
+    placementInput(const dictionary& dict, const polyMesh& mesh)
+    :
+        n(readLabelAtLeast(dict, "nParticles", 1)),
+        radius(readRadius(dict)),
+        controls(readLabelAtLeast(dict, "seed", 0)),
+        region(readRegion(dict, mesh.bounds())),
+        periodic(readPeriodic(dict, region, mesh.bounds())),
+        U(dict.getOrDefault<vector>("velocity", Zero))
+    {
+        if (dict.found("minGap"))
+        {
+            controls.minGap = readInRange(dict, "minGap", 0, GREAT);
+        }
+        if (dict.found("maxAttempts"))
+        {
+            controls.maxAttempts = readLabelAtLeast(dict, "maxAttempts", 1);
+        }
+        controls.regionVolume = meshVolumeIn(mesh, region);
+        if (!(controls.regionVolume > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'region' in " << dict.name() << ": the box "
+                << region << " holds no mesh volume; the mesh bounds are "
+                << mesh.bounds() << exit(FatalIOError);
+        }
+        try
+        {
+            emp::checkPackingInput(box(), n, radius.Rmax(), controls);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entries region, periodic, radius and minGap of "
+                << dict.name() << " do not fit: " << e.what()
+                << exit(FatalIOError);
+        }
+    }
+
+    emp::Box box() const
+    {
+        return emp::Box(toEigen(region.min()), toEigen(region.max()), periodic);
+    }
+};
+
+
+//- Write the particles as the 'particles' entry of initialParticles
+void writePositions
+(
+    const fileName& path,
+    const placementInput& in,
+    const emp::Packing& p
+)
+{
+    const bool withRadius = !in.radius.monodisperse();
+
+    OFstream os(path);
+    os  << "// Written by emPlaceParticles: " << p.x.size() << " particles, "
+        << "radius " << describe(in.radius).c_str() << "," << nl
+        << "// seed " << in.controls.seed << ", volume fraction "
+        << p.volumeFraction << nl
+        << "// #include it inside initialParticles of "
+        << "constant/emCloudProperties" << nl;
+    if (!withRadius)
+    {
+        os  << "// initialParticles must give radius " << in.radius.Rmin()
+            << nl;
+    }
+    os.precision(std::numeric_limits<scalar>::max_digits10);
+    os  << nl << "particles" << nl << "(" << nl;
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        os  << "    { position " << toFoam(p.x[i]) << "; U " << in.U << ";";
+        if (withRadius)
+        {
+            os  << " radius " << p.R[i] << ";";
+        }
+        os  << " }" << nl;
+    }
+    os  << ");" << nl;
+}
+
+} // End namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Place non-overlapping particles at random in the mesh: writes"
+        " constant/emCloudPositions from system/emPlaceParticlesDict"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createPolyMesh.H"
+
+    const IOdictionary dict
+    (
+        IOobject
+        (
+            "emPlaceParticlesDict",
+            runTime.system(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    checkKeys(dict, placementInput::keys());
+    const placementInput in(dict, mesh);
+
+    Info<< "Placing " << in.n << " particles, radius "
+        << describe(in.radius).c_str() << ", seed " << in.controls.seed
+        << ", minGap " << in.controls.minGap << nl
+        << "    in region " << in.region << " (mesh volume "
+        << in.controls.regionVolume << "), periodic ("
+        << Switch(in.periodic[0]) << " " << Switch(in.periodic[1]) << " "
+        << Switch(in.periodic[2]) << ")" << nl << endl;
+
+    emp::Packing packing;
+    try
+    {
+        packing = emp::randomPacking
+        (
+            in.box(), in.n, in.radius, in.controls,
+            [&mesh](const Eigen::Vector3d& x)
+            {
+                return mesh.findCell(toFoam(x)) >= 0;
+            }
+        );
+    }
+    catch (const std::runtime_error& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << e.what() << nl << "(entries nParticles, radius, region, "
+            << "minGap and maxAttempts of " << dict.objectPath() << ")"
+            << exit(FatalIOError);
+    }
+
+    const fileName path(runTime.constantPath()/"emCloudPositions");
+    writePositions(path, in, packing);
+
+    Info<< "Placed " << packing.x.size() << " particles in "
+        << packing.attempts << " trials: volume fraction "
+        << packing.volumeFraction << ", seed " << in.controls.seed << nl
+        << "Wrote " << path.c_str() << nl << nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

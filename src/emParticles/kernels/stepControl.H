@@ -1,0 +1,164 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+-------------------------------------------------------------------------------
+Description
+    The adaptive time-step control of the staggered fluid-particle iteration,
+    Sec. 4.1 and 7.3 (SPEC.md Sec. 6). After iterate K of a step of size dt,
+    with w_K the iteration error and w_0 the error of the first iterate:
+
+        Z_K      = w_K/TOL
+        Lambda_K = (TOL/w_0)^(1/(p K_d)) / (w_K/w_0)^(1/(p K))    Eq. (7.14)
+
+        Z_K <= 1            accept; next dt = min(Lambda_K dt, dtMax)
+        Z_K > 1, K < K_d    iterate again
+        Z_K > 1, K = K_d    restart the step from t with Lambda_K dt
+
+    Lambda_K is the step-size ratio that, for a contraction
+    w_K = w_0 rho^(K-1) whose constant scales with dt^p, would reach TOL
+    in exactly K_d iterates.
+
+    Guards the paper leaves open (all documented, none gives a NaN):
+      - w_0 = 0 or w_K = 0 (an exact iterate, e.g. nothing moves): the
+        step is accepted and Lambda = growthMax;
+      - Lambda is clipped to [shrinkMin, growthMax] (defaults 0.2, 2):
+        an early, lucky iterate cannot blow dt up, nor a single bad one
+        collapse it; a restart never grows dt;
+      - a w_K that is not finite (a diverged iterate) restarts with
+        shrinkMin;
+      - a restart whose new dt would fall below dtMin fails: decision
+        'fail', for the caller to stop with a clear error instead of
+        grinding.
+
+Usage
+    \verbatim
+    emp::StepControlCoeffs c;   // tol, Kd, p, dtMax, dtMin, ...
+    const emp::StepVerdict v = emp::stepVerdict(c, w0, wK, K, dt);
+    switch (v.decision) { case emp::StepDecision::accept: ... }
+    \endverbatim
+
+Reference
+    T. I. Zohdi, Embedded electromagnetically sensitive particle motion in
+    functionalized fluids, Comp. Part. Mech. 1 (2014) 27-45, Eq. (7.14).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef emp_stepControl_H
+#define emp_stepControl_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace emp
+{
+
+struct StepControlCoeffs
+{
+    //- Tolerance TOL of the iteration error w_K, > 0
+    double tol = 1e-3;
+
+    //- Desired number of iterates K_d, >= 1
+    int Kd = 10;
+
+    //- Order p of the error's dependence on dt, > 0
+    double p = 2;
+
+    //- Upper bound dt_lim of the time step
+    double dtMax = 1;
+
+    //- Floor of the time step: a restart below it fails
+    double dtMin = 1e-12;
+
+    //- Largest and smallest factor applied to dt per decision
+    double growthMax = 2;
+    double shrinkMin = 0.2;
+};
+
+
+enum class StepDecision { accept, iterate, restart, fail };
+
+
+struct StepVerdict
+{
+    StepDecision decision;
+
+    //- Z_K = w_K/TOL
+    double Z;
+
+    //- Lambda_K of Eq. (7.14) after the guards
+    double Lambda;
+
+    //- The next step size (accept), the new size (restart, fail), or dt
+    double dt;
+};
+
+
+//- Lambda_K of Eq. (7.14) for w0, wK > 0, unclipped
+inline double stepRatio
+(
+    const double tol,
+    const double w0,
+    const double wK,
+    const int K,
+    const int Kd,
+    const double p
+)
+{
+    return
+        std::pow(tol/w0, 1/(p*Kd))/std::pow(wK/w0, 1/(p*K));
+}
+
+
+//- The decision after iterate K (1-based) of a step of size dt
+inline StepVerdict stepVerdict
+(
+    const StepControlCoeffs& c,
+    const double w0,
+    const double wK,
+    const int K,
+    const double dt
+)
+{
+    StepVerdict v{StepDecision::iterate, wK/c.tol, c.growthMax, dt};
+
+    if (!std::isfinite(wK) || !std::isfinite(w0))
+    {
+        v.Z = HUGE_VAL;
+        v.Lambda = c.shrinkMin;
+    }
+    else if (w0 > 0 && wK > 0)
+    {
+        v.Lambda = std::min
+        (
+            c.growthMax,
+            std::max(c.shrinkMin, stepRatio(c.tol, w0, wK, K, c.Kd, c.p))
+        );
+    }
+
+    if (v.Z <= 1)
+    {
+        v.decision = StepDecision::accept;
+        v.dt = std::min(v.Lambda*dt, c.dtMax);
+    }
+    else if (K < c.Kd && std::isfinite(v.Z))
+    {
+        v.decision = StepDecision::iterate;
+        v.dt = dt;
+    }
+    else
+    {
+        // Eq. (7.14) gives Lambda < 1 here (w_K > TOL); never grow on restart
+        v.Lambda = std::min(v.Lambda, 1.0);
+        v.dt = std::min(v.Lambda*dt, c.dtMax);
+        v.decision =
+            v.dt < c.dtMin ? StepDecision::fail : StepDecision::restart;
+    }
+    return v;
+}
+
+} // End namespace emp
+
+#endif
+
+// ************************************************************************* //

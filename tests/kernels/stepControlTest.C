@@ -1,0 +1,175 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The step controller of Eq. (7.14) on synthetic contractions
+    w_K = w_0 rho^(K-1): the decisions, the step ratio to round-off, and the
+    guards (exact iterates, divergence, the dt floor).
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "stepControl.H"
+#include <cmath>
+
+namespace
+{
+
+emp::StepControlCoeffs coeffs()
+{
+    emp::StepControlCoeffs c;
+    c.tol = 1e-3;
+    c.Kd = 10;
+    c.p = 2;
+    c.dtMax = 1;
+    c.dtMin = 1e-9;
+    c.growthMax = 1e3;      // wide: the tests see Eq. (7.14) unclipped
+    c.shrinkMin = 1e-3;
+    return c;
+}
+
+//- Run the controller over the contraction w_K = w0 rho^(K-1) until it
+//  accepts, restarts or fails; returns the verdict and the last K
+std::pair<emp::StepVerdict, int> iterate
+(
+    const emp::StepControlCoeffs& c,
+    const double w0,
+    const double rho,
+    const double dt
+)
+{
+    for (int K = 1; ; ++K)
+    {
+        const double wK = w0*std::pow(rho, K - 1);
+        const emp::StepVerdict v = emp::stepVerdict(c, w0, wK, K, dt);
+        if (v.decision != emp::StepDecision::iterate)
+        {
+            return {v, K};
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
+// A fast contraction (rho = 0.09 from w0 = 0.1) meets TOL = 1e-3 at K = 3
+// < K_d = 10: accepted, and dt grows by exactly Eq. (7.14)'s
+// (TOL/w0)^(1/(p K_d)) / (w_3/w0)^(1/(p 3)) = 0.01^0.05/0.0081^(1/6) > 1.
+TEST(stepControl, acceptsEarlyAndEnlargesByEq714)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    const auto r = iterate(c, 0.1, 0.09, 0.01);
+    EXPECT_EQ(r.second, 3);
+    ASSERT_EQ(r.first.decision, emp::StepDecision::accept);
+    const double Lambda = std::pow(0.01, 0.05)/std::pow(0.0081, 1.0/6);
+    EXPECT_GT(Lambda, 1);
+    EXPECT_NEAR(r.first.Lambda, Lambda, 1e-15*Lambda);
+    EXPECT_NEAR(r.first.dt, 0.01*Lambda, 1e-15*0.01*Lambda);
+}
+
+
+// A slow contraction (rho = 0.8) still above TOL at K = K_d: restart with
+// Lambda_Kd = (TOL/w_Kd)^(1/(p K_d)) < 1, to round-off.
+TEST(stepControl, restartsAndShrinksAtKd)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    const double w0 = 0.1, rho = 0.8;
+    const auto r = iterate(c, w0, rho, 0.01);
+    EXPECT_EQ(r.second, c.Kd);
+    ASSERT_EQ(r.first.decision, emp::StepDecision::restart);
+    const double wKd = w0*std::pow(rho, c.Kd - 1);
+    const double Lambda = std::pow(c.tol/wKd, 1/(c.p*c.Kd));
+    EXPECT_LT(Lambda, 1);
+    EXPECT_NEAR(r.first.Lambda, Lambda, 1e-14);
+    EXPECT_NEAR(r.first.dt, 0.01*Lambda, 1e-16);
+}
+
+
+// Accepting exactly at K = K_d with w_Kd = TOL keeps dt: Lambda = 1.
+TEST(stepControl, convergingAtKdKeepsStep)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    const emp::StepVerdict v =
+        emp::stepVerdict(c, 0.1, c.tol*(1 - 1e-12), c.Kd, 0.01);
+    ASSERT_EQ(v.decision, emp::StepDecision::accept);
+    EXPECT_NEAR(v.Lambda, 1, 1e-12);
+}
+
+
+// Restarting repeatedly on the synthetic problem whose contraction
+// constant scales with dt^p (rho = rho1 (dt/dt1)^p) converges to a dt that
+// is accepted: the controller does not loop.
+TEST(stepControl, restartsReachAnAcceptedStep)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    double dt = 0.1;
+    int restarts = 0;
+    for (;;)
+    {
+        const double rho = std::min(0.95, 0.9*std::pow(dt/0.1, c.p));
+        const auto r = iterate(c, 0.05, rho, dt);
+        if (r.first.decision == emp::StepDecision::accept)
+        {
+            break;
+        }
+        ASSERT_EQ(r.first.decision, emp::StepDecision::restart);
+        ASSERT_LT(r.first.dt, dt);
+        dt = r.first.dt;
+        ASSERT_LT(++restarts, 20);
+    }
+    EXPECT_GE(restarts, 1);
+}
+
+
+// dt never exceeds dtMax.
+TEST(stepControl, stepBoundedByDtMax)
+{
+    emp::StepControlCoeffs c = coeffs();
+    c.dtMax = 0.011;
+    const auto r = iterate(c, 0.1, 0.01, 0.01);
+    ASSERT_EQ(r.first.decision, emp::StepDecision::accept);
+    EXPECT_EQ(r.first.dt, 0.011);
+}
+
+
+// Guards: an exact iterate (w = 0) is accepted with the largest growth;
+// a NaN or infinite error restarts with the smallest factor; a restart
+// below dtMin fails; nothing returns a NaN.
+TEST(stepControl, guardsDegenerateErrors)
+{
+    emp::StepControlCoeffs c = coeffs();
+    c.growthMax = 2;
+    c.shrinkMin = 0.2;
+
+    emp::StepVerdict v = emp::stepVerdict(c, 0, 0, 1, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::accept);
+    EXPECT_EQ(v.dt, 0.02);
+
+    v = emp::stepVerdict(c, 0.1, 0, 2, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::accept);
+    EXPECT_EQ(v.dt, 0.02);
+
+    v = emp::stepVerdict(c, 0.1, NAN, 2, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::restart);
+    EXPECT_NEAR(v.dt, 0.002, 1e-18);
+
+    v = emp::stepVerdict(c, 0.1, HUGE_VAL, 1, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::restart);
+    EXPECT_FALSE(std::isnan(v.dt));
+
+    // Lambda = (1e-3/0.09)^(1/20) = 0.80: 0.008 < dtMin = 0.009
+    c.dtMin = 0.009;
+    v = emp::stepVerdict(c, 0.1, 0.09, c.Kd, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::fail);
+    EXPECT_LT(v.dt, 0.009);
+
+    // Clipped growth: a lucky first iterate far below TOL
+    v = emp::stepVerdict(c, 1e-12, 1e-12, 1, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::accept);
+    EXPECT_LE(v.dt, 0.02);
+}
+
+
+// ************************************************************************* //
