@@ -29,9 +29,8 @@ bool Foam::emParticle::move
 
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {
-        // Eq. (5.13); recomputed after a patch interaction changed U and U0
-        const vector dr =
-            trackTime*(td.phi()*U_ + (1 - td.phi())*U0_);
+        // Recomputed after a patch interaction changed Ustep
+        const vector dr = trackTime*Ustep_;
 
         const scalar f = 1 - stepFraction();
         trackToAndHitFace(f*dr, f, cloud, td);
@@ -66,7 +65,7 @@ void Foam::emParticle::transformProperties(const tensor& T)
 {
     particle::transformProperties(T);
     U_ = transform(T, U_);
-    U0_ = transform(T, U0_);
+    Ustep_ = transform(T, Ustep_);
 }
 
 

@@ -11,14 +11,16 @@ Description
     "Embedded electromagnetically sensitive particle motion in functionalized
     fluids", Comp. Part. Mech. 1:27-45, Sec. 1 and 5.
 
-    State: velocity U (at the end of the step being computed), velocity U0
-    at the start of that step, radius R, density rho, charge Q, magnetization
+    State: velocity U (at the end of the step being computed), the mean
+    velocity Ustep over that step (displacement/dt), radius R, density rho,
+    charge Q, magnetization
     constant gamma (Eq. 3.15), near-field species sign c (Eq. 11.1) and a
     persistent id. Written fields: U, R, rho, Q, gamma, c, id.
 
-    Tracking moves the particle along the straight displacement of the
-    phi-scheme (Eq. 5.13), dr = dt (phi U + (1 - phi) U0); the cloud sets U
-    before tracking.
+    Tracking moves the particle along the straight displacement
+    dr = dt Ustep; the cloud sets U and Ustep before tracking (for the
+    phi-scheme, Eq. (5.12) summed over the particle sub-steps). A rebound
+    reflects both.
 
 SourceFiles
     emParticleI.H
@@ -57,7 +59,7 @@ class emParticle
         vector U_;
 
         //- Velocity at the start of the step [m/s]
-        vector U0_;
+        vector Ustep_;
 
         //- Radius [m]
         scalar R_;
@@ -87,14 +89,9 @@ public:
     :
         public particle::trackingData
     {
-        //- Weight of the end-of-step velocity in the displacement
-        const scalar phi_;
-
     public:
 
-        inline trackingData(emParticleCloud& cloud, const scalar phi);
-
-        inline scalar phi() const;
+        inline explicit trackingData(emParticleCloud& cloud);
     };
 
 
@@ -160,8 +157,8 @@ public:
 
             inline const vector& U() const;
             inline vector& U();
-            inline const vector& U0() const;
-            inline vector& U0();
+            inline const vector& Ustep() const;
+            inline vector& Ustep();
             inline scalar R() const;
             inline scalar rho() const;
             inline scalar Q() const;
@@ -178,7 +175,7 @@ public:
 
         // Tracking
 
-            //- Track over trackTime along the phi-scheme displacement
+            //- Track over trackTime along trackTime*Ustep
             bool move(emParticleCloud&, trackingData&, const scalar trackTime);
 
 

@@ -10,12 +10,10 @@
 
 inline Foam::emParticle::trackingData::trackingData
 (
-    emParticleCloud& cloud,
-    const scalar phi
+    emParticleCloud& cloud
 )
 :
-    particle::trackingData(cloud),
-    phi_(phi)
+    particle::trackingData(cloud)
 {}
 
 
@@ -35,7 +33,7 @@ inline Foam::emParticle::emParticle
 :
     particle(mesh, position, celli),
     U_(U),
-    U0_(U),
+    Ustep_(U),
     R_(R),
     rho_(rho),
     Q_(Q),
@@ -46,12 +44,6 @@ inline Foam::emParticle::emParticle
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-inline Foam::scalar Foam::emParticle::trackingData::phi() const
-{
-    return phi_;
-}
-
 
 inline const Foam::vector& Foam::emParticle::U() const
 {
@@ -65,15 +57,15 @@ inline Foam::vector& Foam::emParticle::U()
 }
 
 
-inline const Foam::vector& Foam::emParticle::U0() const
+inline const Foam::vector& Foam::emParticle::Ustep() const
 {
-    return U0_;
+    return Ustep_;
 }
 
 
-inline Foam::vector& Foam::emParticle::U0()
+inline Foam::vector& Foam::emParticle::Ustep()
 {
-    return U0_;
+    return Ustep_;
 }
 
 

@@ -11,7 +11,7 @@
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-// U_, U0_ and the five scalars are laid out without padding
+// U_, Ustep_ and the five scalars are laid out without padding
 const std::size_t Foam::emParticle::sizeofFields
 (
     2*sizeof(vector) + 5*sizeof(scalar)
@@ -30,7 +30,7 @@ Foam::emParticle::emParticle
 :
     particle(mesh, is, readFields, newFormat),
     U_(Zero),
-    U0_(Zero),
+    Ustep_(Zero),
     R_(0),
     rho_(0),
     Q_(0),
@@ -42,7 +42,7 @@ Foam::emParticle::emParticle
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> U_ >> U0_ >> R_ >> rho_ >> Q_ >> gamma_ >> c_ >> id_;
+            is  >> U_ >> Ustep_ >> R_ >> rho_ >> Q_ >> gamma_ >> c_ >> id_;
         }
         else
         {
@@ -96,7 +96,7 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
     for (emParticle& p : c)
     {
         p.U_ = U()[i];
-        p.U0_ = U()[i];
+        p.Ustep_ = U()[i];
         p.R_ = R()[i];
         p.rho_ = rho()[i];
         p.Q_ = Q()[i];
@@ -154,7 +154,7 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const emParticle& p)
     {
         os  << static_cast<const particle&>(p)
             << token::SPACE << p.U_
-            << token::SPACE << p.U0_
+            << token::SPACE << p.Ustep_
             << token::SPACE << p.R_
             << token::SPACE << p.rho_
             << token::SPACE << p.Q_

@@ -14,6 +14,7 @@
 #include "fvMesh.H"
 #include "OSspecific.H"
 #include "ListListOps.H"
+#include <ctime>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -23,6 +24,14 @@ Foam::emParticleCloud::motionTypeNames
     { motionType::tracer, "tracer" },
     { motionType::ballistic, "ballistic" },
     { motionType::dynamic, "dynamic" },
+});
+
+
+const Foam::Enum<Foam::emParticleCloud::couplingType>
+Foam::emParticleCloud::couplingTypeNames
+({
+    { couplingType::oneWay, "oneWay" },
+    { couplingType::twoWay, "twoWay" },
 });
 
 
@@ -157,6 +166,140 @@ void Foam::emParticleCloud::readIntegrationControls()
     controls_.tolerance = readInRange(dict, "tolerance", SMALL*SMALL, 0.1);
     controls_.maxIterations =
         label(readInRange(dict, "maxIterations", 1, labelMax));
+    controls_.subSteps = label(readInRange(dict, "subSteps", 1, 1e6, 1));
+}
+
+
+void Foam::emParticleCloud::readPairInteractions()
+{
+    const dictionary* dictPtr = properties_.findDict("pairInteractions");
+    if (!dictPtr || motion_ != motionType::dynamic)
+    {
+        return;
+    }
+    const dictionary& dict = *dictPtr;
+    withPairs_ = true;
+
+    if (Pstream::parRun())
+    {
+        FatalIOErrorInFunction(dict)
+            << "pairInteractions (" << dict.name() << ") are not supported"
+            << " in parallel runs yet" << exit(FatalIOError);
+    }
+
+    // Contact
+    const dictionary& contact = dict.subDict("contact");
+    const word model = contact.get<word>("model");
+    try
+    {
+        pairCoeffs_.contactModel = emp::contactModel(model);
+    }
+    catch (const std::invalid_argument& err)
+    {
+        FatalIOErrorInFunction(contact)
+            << err.what() << " (" << contact.name() << ")"
+            << exit(FatalIOError);
+    }
+    if (pairCoeffs_.contactModel == emp::ContactModel::overlap)
+    {
+        pairCoeffs_.overlap.Kp = readPositive(contact, "Kp");
+        pairCoeffs_.overlap.pp = readPositive(contact, "pp");
+    }
+    else if (pairCoeffs_.contactModel == emp::ContactModel::Hertz)
+    {
+        pairCoeffs_.hertz.Estar = readPositive(contact, "Estar");
+    }
+
+    // Friction
+    const dictionary* friction = dict.findDict("friction");
+    pairCoeffs_.withFriction = friction;
+    if (friction)
+    {
+        pairCoeffs_.friction.Kf = readPositive(*friction, "Kf");
+        pairCoeffs_.friction.muS = readInRange(*friction, "muS", 0, 10);
+        pairCoeffs_.friction.muD =
+            readInRange(*friction, "muD", 0, pairCoeffs_.friction.muS);
+        pairCoeffs_.friction.dt = 0;
+    }
+
+    // Near field
+    const dictionary* nf = dict.findDict("nearField");
+    pairCoeffs_.withNearField = nf;
+    emp::NearFieldBasis basis = emp::NearFieldBasis::mass;
+    if (nf)
+    {
+        try
+        {
+            basis = emp::nearFieldBasis(nf->get<word>("basis"));
+        }
+        catch (const std::invalid_argument& err)
+        {
+            FatalIOErrorInFunction(*nf)
+                << err.what() << " (" << nf->name() << ")"
+                << exit(FatalIOError);
+        }
+        pairCoeffs_.nearField.a1 = readInRange(*nf, "a1", 0, GREAT);
+        pairCoeffs_.nearField.beta1 = readInRange(*nf, "beta1", 0, 100);
+        pairCoeffs_.nearField.a2 = readInRange(*nf, "a2", 0, GREAT);
+        pairCoeffs_.nearField.beta2 = readInRange(*nf, "beta2", 0, 100);
+        pairCoeffs_.nearField.cutoff = readPositive(*nf, "cutoff");
+    }
+
+    // Near-field weights s_i of each particle (constant over the run)
+    pR_.clear();
+    pw_.clear();
+    scalar Rmax = 0;
+    for (const emParticle& p : *this)
+    {
+        pR_.push_back(p.R());
+        pw_.push_back
+        (
+            nf ? emp::nearFieldStrength(basis, p.R(), p.mass(), p.Q(), p.c())
+               : 1.0
+        );
+        Rmax = max(Rmax, p.R());
+    }
+
+    // The box and its periodic directions
+    const boundBox& bb = mesh_.bounds();
+    if (mag(gSum(mesh_.V()) - bb.volume()) > 1e-9*bb.volume())
+    {
+        FatalIOErrorInFunction(dict)
+            << "pairInteractions (" << dict.name() << ") need a mesh that"
+            << " fills an axis-aligned box: the cell volumes sum to "
+            << gSum(mesh_.V()) << ", the bounding box " << bb << " holds "
+            << bb.volume() << exit(FatalIOError);
+    }
+    const Vector<bool> periodic = patchInteraction_.periodicDirections();
+
+    const scalar range = emp::interactionRange(Rmax, pairCoeffs_);
+    const scalar skin = readInRange(dict, "skin", 0, 10, 0.2)*Rmax;
+    const label refresh =
+        label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
+    try
+    {
+        search_.reset
+        (
+            new emp::NeighbourSearch
+            (
+                emp::Box
+                (
+                    toEigen(bb.min()),
+                    toEigen(bb.max()),
+                    {periodic.x(), periodic.y(), periodic.z()}
+                ),
+                max(range, SMALL),
+                skin,
+                int(refresh)
+            )
+        );
+    }
+    catch (const std::invalid_argument& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "pairInteractions (" << dict.name() << "): " << err.what()
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -189,8 +332,12 @@ void Foam::emParticleCloud::describeEffects() const
         Info<< ", phi-scheme phi = " << controls_.phi
             << ", tolerance " << controls_.tolerance
             << ", at most " << controls_.maxIterations << " iterations";
+        if (controls_.subSteps > 1)
+        {
+            Info<< ", " << controls_.subSteps << " sub-steps per fluid step";
+        }
     }
-    Info<< nl;
+    Info<< ", " << couplingTypeNames[coupling_] << " coupling" << nl;
 
     wordList active;
     for (const particleForce& f : forces_)
@@ -207,6 +354,19 @@ void Foam::emParticleCloud::describeEffects() const
         Info<< nl;
     }
 
+    if (withPairs_)
+    {
+        const Vector<bool> periodic = patchInteraction_.periodicDirections();
+        Info<< "    pair interactions: contact "
+            << emp::contactModelName(pairCoeffs_.contactModel)
+            << (pairCoeffs_.withFriction ? ", friction" : "")
+            << (pairCoeffs_.withNearField ? ", near field" : "")
+            << "; neighbour search range " << search_->range()
+            << " skin " << search_->skin() << ", periodic ("
+            << periodic.x() << ' ' << periodic.y() << ' ' << periodic.z()
+            << ")" << nl;
+        active.append("pairInteractions");
+    }
     Info<< "    not simulated:";
     label nInactive = 0;
     for (const word& name : particleForce::dictionaryConstructorTablePtr_
@@ -218,6 +378,11 @@ void Foam::emParticleCloud::describeEffects() const
             ++nInactive;
         }
     }
+    if (!withPairs_)
+    {
+        Info<< " pairInteractions";
+        ++nInactive;
+    }
     Info<< (nInactive ? "" : " -") << endl;
 }
 
@@ -226,7 +391,7 @@ void Foam::emParticleCloud::describeEffects() const
 
 Foam::emParticleCloud::emParticleCloud
 (
-    const incompressibleFluid& fluid,
+    incompressibleFluid& fluid,
     const word& cloudName
 )
 :
@@ -245,10 +410,21 @@ Foam::emParticleCloud::emParticleCloud
         )
     ),
     motion_(motionTypeNames.get("motion", properties_)),
-    controls_{0.5, 0, 1},
+    controls_{0.5, 0, 1, 1},
     fields_(),
     forces_(),
     patchInteraction_(mesh_, properties_.subDict("patchInteraction")),
+    coupling_
+    (
+        couplingTypeNames.getOrDefault
+        (
+            "coupling", properties_, couplingType::oneWay
+        )
+    ),
+    withPairs_(false),
+    pairCoeffs_(),
+    search_(),
+    pairTime_(0),
     maxIterationsUsed_(0),
     nNotConverged_(0),
     trajectoryInterval_(0),
@@ -275,6 +451,14 @@ Foam::emParticleCloud::emParticleCloud
         Info<< "Cloud " << name() << ": injected " << nTotal()
             << " particles from " << properties_.name() << endl;
     }
+    if (coupling_ == couplingType::twoWay && fluid_.prescribed())
+    {
+        FatalIOErrorInFunction(properties_)
+            << "coupling twoWay in " << properties_.name() << " needs a solved"
+            << " fluid; constant/transportProperties has flow prescribed"
+            << exit(FatalIOError);
+    }
+    readPairInteractions();
     describeEffects();
     writeTrajectories();
 }
@@ -375,70 +559,269 @@ emp::LinearizedForce Foam::emParticleCloud::linearizedForce
 }
 
 
-void Foam::emParticleCloud::integrateParticles()
+void Foam::emParticleCloud::evaluatePairForces
+(
+    const std::vector<emp::ParticleState>& s,
+    const scalar dt
+)
 {
-    const scalar dt = mesh_.time().deltaTValue();
-    const scalar t1 = mesh_.time().value();
-    const scalar phi = controls_.phi;
-    const volVectorField& U = fluid_.U();
-    DynamicList<label> work;
+    const clock_t started = std::clock();
+    const std::size_t n = s.size();
+    px_.resize(n);
+    pv_.resize(n);
+    pF_.assign(n, Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        px_[i] = s[i].r;
+        pv_[i] = s[i].v;
+    }
+    if (pR_.size() != n)
+    {
+        FatalErrorInFunction
+            << "The cloud has " << n << " particles, the pair data "
+            << pR_.size() << ": pair interactions do not support injection"
+            << exit(FatalError);
+    }
 
-    // Old-time force F(t) of every particle, Eq. (5.11)
-    setTime(t1 - dt);
-    List<Eigen::Vector3d> F0(size());
+    pairCoeffs_.friction.dt = dt;
+    const emp::PairForceCoeffs& coeffs = pairCoeffs_;
+    const std::vector<Eigen::Vector3d>& v = pv_;
+    const std::vector<double>& R = pR_;
+    const std::vector<double>& w = pw_;
+
+    search_->update(px_);
+    search_->accumulatePairForces
+    (
+        px_,
+        [&](const int i, const int j, const Eigen::Vector3d& rij)
+        {
+            return emp::pairForce
+            (
+                rij, v[j] - v[i], R[i], R[j], w[i]*w[j], coeffs
+            );
+        },
+        pF_
+    );
+    pairTime_ += scalar(std::clock() - started)/CLOCKS_PER_SEC;
+}
+
+
+Foam::vector Foam::emParticleCloud::meanFluidVelocity
+(
+    const volVectorField& U,
+    const label i
+) const
+{
+    const labelList& cells = cells_[i];
+    if (cells.size() == 1)
+    {
+        return U[cells[0]];
+    }
+    vector sum(Zero);
+    scalar V = 0;
+    for (const label c : cells)
+    {
+        sum += mesh_.V()[c]*U[c];
+        V += mesh_.V()[c];
+    }
+    return sum/V;
+}
+
+
+void Foam::emParticleCloud::setReverseDrag() const
+{
+    // Eq. (6.6): f = -F_drag/|Omega_f| per unit volume over the cells inside
+    // the particle; particleForce is per unit fluid mass
+    volVectorField& f = fluid_.particleForce();
+    f.primitiveFieldRef() = Zero;
+    const scalar rho = fluid_.rho();
+    forAll(cells_, i)
+    {
+        scalar V = 0;
+        for (const label c : cells_[i])
+        {
+            V += mesh_.V()[c];
+        }
+        const vector fi = -toFoam(stepDrag_[i])/(rho*V);
+        for (const label c : cells_[i])
+        {
+            f[c] += fi;
+        }
+    }
+    f.correctBoundaryConditions();
+}
+
+
+void Foam::emParticleCloud::beginStep()
+{
+    if (motion_ != motionType::dynamic)
+    {
+        return;
+    }
+
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar t0 = mesh_.time().value() - dt;
+    const volVectorField& U0 = fluid_.U().oldTime();
+    const label n = size();
+
+    start_.resize(n);
+    F0_.resize(n);
+    drag0_.resize(n);
+    Uf0_.setSize(n);
+    cells_.setSize(n);
+
+    DynamicList<label> work;
     label i = 0;
     for (const emParticle& p : *this)
     {
-        const vector Uf0 =
-            meanOverParticle(U.oldTime(), p.position(), p.R(), p.cell(), work);
-        F0[i++] = emp::linearizedForce
-        (
-            linearizedForce(p, p.position(), p.U(), Uf0),
-            toEigen(p.U())
-        );
-    }
-
-    // New-time state by fixed-point iteration over the nonlinear forces
-    setTime(t1);
-    maxIterationsUsed_ = 0;
-    nNotConverged_ = 0;
-    i = 0;
-    for (emParticle& p : *this)
-    {
-        const vector Uf =
-            meanOverParticle(U, p.position(), p.R(), p.cell(), work);
-        const emp::ParticleState s0{toEigen(p.position()), toEigen(p.U())};
-        emp::ParticleState s(s0);
-
-        label iter = 0;
-        bool converged = false;
-        while (!converged && iter++ < controls_.maxIterations)
-        {
-            const emp::ParticleState next = emp::particleUpdate
-            (
-                s0,
-                F0[i],
-                linearizedForce(p, toFoam(s.r), toFoam(s.v), Uf),
-                p.mass(),
-                dt,
-                phi
-            );
-            const scalar change = (next.v - s.v).norm();
-            converged =
-                change
-             <= controls_.tolerance*max(next.v.norm(), s0.v.norm());
-            s = next;
-        }
-
-        maxIterationsUsed_ = max(maxIterationsUsed_, iter);
-        if (!converged)
-        {
-            ++nNotConverged_;
-        }
-        p.U0() = p.U();
-        p.U() = toFoam(s.v);
+        start_[i] = {toEigen(p.position()), toEigen(p.U())};
+        cellsInsideParticle(mesh_, p.position(), p.R(), p.cell(), work);
+        cells_[i] = work;
         ++i;
     }
+    end_ = start_;
+
+    // Old-time force F(t) of every particle, Eq. (5.11)
+    setTime(t0);
+    if (withPairs_)
+    {
+        evaluatePairForces(start_, dt/controls_.subSteps);
+    }
+    i = 0;
+    for (const emParticle& p : *this)
+    {
+        Uf0_[i] = meanFluidVelocity(U0, i);
+        emp::LinearizedForce F =
+            linearizedForce(p, p.position(), p.U(), Uf0_[i]);
+        if (withPairs_)
+        {
+            F.Fexplicit += pF_[i];
+        }
+        F0_[i] = emp::linearizedForce(F, start_[i].v);
+        drag0_[i] = F.beta*(F.u - start_[i].v);
+        ++i;
+    }
+}
+
+
+Foam::emParticleCloud::iterationChange
+Foam::emParticleCloud::solveParticles()
+{
+    iterationChange change{0, 0};
+    if (motion_ != motionType::dynamic)
+    {
+        return change;
+    }
+
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar t0 = mesh_.time().value() - dt;
+    const label nSub = controls_.subSteps;
+    const scalar h = dt/nSub;
+    const scalar phi = controls_.phi;
+    const volVectorField& U = fluid_.U();
+    const label n = size();
+
+    // Fluid velocity over each particle at t + dt (frozen fluid iterate)
+    List<vector> Uf1(n);
+    for (label i = 0; i < n; ++i)
+    {
+        Uf1[i] = meanFluidVelocity(U, i);
+    }
+
+    std::vector<emp::ParticleState> s(start_), next(start_);
+    std::vector<Eigen::Vector3d> F0(F0_), drag0(drag0_), drag1(n);
+    std::vector<emp::LinearizedForce> F1(n);
+    stepDrag_.assign(n, Eigen::Vector3d::Zero());
+    List<const emParticle*> particles(n);
+    {
+        label i = 0;
+        for (const emParticle& p : *this)
+        {
+            particles[i++] = &p;
+        }
+    }
+
+    maxIterationsUsed_ = 0;
+    nNotConverged_ = 0;
+
+    for (label sub = 0; sub < nSub; ++sub)
+    {
+        const scalar theta = scalar(sub + 1)/nSub;
+        setTime(t0 + (sub + 1)*h);
+
+        // Fixed-point iteration over the nonlinear forces: per particle
+        // without pair forces, over the whole cloud with them
+        List<bool> converged(n, false);
+        label nUnconverged = n;
+        label iter = 0;
+        while (nUnconverged && iter++ < controls_.maxIterations)
+        {
+            if (withPairs_)
+            {
+                evaluatePairForces(next, h);
+            }
+            nUnconverged = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                if (converged[i] && !withPairs_)
+                {
+                    continue;
+                }
+                const emParticle& p = *particles[i];
+                const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1[i];
+                F1[i] = linearizedForce
+                (
+                    p, toFoam(next[i].r), toFoam(next[i].v), Uf
+                );
+                if (withPairs_)
+                {
+                    F1[i].Fexplicit += pF_[i];
+                }
+                const emp::ParticleState trial = emp::particleUpdate
+                (
+                    s[i], F0[i], F1[i], p.mass(), h, phi
+                );
+                converged[i] =
+                    (trial.v - next[i].v).norm()
+                 <= controls_.tolerance
+                   *max(trial.v.norm(), s[i].v.norm());
+                next[i] = trial;
+                if (!converged[i])
+                {
+                    ++nUnconverged;
+                }
+            }
+        }
+        maxIterationsUsed_ = max(maxIterationsUsed_, iter);
+        nNotConverged_ = max(nNotConverged_, nUnconverged);
+
+        // Close the sub-step: drag over it, F(t) of the next
+        for (label i = 0; i < n; ++i)
+        {
+            drag1[i] = F1[i].beta*(F1[i].u - next[i].v);
+            stepDrag_[i] += (phi*drag1[i] + (1 - phi)*drag0[i])/nSub;
+            F0[i] = emp::linearizedForce(F1[i], next[i].v);
+            drag0[i] = drag1[i];
+            s[i] = next[i];
+        }
+    }
+
+    // Change from the previous iterate (iterate 0: the state at t)
+    for (label i = 0; i < n; ++i)
+    {
+        change.change += (s[i].v - end_[i].v).norm();
+        change.magnitude += s[i].v.norm();
+    }
+    end_ = s;
+
+    if (coupling_ == couplingType::twoWay)
+    {
+        setReverseDrag();
+    }
+
+    reduce(change.change, sumOp<scalar>());
+    reduce(change.magnitude, sumOp<scalar>());
+    return change;
 }
 
 
@@ -450,8 +833,75 @@ void Foam::emParticleCloud::prescribeVelocities()
         {
             p.U() = fluid_.U()[p.cell()];
         }
-        p.U0() = p.U();
+        p.Ustep() = p.U();
     }
+}
+
+
+void Foam::emParticleCloud::endStep()
+{
+    const scalar dt = mesh_.time().deltaTValue();
+    if (motion_ == motionType::dynamic)
+    {
+        label i = 0;
+        for (emParticle& p : *this)
+        {
+            p.U() = toFoam(end_[i].v);
+            p.Ustep() = toFoam(end_[i].r - start_[i].r)/dt;
+            ++i;
+        }
+    }
+    else
+    {
+        prescribeVelocities();
+    }
+    emParticle::trackingData td(*this);
+    Cloud<emParticle>::move(*this, td, dt);
+    writeTrajectories();
+}
+
+
+void Foam::emParticleCloud::evolve()
+{
+    beginStep();
+    solveParticles();
+    endStep();
+}
+
+
+Foam::emParticleCloud::statistics Foam::emParticleCloud::stats() const
+{
+    statistics s{0, Zero, vector::uniform(GREAT), vector::uniform(-GREAT), Zero};
+    for (const emParticle& p : *this)
+    {
+        ++s.n;
+        s.meanU += p.U();
+        s.minU = min(s.minU, p.U());
+        s.maxU = max(s.maxU, p.U());
+        s.momentum += p.mass()*p.U();
+    }
+    reduce(s.n, sumOp<label>());
+    reduce(s.meanU, sumOp<vector>());
+    reduce(s.minU, minOp<vector>());
+    reduce(s.maxU, maxOp<vector>());
+    reduce(s.momentum, sumOp<vector>());
+    if (s.n)
+    {
+        s.meanU /= s.n;
+    }
+    else
+    {
+        s.minU = s.maxU = Zero;
+    }
+    return s;
+}
+
+
+Foam::scalar Foam::emParticleCloud::pairTime()
+{
+    const scalar t = pairTime_;
+    pairTime_ = 0;
+    return t;
 }
 
 
@@ -515,20 +965,6 @@ void Foam::emParticleCloud::writeTrajectories()
 }
 
 
-void Foam::emParticleCloud::evolve()
-{
-    if (motion_ == motionType::dynamic)
-    {
-        integrateParticles();
-    }
-    else
-    {
-        prescribeVelocities();
-    }
-    emParticle::trackingData td(*this, controls_.phi);
-    Cloud<emParticle>::move(*this, td, mesh_.time().deltaTValue());
-    writeTrajectories();
-}
 
 
 void Foam::emParticleCloud::printParityRatio() const

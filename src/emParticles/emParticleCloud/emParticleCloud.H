@@ -37,8 +37,27 @@ Usage
     integration                     // dynamic only
     {
         phi             0.5;        // [0, 1]: 0 explicit, 0.5 trapezoidal
-        tolerance       1e-12;      // relative velocity change, (0, 1)
-        maxIterations   50;         // per particle and step, >= 1
+        tolerance       1e-12;      // relative velocity change, (0, 0.1]
+        maxIterations   50;         // per (sub)step, >= 1
+        subSteps        1;          // particle steps per fluid step, >= 1
+    }
+
+    coupling        oneWay;         // oneWay (default) | twoWay: the drag
+                                    // reacts on the fluid, Eq. (6.6)
+
+    pairInteractions                // optional; without it no search is built
+    {
+        contact     { model overlap; Kp 0.01; pp 2; }  // Eqs. (5.2)-(5.4)
+                 // { model Hertz; Estar 1e7; }        // Eq. (10.7)
+                 // { model none; }
+        friction    { Kf 0.01; muS 0.3; muD 0.2; }     // optional, (5.5)-(5.8)
+        nearField                                      // optional, (11.1)
+        {
+            basis mass;             // mass | area | volume | charge
+            a1 1e-3; beta1 2; a2 1e-9; beta2 4; cutoff 5e-3;
+        }
+        skin            0.2;        // Verlet skin / largest radius, >= 0
+        refreshInterval 0;          // extra rebuild every n updates (0: off)
     }
 
     forces                          // any of; each built only when named
@@ -80,6 +99,15 @@ Usage
     }
     \endverbatim
 
+    Particle sub-steps. With subSteps n the particles take n phi-scheme
+    steps of dt/n per fluid step, the fluid velocity they see interpolated
+    linearly in time between the fluid's old and new fields, and the fluid
+    receives the drag averaged over the sub-steps: the momentum it gains
+    is exactly what the particles lose.
+
+    Pair interactions need an axis-aligned box mesh; a direction is periodic
+    for them when a cyclic or reinsert patch pair spans it. Serial only.
+
     With 'trajectories', postProcessing/<cloudName>/<startTime>/
     trajectories.dat receives one row per particle every 'interval' steps
     (and at the start): t, id, position, velocity. Meant for a few
@@ -103,6 +131,10 @@ SourceFiles
 #include "HashPtrTable.H"
 #include "PtrList.H"
 #include "Enum.H"
+#include "neighbourSearch.H"
+#include "pairForces.H"
+#include "particleUpdate.H"
+#include <vector>
 #include "OFstream.H"
 
 namespace Foam
@@ -122,12 +154,35 @@ public:
 
     static const Enum<motionType> motionTypeNames;
 
+    enum class couplingType { oneWay, twoWay };
+
+    static const Enum<couplingType> couplingTypeNames;
+
+    //- Sums over the particles for the staggered iteration's error, SPEC.md
+    //  Sec. 6: sum |v^K - v^(K-1)| and sum |v^K|
+    struct iterationChange
+    {
+        scalar change;
+        scalar magnitude;
+    };
+
+    //- Particle statistics of the current state
+    struct statistics
+    {
+        label n;
+        vector meanU;
+        vector minU;
+        vector maxU;
+        vector momentum;
+    };
+
     //- Settings of the per-particle iteration of the phi-scheme
     struct integrationControls
     {
         scalar phi;
         scalar tolerance;
         label maxIterations;
+        label subSteps;
     };
 
 
@@ -137,7 +192,7 @@ private:
 
         const fvMesh& mesh_;
 
-        const incompressibleFluid& fluid_;
+        incompressibleFluid& fluid_;
 
         IOdictionary properties_;
 
@@ -152,6 +207,42 @@ private:
         PtrList<particleForce> forces_;
 
         particlePatchInteraction patchInteraction_;
+
+        couplingType coupling_;
+
+
+        // Pair interactions (constructed only when named)
+
+            bool withPairs_;
+
+            emp::PairForceCoeffs pairCoeffs_;
+
+            autoPtr<emp::NeighbourSearch> search_;
+
+            //- Work arrays of the pair-force evaluation
+            std::vector<Eigen::Vector3d> px_, pv_, pF_;
+            std::vector<double> pR_, pw_;
+
+
+        // State of the step being computed (dynamic motion), in cloud order
+
+            //- State at t, and the current iterate at t + dt
+            std::vector<emp::ParticleState> start_, end_;
+
+            //- Total force at t, and drag at t
+            std::vector<Eigen::Vector3d> F0_, drag0_;
+
+            //- Drag averaged over the step, of the current iterate
+            std::vector<Eigen::Vector3d> stepDrag_;
+
+            //- Mean fluid velocity over each particle at t
+            List<vector> Uf0_;
+
+            //- Cells inside each particle at t (Eq. 6.5, 6.6)
+            labelListList cells_;
+
+            //- Wall time spent in pair forces since the last resetTimers()
+            scalar pairTime_;
 
         //- Largest number of iterations a particle needed in the last step
         label maxIterationsUsed_;
@@ -195,8 +286,20 @@ private:
             const vector& Uf
         ) const;
 
-        //- Dynamic motion: set U0 and U of every particle for this step
-        void integrateParticles();
+        void readPairInteractions();
+
+        //- The pair forces at the given states, into pF_
+        void evaluatePairForces
+        (
+            const std::vector<emp::ParticleState>& s,
+            const scalar dt
+        );
+
+        //- Mean fluid velocity over particle i from the given field
+        vector meanFluidVelocity(const volVectorField& U, const label i) const;
+
+        //- Put minus the step-mean drag into the fluid's particleForce
+        void setReverseDrag() const;
 
         //- Tracer and ballistic motion
         void prescribeVelocities();
@@ -210,7 +313,7 @@ public:
     //- Construct for the fluid's mesh, reading properties and particles
     emParticleCloud
     (
-        const incompressibleFluid& fluid,
+        incompressibleFluid& fluid,
         const word& cloudName = "emCloud"
     );
 
@@ -267,8 +370,33 @@ public:
             return returnReduce(size(), sumOp<label>());
         }
 
-        //- Advance every particle over the current time step
-        void evolve();
+        // Advancing over the current time step t -> t + dt. evolve() is
+        // beginStep(), solveParticles(), endStep(); the staggered
+        // iteration calls solveParticles() once per fluid iterate.
+
+            //- Store the state at t and the forces at t (dynamic motion)
+            void beginStep();
+
+            //- Particle sub-solve with the fluid frozen at its current
+            //  iterate; with twoWay coupling sets the fluid's reverse drag
+            iterationChange solveParticles();
+
+            //- Accept the current iterate: set velocities and track
+            void endStep();
+
+            //- Advance every particle over the current time step
+            void evolve();
+
+        //- Particle count, velocity range and momentum
+        statistics stats() const;
+
+        //- Wall time of the pair forces since the last call [s]
+        scalar pairTime();
+
+        bool twoWay() const
+        {
+            return coupling_ == couplingType::twoWay;
+        }
 
         //- Print the parity ratio L of Eqs. (3.4), (3.5) of the particles
         void printParityRatio() const;

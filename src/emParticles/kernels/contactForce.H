@@ -102,6 +102,18 @@ inline ContactModel contactModel(const std::string& name)
 }
 
 
+//- The name of a contact model, as contactModel() reads it
+inline const char* contactModelName(const ContactModel model)
+{
+    switch (model)
+    {
+        case ContactModel::overlap: return "overlap";
+        case ContactModel::Hertz: return "Hertz";
+        default: return "none";
+    }
+}
+
+
 //- Coefficients of the overlap law, Eq. (5.2)
 struct OverlapContactCoeffs
 {

@@ -8,6 +8,7 @@
 #include "emParticle.H"
 #include "checkedRead.H"
 #include "coupledPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
 #include "wedgePolyPatch.H"
@@ -238,7 +239,7 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
             // normal() points out of the domain at the face being hit
             const vector n = p.normal();
             const scalar e = e_[patchi];
-            for (vector* Up : {&p.U(), &p.U0()})
+            for (vector* Up : {&p.U(), &p.Ustep()})
             {
                 const scalar Un = (*Up & n);
                 if (Un > 0)
@@ -271,6 +272,40 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
     }
     return false;
+}
+
+
+Foam::Vector<bool> Foam::particlePatchInteraction::periodicDirections() const
+{
+    Vector<bool> periodic(false, false, false);
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    auto mark = [&periodic](const vector& d)
+    {
+        if (mag(d) > 0)
+        {
+            const vector a(cmptMag(d));
+            const direction dir =
+                a.x() >= a.y() && a.x() >= a.z() ? 0 : (a.y() >= a.z() ? 1 : 2);
+            periodic[dir] = true;
+        }
+    };
+    forAll(pbm, patchi)
+    {
+        if (type_[patchi] == interactionType::reinsert)
+        {
+            mark(translation_[patchi]);
+        }
+        else if (isA<cyclicPolyPatch>(pbm[patchi]))
+        {
+            const cyclicPolyPatch& cpp =
+                refCast<const cyclicPolyPatch>(pbm[patchi]);
+            if (cpp.separated() && cpp.separation().size())
+            {
+                mark(cpp.separation()[0]);
+            }
+        }
+    }
+    return periodic;
 }
 
 

@@ -144,6 +144,10 @@ public:
             return nReinserted_;
         }
 
+        //- The coordinate directions spanned by a cyclic (translational)
+        //  or reinsert patch pair
+        Vector<bool> periodicDirections() const;
+
         //- Total number of deposited particles (all processors)
         scalar nDeposited() const;
 };
