@@ -111,7 +111,12 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
         dimensionedVector(dimAcceleration, Zero)
     ),
     pRefCell_(0),
-    pRefValue_(0)
+    pRefValue_(0),
+    pStart_(IOobject("pStart", mesh.time().timeName(), mesh), p_),
+    forceStart_(),
+    Uprev_(U_.primitiveField()),
+    forceSolved_(),
+    solvedThisStep_(false)
 {
     if (flow_ == flowType::solved)
     {
@@ -197,6 +202,63 @@ void Foam::incompressibleFluid::solve()
         U_ = HbyA - rAU*fvc::grad(p_);
         U_.correctBoundaryConditions();
     }
+}
+
+
+void Foam::incompressibleFluid::beginStep()
+{
+    pStart_ == p_;
+    forceStart_ = particleForce_.primitiveField();
+    Uprev_ = U_.oldTime().primitiveField();
+    solvedThisStep_ = false;
+}
+
+
+void Foam::incompressibleFluid::restoreStepStart()
+{
+    U_ == U_.oldTime();
+    phi_ == phi_.oldTime();
+    p_ == pStart_;
+    particleForce_.primitiveFieldRef() = forceStart_;
+    particleForce_.correctBoundaryConditions();
+    Uprev_ = U_.primitiveField();
+    solvedThisStep_ = false;
+}
+
+
+bool Foam::incompressibleFluid::solveIterate()
+{
+    if (solvedThisStep_ && particleForce_.primitiveField() == forceSolved_)
+    {
+        return false;
+    }
+    solve();
+    forceSolved_ = particleForce_.primitiveField();
+    solvedThisStep_ = true;
+    return true;
+}
+
+
+std::pair<Foam::scalar, Foam::scalar>
+Foam::incompressibleFluid::iterateChange()
+{
+    const vectorField& U = U_.primitiveField();
+    const scalar change = gSum(mag(U - Uprev_));
+    const scalar magnitude = gSum(mag(U));
+    Uprev_ = U;
+    return {change, magnitude};
+}
+
+
+Foam::vector Foam::incompressibleFluid::momentum() const
+{
+    return rho_*gSum(mesh_.V().field()*U_.primitiveField());
+}
+
+
+Foam::vector Foam::incompressibleFluid::meanU() const
+{
+    return gSum(mesh_.V().field()*U_.primitiveField())/gSum(mesh_.V().field());
 }
 
 

@@ -45,6 +45,7 @@ SourceFiles
 #include "surfaceFields.H"
 #include "pisoControl.H"
 #include "Enum.H"
+#include <utility>
 
 namespace Foam
 {
@@ -90,6 +91,21 @@ private:
         label pRefCell_;
 
         scalar pRefValue_;
+
+        //- p at the start of the step (restored on a restart)
+        volScalarField pStart_;
+
+        //- particleForce at the start of the step
+        vectorField forceStart_;
+
+        //- U of the previous iterate of the step
+        vectorField Uprev_;
+
+        //- particleForce of the last solve, to skip a repeated one
+        vectorField forceSolved_;
+
+        //- Has solve() run in this step?
+        bool solvedThisStep_;
 
 
 public:
@@ -146,6 +162,29 @@ public:
         //- Advance U, p and phi over the current time step (prescribed
         //  flow: only the boundary conditions are re-evaluated)
         void solve();
+
+        // The staggered iteration of a step
+
+            //- Remember the state at t (call after the time increment)
+            void beginStep();
+
+            //- Back to the state at t, for a restart with another dt
+            void restoreStepStart();
+
+            //- Solve again only if the particle force changed since the
+            //  last solve of this step (else the result is identical);
+            //  returns whether it solved
+            bool solveIterate();
+
+            //- sum |U^K - U^(K-1)| and sum |U^K| over the cells, U^0 the
+            //  state at t; updates U^(K-1)
+            std::pair<scalar, scalar> iterateChange();
+
+        //- Fluid momentum, rho sum(U V) [kg m/s]
+        vector momentum() const;
+
+        //- Volume-weighted mean velocity
+        vector meanU() const;
 };
 
 } // End namespace Foam

@@ -22,19 +22,28 @@ Description
     Cells. The cell size is at least range + skin (larger for dilute
     systems, to keep about one cell per particle at most), so a pair
     partner lies in the same or one of the 26 neighbouring cells. Each
-    cell is paired with itself and the 13 cells of a half shell: every
-    pair is found exactly once. A periodic direction needs a box length of
-    at least 3 (range + skin), so that the neighbouring cells are distinct
-    and the minimum image is the only image in range; the constructor
-    checks it and throws std::invalid_argument. Outside a periodic
-    direction, particles beyond the box go to the edge cells.
+    cell is paired with itself and with those of its neighbours that come
+    before it in cell order (13 inside the box, where it is the half shell
+    behind it): every pair is found exactly once. A periodic direction
+    needs a box length of at least 3 (range + skin), so that the
+    neighbouring cells are distinct and the minimum image is the only
+    image in range; the constructor checks it and throws
+    std::invalid_argument. Outside a periodic direction, particles beyond
+    the box go to the edge cells.
 
-    Layout. A build counting-sorts the particles by cell index and stores
-    the list compressed by row over the particles in cell order: the
-    evaluation streams through it. Its reads of the caller's arrays are
-    sequential too when these are in cell order: reorder them with
-    inCellOrder() after a build, then build again (as MD codes sort their
-    particles every few hundred steps).
+    Layout. A build counting-sorts the particles by cell index (x fastest,
+    z slowest) and stores the list compressed by row over the particles in
+    cell order, a pair in the row of its later particle: every partner
+    comes before its particle. The evaluation streams through the list,
+    and when the caller's arrays are in cell order (reorder them with
+    inCellOrder() after a build, then build again, as MD codes sort their
+    particles every few hundred steps) it reads them in order too: a
+    particle's data are first read in its own row, as one stream the
+    hardware prefetches, and read again as a partner while still cached.
+    (With the partners after their particle, those one cell layer ahead
+    in z, N^(2/3) particles on, would be first read out of order from
+    memory: the cost per particle would grow threefold from N = 1e3 to
+    1e6; benchmarks/neighbourSearch.)
 
     Indices refer to the positions given at the last build: call build()
     after adding, removing or reordering particles (update() rebuilds by
@@ -335,46 +344,52 @@ class NeighbourSearch
             return index;
         }
 
-        //- The cell itself and its 13 half-shell neighbours, -1 for a
-        //  neighbour beyond a non-periodic face
-        std::array<int, 14> stencil(const int cell) const
+        //- The neighbours of a cell (of the 26 around it, wrapped across
+        //  periodic faces, none beyond other faces) that come before it
+        //  in cell order; returns their number
+        int earlierNeighbours
+        (
+            const int cell,
+            std::array<int, 26>& neighbours
+        ) const
         {
-            static const int offsets[14][3] =
+            // Index term of the offsets -1, 0, 1 in each direction, -1
+            // beyond a non-periodic face
+            int term[3][3];
+            int rest = cell;
+            int stride = 1;
+            for (int dir = 0; dir < 3; ++dir)
             {
-                {0, 0, 0}, {1, 0, 0},
-                {-1, 1, 0}, {0, 1, 0}, {1, 1, 0},
-                {-1, -1, 1}, {0, -1, 1}, {1, -1, 1},
-                {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
-                {-1, 1, 1}, {0, 1, 1}, {1, 1, 1}
-            };
-
-            const int c[3] =
-            {
-                cell % nCells_[0],
-                (cell/nCells_[0]) % nCells_[1],
-                cell/(nCells_[0]*nCells_[1])
-            };
-
-            std::array<int, 14> cells;
-            for (int s = 0; s < 14; ++s)
-            {
-                int index = 0;
-                int stride = 1;
-                for (int dir = 0; dir < 3; ++dir)
+                const int n = nCells_[dir];
+                const int c = rest % n;
+                rest /= n;
+                for (int offset = -1; offset <= 1; ++offset)
                 {
-                    const int n = nCells_[dir];
-                    const int k = c[dir] + offsets[s][dir];
-                    if ((k < 0 || k >= n) && !box_.periodic(dir))
-                    {
-                        index = -1;
-                        break;
-                    }
-                    index += stride*((k + n) % n);
-                    stride *= n;
+                    const int k = c + offset;
+                    term[dir][offset + 1] =
+                        (k >= 0 && k < n) || box_.periodic(dir)
+                      ? stride*((k + n) % n)
+                      : -1;
                 }
-                cells[s] = index;
+                stride *= n;
             }
-            return cells;
+
+            int count = 0;
+            for (const int tz : term[2])
+            {
+                for (const int ty : term[1])
+                {
+                    for (const int tx : term[0])
+                    {
+                        const int index = tx + ty + tz;
+                        if (tx >= 0 && ty >= 0 && tz >= 0 && index < cell)
+                        {
+                            neighbours[count++] = index;
+                        }
+                    }
+                }
+            }
+            return count;
         }
 
         //- Counting sort of the particles by cell
@@ -411,7 +426,29 @@ class NeighbourSearch
             }
         }
 
-        //- List the pairs closer than range + skin, cell by cell
+        //- List the particles b in [begin, end) closer than
+        //  sqrt(listRange2) to particle a (indices in cell order)
+        void listPartners
+        (
+            const int a,
+            const int begin,
+            const int end,
+            const double listRange2
+        )
+        {
+            for (int b = begin; b < end; ++b)
+            {
+                const Eigen::Vector3d r =
+                    box_.separation(sorted_[a], sorted_[b]);
+                if (r.squaredNorm() < listRange2)
+                {
+                    partners_.push_back(order_[b]);
+                }
+            }
+        }
+
+        //- List the pairs closer than range + skin, cell by cell, each in
+        //  the row of its later particle in cell order
         void findPairs()
         {
             const double listRange2 = (range_ + skin_)*(range_ + skin_);
@@ -419,37 +456,27 @@ class NeighbourSearch
 
             first_.assign(1, 0);
             partners_.clear();
+            std::array<int, 26> neighbours;
             for (int cell = 0; cell < nCells; ++cell)
             {
-                if (cellStart_[cell] == cellStart_[cell + 1])
+                const int begin = cellStart_[cell];
+                const int end = cellStart_[cell + 1];
+                if (begin == end)
                 {
                     continue;
                 }
-                const std::array<int, 14> cells = stencil(cell);
+                const int nEarlier = earlierNeighbours(cell, neighbours);
 
-                for (int a = cellStart_[cell]; a < cellStart_[cell + 1]; ++a)
+                for (int a = begin; a < end; ++a)
                 {
-                    for (int s = 0; s < 14; ++s)
+                    listPartners(a, begin, a, listRange2);
+                    for (int k = 0; k < nEarlier; ++k)
                     {
-                        if (cells[s] < 0)
-                        {
-                            continue;
-                        }
-                        const int end = cellStart_[cells[s] + 1];
-                        for
+                        const int c = neighbours[k];
+                        listPartners
                         (
-                            int b = s == 0 ? a + 1 : cellStart_[cells[s]];
-                            b < end;
-                            ++b
-                        )
-                        {
-                            const Eigen::Vector3d r =
-                                box_.separation(sorted_[a], sorted_[b]);
-                            if (r.squaredNorm() < listRange2)
-                            {
-                                partners_.push_back(order_[b]);
-                            }
-                        }
+                            a, cellStart_[c], cellStart_[c + 1], listRange2
+                        );
                     }
                     first_.push_back(static_cast<int>(partners_.size()));
                 }

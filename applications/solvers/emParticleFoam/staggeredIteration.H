@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Settings of the staggered fluid-particle iteration (SPEC.md Sec. 6),
+    read from the 'staggered' dictionary of system/fvSolution. Without the
+    dictionary each step is one fluid solve then one particle solve with
+    the fixed deltaT of controlDict (sequential coupling).
+
+Usage
+    \verbatim
+    staggered
+    {
+        tolerance       1e-3;   // TOL of w_K, (0, 1)
+        Kd              10;     // desired iterations K_d, >= 2
+        p               2;      // order p of Eq. (7.14), > 0
+        wf              1;      // weight of the fluid change, >= 0
+        wp              1;      // weight of the particle change, >= 0
+        maxDeltaT       0.05;   // dt_lim [s], default: controlDict deltaT
+        minDeltaT       1e-9;   // floor: a restart below it stops the run
+        maxGrowth       2;      // largest dt factor per step, > 1
+        minShrink       0.2;    // smallest dt factor per decision, (0, 1)
+    }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef staggeredIteration_H
+#define staggeredIteration_H
+
+#include "stepControl.H"
+#include "checkedRead.H"
+#include "fvMesh.H"
+
+namespace Foam
+{
+
+struct staggeredIteration
+{
+    bool enabled;
+    emp::StepControlCoeffs coeffs;
+    scalar wf;
+    scalar wp;
+
+    explicit staggeredIteration(const fvMesh& mesh)
+    :
+        enabled(false),
+        coeffs(),
+        wf(1),
+        wp(1)
+    {
+        const dictionary* dictPtr =
+            mesh.solutionDict().findDict("staggered");
+        if (!dictPtr)
+        {
+            return;
+        }
+        const dictionary& dict = *dictPtr;
+        enabled = true;
+        coeffs.tol = readInRange(dict, "tolerance", VSMALL, 1 - SMALL);
+        coeffs.Kd = int(readInRange(dict, "Kd", 2, 1000));
+        coeffs.p = readInRange(dict, "p", SMALL, 100, 2);
+        wf = readInRange(dict, "wf", 0, GREAT, 1);
+        wp = readInRange(dict, "wp", 0, GREAT, 1);
+        coeffs.dtMax = readInRange
+        (
+            dict, "maxDeltaT", VSMALL, GREAT, mesh.time().deltaTValue()
+        );
+        coeffs.dtMin = readInRange(dict, "minDeltaT", 0, coeffs.dtMax, 1e-9);
+        coeffs.growthMax = readInRange(dict, "maxGrowth", 1, 100, 2);
+        coeffs.shrinkMin = readInRange(dict, "minShrink", SMALL, 1, 0.2);
+        if (!(wf + wp > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "wf and wp in " << dict.name() << " are both zero: the"
+                << " iteration error would always vanish"
+                << exit(FatalIOError);
+        }
+    }
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
