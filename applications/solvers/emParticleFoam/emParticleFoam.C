@@ -31,7 +31,9 @@ Description
     Output besides fields and lagrangian/<cloud>/: the time series
     postProcessing/emParticleFoam/<startTime>/timeSeries.dat, one row per
     step: t dt K w_K restarts, mean/min/max particle velocity, mean fluid
-    velocity, particle count, fluid and particle momentum.
+    velocity, particle count, fluid and particle momentum, and the mean
+    particle velocity over the step (displacement/dt: free of the aliasing
+    of fast gyration sampled once per step).
 
 Case files
     constant/transportProperties    nu, rho, flow (incompressibleFluid.H)
@@ -125,7 +127,7 @@ int main(int argc, char *argv[])
         series()
             << "# t dt K w restarts"
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
-            << " momentumFluid(3) momentumParticles(3)" << nl;
+            << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)" << nl;
     }
 
     const scalar tStart = runTime.value();
@@ -239,6 +241,7 @@ int main(int argc, char *argv[])
             os  << ' ' << s.n;
             writeVector(os, Pf);
             writeVector(os, s.momentum);
+            writeVector(os, s.meanUstep);
             os  << nl;
             os.flush();
         }
@@ -263,7 +266,14 @@ int main(int argc, char *argv[])
 
         if (staggered.enabled)
         {
-            runTime.setDeltaT(verdict.dt);
+            // Land on endTime rather than step past it
+            const scalar left = tEnd - runTime.value();
+            scalar dt = verdict.dt;
+            if (left > 0 && dt > left*(1 - 1e-9))
+            {
+                dt = left;
+            }
+            runTime.setDeltaT(dt);
         }
     }
 

@@ -871,23 +871,29 @@ void Foam::emParticleCloud::evolve()
 
 Foam::emParticleCloud::statistics Foam::emParticleCloud::stats() const
 {
-    statistics s{0, Zero, vector::uniform(GREAT), vector::uniform(-GREAT), Zero};
+    statistics s
+    {
+        0, Zero, Zero, vector::uniform(GREAT), vector::uniform(-GREAT), Zero
+    };
     for (const emParticle& p : *this)
     {
         ++s.n;
         s.meanU += p.U();
+        s.meanUstep += p.Ustep();
         s.minU = min(s.minU, p.U());
         s.maxU = max(s.maxU, p.U());
         s.momentum += p.mass()*p.U();
     }
     reduce(s.n, sumOp<label>());
     reduce(s.meanU, sumOp<vector>());
+    reduce(s.meanUstep, sumOp<vector>());
     reduce(s.minU, minOp<vector>());
     reduce(s.maxU, maxOp<vector>());
     reduce(s.momentum, sumOp<vector>());
     if (s.n)
     {
         s.meanU /= s.n;
+        s.meanUstep /= s.n;
     }
     else
     {
@@ -983,6 +989,7 @@ void Foam::emParticleCloud::printParityRatio() const
     const scalar rhoF = fluid_.rho();
     const scalar mu = rhoF*fluid_.nu();
     scalarMinMax L, Lbound;
+    label nStill = 0;
     DynamicList<label> work;
     for (const emParticle& p : *this)
     {
@@ -991,6 +998,11 @@ void Foam::emParticleCloud::printParityRatio() const
         (
             meanOverParticle(fluid_.U(), x, p.R(), p.cell(), work)
         ));
+        if (!(vf.norm() > 0))
+        {
+            ++nStill;
+            continue;
+        }
         const scalar Re =
             emp::reynoldsNumber(p.R(), rhoF, 0.5*vf.norm(), mu);
         const scalar Cd = drag->law().Cd(Re);
@@ -1006,6 +1018,13 @@ void Foam::emParticleCloud::printParityRatio() const
     }
     reduce(L, minMaxOp<scalar>());
     reduce(Lbound, minMaxOp<scalar>());
+    reduce(nStill, sumOp<label>());
+    if (nStill == nTotal())
+    {
+        Info<< "Parity ratio L (Eq. 3.4): undefined, the fluid is at rest at"
+            << " every particle (no drag at v_p = v_f/2)" << endl;
+        return;
+    }
 
     Info<< "Parity ratio at v_p = v_f/2 over " << nTotal() << " particles:"
         << " L (Eq. 3.4) " << L.min();
@@ -1018,7 +1037,12 @@ void Foam::emParticleCloud::printParityRatio() const
     {
         Info<< " to " << Lbound.max();
     }
-    Info<< "  (L > 1: electromagnetic forces dominate drag)" << endl;
+    Info<< "  (L > 1: electromagnetic forces dominate drag)";
+    if (nStill)
+    {
+        Info<< "; undefined for " << nStill << " particles in fluid at rest";
+    }
+    Info<< endl;
 }
 
 

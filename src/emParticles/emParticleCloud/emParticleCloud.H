@@ -171,6 +171,8 @@ public:
     {
         label n;
         vector meanU;
+        //- Mean over the particles of their mean velocity over the step
+        vector meanUstep;
         vector minU;
         vector maxU;
         vector momentum;

@@ -1,0 +1,287 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Fluid-particle coupling end to end (the emParticleFoam binary on small
+    cases): momentum conservation of two-way coupling in a fully periodic
+    box, the terminal velocity of a particle released in still fluid, and
+    the staggered iteration's floor on dt.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include "emParticleCloud.H"
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+using namespace emptest;
+
+namespace
+{
+
+typedef std::pair<std::string, std::string> foamFile;
+
+const double pi = 3.14159265358979323846;
+
+//- The box of the test case with cyclic pairs on all three axes
+const char* periodicBlockMesh =
+    "scale 1;\n"
+    "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+    " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+    "blocks (hex (0 1 2 3 4 5 6 7) (10 5 5) simpleGrading (1 1 1));\n"
+    "boundary (\n"
+    " left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }\n"
+    " right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }\n"
+    " front { type cyclic; neighbourPatch back; faces ((0 1 5 4)); }\n"
+    " back { type cyclic; neighbourPatch front; faces ((3 7 6 2)); }\n"
+    " bottom { type cyclic; neighbourPatch top; faces ((0 3 2 1)); }\n"
+    " top { type cyclic; neighbourPatch bottom; faces ((4 5 6 7)); }\n"
+    ");\n";
+
+foamFile periodicField(const std::string& cls, const std::string& dims,
+    const std::string& value)
+{
+    return
+    {
+        cls,
+        "dimensions " + dims + ";\ninternalField uniform " + value + ";\n"
+        "boundaryField { \".*\" { type cyclic; } }"
+    };
+}
+
+foamFile controlDict(const std::string& endTime, const std::string& deltaT)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom startTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
+        "writeControl adjustableRunTime; writeInterval " + endTime + ";\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n"
+    };
+}
+
+foamFile fvSolutionFile(const std::string& staggered)
+{
+    return
+    {
+        "dictionary",
+        "solvers {\n"
+        " p { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }\n"
+        " pFinal { $p; }\n"
+        "}\n"
+        "PISO { momentumPredictor no; nCorrectors 2;"
+        " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
+        + staggered
+    };
+}
+
+//- Rows of the solver's time series
+std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir)
+{
+    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream ls(line);
+        std::vector<double> row;
+        double x;
+        while (ls >> x)
+        {
+            row.push_back(x);
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+//- Columns of timeSeries.dat (0-based): fluid and particle momentum
+const int fluidMomentum = 18, particleMomentum = 21;
+
+std::string fileText(const Foam::fileName& path)
+{
+    std::ifstream is(path);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+} // End anonymous namespace
+
+
+// Two-way coupling in a fully periodic box (no wall, no field): the drag
+// the particles feel is given to the fluid (Eq. 6.6), so fluid plus
+// particle momentum stays at its initial value. Three particles, one larger
+// than a cell (its drag is spread over 7 cells), start moving in fluid at
+// rest; over 0.5 s they hand over a tenth of it (more than 10 N s). The
+// staggered iteration runs with TOL 1e-8. Tolerance: 1e-9 of the initial
+// momentum (the pressure solver's 1e-12 and the iteration's TOL bound the
+// departure; measured: a few 1e-13).
+TEST(coupling, twoWayConservesMomentumInPeriodicBox)
+{
+    testCase tc
+    (
+        "momentum",
+        {
+            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+            {"system/controlDict", controlDict("0.5", "0.01")},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.02; }\n"
+            )},
+            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+                "(0 0 0)")},
+            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-2; rho 1000;"}},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
+                "forces { drag { law Chow; } }\n"
+                "initialParticles { density 5000; charge 0; gamma 0;"
+                " species 1;\n"
+                " particles (\n"
+                "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2); radius 0.25; }\n"
+                "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2); radius 0.05; }\n"
+                "  { position (1.7 0.8 0.3); U (0.2 0 0.1); radius 0.03; }\n"
+                " ); }\n"
+                "patchInteraction {}\n"}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+
+    const auto rows = timeSeries(tc.dir());
+    ASSERT_GT(rows.size(), 10u);
+    const double m1 = 5000*4.0/3.0*pi*std::pow(0.25, 3);
+    const double m2 = 5000*4.0/3.0*pi*std::pow(0.05, 3);
+    const double m3 = 5000*4.0/3.0*pi*std::pow(0.03, 3);
+    const double P0[3] =
+    {
+        m1*0.4 - m2*0.1 + m3*0.2,
+        m1*0.1 + m2*0.3,
+        -m1*0.2 + m2*0.2 + m3*0.1
+    };
+    const double P0mag =
+        std::sqrt(P0[0]*P0[0] + P0[1]*P0[1] + P0[2]*P0[2]);
+
+    double worst = 0;
+    for (const auto& row : rows)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            const double P = row[fluidMomentum + d] + row[particleMomentum + d];
+            worst = std::max(worst, std::abs(P - P0[d]));
+        }
+    }
+    EXPECT_LT(worst, 1e-9*P0mag) << "worst departure " << worst;
+
+    std::cout << "    momentum: worst departure " << worst/P0mag
+        << " of the initial momentum over " << rows.size() << " steps\n";
+
+    // The exchange is not vacuous: the fluid took up a tenth of the x1
+    // momentum (the large particle relaxes over m/(6 pi mu R) ~ 7 s)
+    const auto& last = rows.back();
+    EXPECT_GT(std::abs(last[fluidMomentum]), 0.1*std::abs(P0[0]));
+}
+
+
+// A particle released in still fluid under a constant force F = m s E
+// reaches the drag law's terminal velocity: Stokes, v_t = F/(6 pi mu R);
+// constant C_D, v_t = sqrt(2 F/(rho_f C_D pi R^2)). Fluid frozen at rest
+// (flow prescribed), force along the cyclic x1. Tolerance 1e-6 relative
+// (the approach is exponential / tanh: at the end time within 1e-8 / 4e-7).
+TEST(coupling, terminalVelocityInStillFluid)
+{
+    struct lawCase { std::string law; double s, endTime, dt; };
+    const double R = 0.01, rhoP = 5000, rhoF = 1000, mu = 1000*1e-2;
+    const double m = rhoP*4.0/3.0*pi*R*R*R;
+    for (const lawCase& lc :
+        {lawCase{"Stokes", 1e-3, 0.2, 0.005}, lawCase{"constant", 0.01, 40, 0.1}})
+    {
+        testCase tc
+        (
+            "terminal" + lc.law,
+            {
+                {"system/controlDict", controlDict
+                    (std::to_string(lc.endTime), std::to_string(lc.dt))},
+                {"constant/transportProperties", {"dictionary",
+                    "nu 1e-2; rho 1000; flow prescribed;"}},
+                {"0/U", {"volVectorField",
+                    "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+                    "boundaryField { left { type cyclic; } right { type cyclic; }"
+                    " walls { type slip; } }"}},
+                {"constant/emCloudProperties", {"dictionary",
+                    "motion dynamic;\n"
+                    "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
+                    "forces { lorentz {} drag { law " + lc.law + "; Cd 0.5; } }\n"
+                    "electricField { type uniform; value constant (1 0 0); }\n"
+                    "initialParticles { radius 0.01; density 5000;"
+                    " specificCharge " + std::to_string(lc.s) + "; gamma 0;"
+                    " species 1;\n"
+                    " particles ( { position (1 0.5 0.5); U (0 0 0); } ); }\n"
+                    "patchInteraction { walls { type rebound; e 1; } }\n"}}
+            }
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        while (c.runTime.loop())
+        {
+            c.fluid.solve();
+            cloud.evolve();
+        }
+        const double F = m*lc.s*1;
+        const double vt = lc.law == "Stokes"
+            ? F/(6*pi*mu*R)
+            : std::sqrt(2*F/(rhoF*0.5*pi*R*R));
+        ASSERT_EQ(cloud.size(), 1);
+        const Foam::emParticle& p = *cloud.begin();
+        EXPECT_NEAR(p.U().x(), vt, 1e-6*vt) << lc.law;
+        EXPECT_NEAR(p.U().y(), 0, 1e-12*vt) << lc.law;
+    }
+}
+
+
+// A tolerance the iteration cannot reach shrinks dt by restarts until the
+// floor: the run stops with an error naming minDeltaT, before any time
+// folder is written.
+TEST(coupling, unreachableToleranceStopsAtDtFloor)
+{
+    testCase tc
+    (
+        "dtFloor",
+        {
+            {"system/controlDict", controlDict("1", "0.05")},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-30; Kd 3; minDeltaT 1e-3; }\n"
+            )},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
+                "forces { drag { law Stokes; } }\n"
+                "initialParticles { radius 0.15; density 2000; charge 0;"
+                " gamma 0; species 1;\n"
+                " particles ( { position (1 0.5 0.5); U (0 0.3 0); } ); }\n"
+                "patchInteraction { walls { type rebound; e 1; } }\n"}}
+        }
+    );
+    EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0);
+    const std::string log = fileText(tc.dir()/"log.test");
+    EXPECT_NE(log.find("below minDeltaT"), std::string::npos) << log;
+    EXPECT_FALSE(Foam::isDir(tc.dir()/"1"));
+}
+
+
+// ************************************************************************* //
