@@ -134,7 +134,7 @@ int main(int argc, char *argv[])
     const scalar tEnd = runTime.endTime().value();
     const wallClock::time_point runStarted = wallClock::now();
     double fluidTime = 0, particleTime = 0, pairTime = 0;
-    label nSteps = 0;
+    label nSteps = 0, nFluidSolves = 0;
     scalar sumK = 0;
 
     Info<< "\nStarting time loop\n" << endl;
@@ -160,7 +160,10 @@ int main(int argc, char *argv[])
             for (K = 1; ; ++K)
             {
                 t = wallClock::now();
-                fluid.solveIterate();
+                if (fluid.solveIterate())
+                {
+                    ++nFluidSolves;
+                }
                 const std::pair<scalar, scalar> fc = fluid.iterateChange();
                 fluidTime += seconds(t);
 
@@ -267,20 +270,21 @@ int main(int argc, char *argv[])
         if (staggered.enabled)
         {
             // Land on endTime rather than step past it
+            // (after Time's own adjustment to the write times)
+            runTime.setDeltaT(verdict.dt);
             const scalar left = tEnd - runTime.value();
-            scalar dt = verdict.dt;
-            if (left > 0 && dt > left*(1 - 1e-9))
+            if (left > 0 && runTime.deltaTValue() > left*(1 - 1e-9))
             {
-                dt = left;
+                runTime.setDeltaT(left, false);
             }
-            runTime.setDeltaT(dt);
         }
     }
 
     Info<< nl << nSteps << " steps, mean K " << sumK/max(nSteps, 1)
         << ", wall " << seconds(runStarted) << " s (fluid " << fluidTime
-        << " s, particles " << particleTime - pairTime << " s, pairs "
-        << pairTime << " s)" << nl;
+        << " s in " << nFluidSolves << " solves, particles "
+        << particleTime - pairTime << " s, pairs " << pairTime << " s)"
+        << nl;
     runTime.printExecutionTime(Info);
     Info<< "End\n" << endl;
 
