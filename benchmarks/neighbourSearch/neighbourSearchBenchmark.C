@@ -16,19 +16,39 @@ Description
     mu_s = 0.3, mu_d = 0.2, dt = 1e-4) plus a mass-based near-field force
     with a cut-off of 2 R (1 + 0.1): interaction range 2.2 R, skin 0.2 R.
 
-    Columns, per particle:
+    Columns, times in us per particle:
         build     one build of the cell and pair lists
         eval      one evaluation: zero the forces, accumulate the pair
                   forces over the existing list (data in cell order)
         evalRnd   the same with the data in the random order of insertion
         check     update()'s displacement check when no rebuild is due
+        steps     steps per rebuild in the run below (the fastest particle
+                  moving skin/2)
+        step      what a time step pays, measured over runs to the third
+                  rebuild: the particles drift by v dt, dt = 1e-4 s (the
+                  integration's memory traffic, ~0.002 us), then update()
+                  and one evaluation; about eval + check + build/steps
         pairs     listed pairs (closer than range + skin)
         inter     interacting pairs (closer than range)
-        ratio     eval and build cost relative to N = 1e3
-        bound     memory-traffic bound of eval: bytes touched per
-                  evaluation over 37 GB/s (STREAM triad, one core)
+        ratio     eval, build and step cost relative to N = 1e3
+        bound     memory-traffic bound of eval: the bytes one evaluation
+                  touches (x, v, R, s read, F zeroed, read and written,
+                  the list read: ~146 B a particle) over the bandwidth of
+                  a triad (STREAM convention) measured on one core first
 
-    Every time is the mean of repeated calls over at least 0.5 s.
+    The bound is near 0.004 us (146 B at ~35 GB/s), not the 0.05 us once
+    estimated: the evaluation is bounded by its arithmetic, not by memory
+    traffic (at N = 1e3, in cache, two thirds of it is the pair force,
+    40 % the two std::pow calls of the near-field force). Its growth with
+    N is memory latency: with each pair listed in the row of its later
+    particle (see neighbourSearch.H) it grows by 1.4-1.8 from N = 1e3 to
+    1e6; listed in the row of the earlier particle, by 2.3-3.
+
+    Times are processor time (std::clock: the time this one thread ran)
+    and means over many calls, or over whole runs: each is the least of 5
+    means over batches of at least 0.1 s (of 2 or more runs for step).
+    Other programs on the machine only add time, by competing for the
+    core, its caches and the memory; expect 10-30 % variation even so.
 
 \*---------------------------------------------------------------------------*/
 
@@ -36,9 +56,9 @@ Description
 #include "pairForces.H"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -49,7 +69,6 @@ typedef std::vector<Eigen::Vector3d> vectorList;
 
 const double R = 1e-3;
 const double volumeFraction = 0.15;
-const double streamBandwidth = 37e9;
 
 
 //- Particle data the pair force reads
@@ -161,31 +180,101 @@ emp::PairForceCoeffs coeffs()
 }
 
 
-//- Mean seconds per call of f, over repeated calls of at least 0.5 s
-template<class Function>
-double secondsPerCall(const Function& f)
+//- Processor time [s] of the program so far
+double cpuSeconds()
 {
-    typedef std::chrono::steady_clock clock;
-    f();
-    int calls = 0;
-    const clock::time_point start = clock::now();
-    double elapsed = 0;
-    while (elapsed < 0.5)
-    {
-        f();
-        ++calls;
-        elapsed = std::chrono::duration<double>(clock::now() - start).count();
-    }
-    return elapsed/calls;
+    return double(std::clock())/CLOCKS_PER_SEC;
 }
 
 
-//- Per-particle costs [us] and counts of one N
-struct Result
+//- Seconds per call of f: the least of 5 means over batches of calls of
+//  at least 0.1 s each (after shorter batches that size the batch)
+template<class Function>
+double secondsPerCall(const Function& f)
 {
-    int n;
-    double build, eval, evalRandom, check, pairs, interacting, bound;
+    f();
+    long batch = 1;
+    double least = HUGE_VAL;
+    for (int sample = 0; sample < 5;)
+    {
+        const double start = cpuSeconds();
+        for (long k = 0; k < batch; ++k)
+        {
+            f();
+        }
+        const double elapsed = cpuSeconds() - start;
+        if (elapsed < 0.1)
+        {
+            batch *= 2;
+            continue;
+        }
+        least = std::min(least, elapsed/batch);
+        ++sample;
+    }
+    return least;
+}
+
+
+//- Bytes per second of the triad a = b + 3 c over arrays of 64 MB each
+//  (beyond the caches), counting 24 B an element as STREAM does: the
+//  best of 10 passes after one to touch the pages
+double triadBandwidth()
+{
+    const std::size_t n = std::size_t(1) << 23;
+    std::vector<double> a(n, 0), b(n, 1), c(n, 2);
+
+    double best = 0;
+    for (int pass = 0; pass < 11; ++pass)
+    {
+        const double start = cpuSeconds();
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            a[k] = b[k] + 3*c[k];
+        }
+        const double seconds = cpuSeconds() - start;
+        if (pass > 0)
+        {
+            best = std::max(best, 24.0*n/seconds);
+        }
+        std::swap(a, b);
+    }
+    return best;
+}
+
+
+//- The benchmark's pair force on i of pair i, j of the particles
+struct PairForceOf
+{
+    const Particles& p;
+    const emp::PairForceCoeffs& c;
+
+    Eigen::Vector3d operator()
+    (
+        const int i,
+        const int j,
+        const Eigen::Vector3d& r
+    ) const
+    {
+        return emp::pairForce
+        (
+            r, p.v[j] - p.v[i], p.R[i], p.R[j], p.s[i]*p.s[j], c
+        );
+    }
 };
+
+
+//- Zero F, then add the pair forces of p over search's list
+void evaluate
+(
+    const emp::NeighbourSearch& search,
+    const Particles& p,
+    const emp::PairForceCoeffs& c,
+    vectorList& F
+)
+{
+    std::fill(F.begin(), F.end(), Eigen::Vector3d::Zero());
+    search.accumulatePairForces(p.x, PairForceOf{p, c}, F);
+}
 
 
 //- Seconds per evaluation of the pair forces of p over search's list
@@ -197,24 +286,90 @@ double evaluationTime
 )
 {
     vectorList F(p.x.size());
-    const auto force = [&](const int i, const int j, const Eigen::Vector3d& r)
-    {
-        return emp::pairForce(r, p.v[j] - p.v[i], p.R[i], p.R[j],
-            p.s[i]*p.s[j], c);
-    };
-
-    return secondsPerCall
-    (
-        [&]()
-        {
-            std::fill(F.begin(), F.end(), Eigen::Vector3d::Zero());
-            search.accumulatePairForces(p.x, force, F);
-        }
-    );
+    return secondsPerCall([&]() { evaluate(search, p, c, F); });
 }
 
 
-Result measure(const int n)
+//- Move the particles by v dt, wrapped back into the periodic cube of
+//  side L: the time integration of a run, reduced to its memory traffic
+void drift(Particles& p, const double dt, const double L)
+{
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        Eigen::Vector3d& x = p.x[i];
+        x += dt*p.v[i];
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            if (x[dir] < 0)
+            {
+                x[dir] += L;
+            }
+            else if (x[dir] >= L)
+            {
+                x[dir] -= L;
+            }
+        }
+    }
+}
+
+
+//- Seconds per step and steps per build of runs from the particles at
+//  start: each step drift(), update() and an evaluation, to the third
+//  rebuild; the least mean of at least 2 runs and 0.5 s
+struct StepCost
+{
+    double seconds, stepsPerBuild;
+};
+
+StepCost stepCost
+(
+    emp::NeighbourSearch& search,
+    const Particles& start,
+    const emp::PairForceCoeffs& c
+)
+{
+    const double L = search.box().length()[0];
+    const int buildsPerRun = 3;
+    Particles p(start);
+    vectorList F(p.x.size());
+
+    StepCost least = {HUGE_VAL, 0};
+    double total = 0;
+    for (int run = 0; run < 2 || total < 0.5; ++run)
+    {
+        p.x = start.x;
+        search.build(p.x);
+        const int lastBuild = search.nBuilds() + buildsPerRun;
+        const double runStart = cpuSeconds();
+        long steps = 0;
+        while (search.nBuilds() < lastBuild)
+        {
+            drift(p, c.friction.dt, L);
+            search.update(p.x);
+            evaluate(search, p, c, F);
+            ++steps;
+        }
+        const double seconds = cpuSeconds() - runStart;
+        total += seconds;
+        if (seconds/steps < least.seconds)
+        {
+            least = {seconds/steps, double(steps)/buildsPerRun};
+        }
+    }
+    return least;
+}
+
+
+//- Per-particle costs [us] and counts of one N
+struct Result
+{
+    int n;
+    double build, eval, evalRandom, check, stepsPerBuild, step;
+    double pairs, interacting, bound;
+};
+
+
+Result measure(const int n, const double bandwidth)
 {
     const emp::PairForceCoeffs c = coeffs();
     const double L = boxLength(n);
@@ -249,9 +404,17 @@ Result measure(const int n)
     // start of each particle, one partner index per listed pair
     const double bytes = n*(24 + 24 + 8 + 8 + 24 + 48 + 4 + 4)
         + 4.0*search.nPairs();
-    r.bound = bytes/streamBandwidth;
+    r.bound = bytes/bandwidth;
 
-    for (double* t : {&r.build, &r.eval, &r.evalRandom, &r.check, &r.bound})
+    const StepCost run = stepCost(search, p, c);
+    r.step = run.seconds;
+    r.stepsPerBuild = run.stepsPerBuild;
+
+    for
+    (
+        double* t
+      : {&r.build, &r.eval, &r.evalRandom, &r.check, &r.step, &r.bound}
+    )
     {
         *t *= 1e6/n;
     }
@@ -263,35 +426,37 @@ Result measure(const int n)
 
 int main()
 {
+    const double bandwidth = triadBandwidth();
     std::printf
     (
         "Neighbour search + pair forces, one thread, volume fraction %.2f,"
         " range 2.2 R, skin 0.2 R\n"
-        "times in us per particle; ratio = cost / cost at N = 1e3\n\n",
-        volumeFraction
+        "times in us per particle; ratio = cost / cost at N = 1e3;"
+        " bound at a triad bandwidth of %.1f GB/s\n\n",
+        volumeFraction, bandwidth/1e9
     );
     std::printf
     (
-        "%8s %5s %8s %8s %8s %8s %6s %6s %10s %11s %8s\n",
-        "N", "phi", "build", "eval", "evalRnd", "check", "pairs", "inter",
-        "ratioEval", "ratioBuild", "bound"
+        "%8s %5s %7s %7s %7s %7s %5s %7s %6s %6s %9s %10s %9s %7s\n",
+        "N", "phi", "build", "eval", "evalRnd", "check", "steps", "step",
+        "pairs", "inter", "ratioEval", "ratioBuild", "ratioStep", "bound"
     );
 
-    Result base = {0, 0, 0, 0, 0, 0, 0, 0};
+    Result base = {};
     for (const int n : {1000, 10000, 100000, 1000000})
     {
-        const Result r = measure(n);
+        const Result r = measure(n, bandwidth);
         if (n == 1000)
         {
             base = r;
         }
         std::printf
         (
-            "%8d %5.2f %8.4f %8.4f %8.4f %8.4f %6.3f %6.3f %10.2f %11.2f"
-            " %8.4f\n",
+            "%8d %5.2f %7.4f %7.4f %7.4f %7.4f %5.1f %7.4f %6.3f %6.3f"
+            " %9.2f %10.2f %9.2f %7.4f\n",
             r.n, volumeFraction, r.build, r.eval, r.evalRandom, r.check,
-            r.pairs, r.interacting, r.eval/base.eval, r.build/base.build,
-            r.bound
+            r.stepsPerBuild, r.step, r.pairs, r.interacting,
+            r.eval/base.eval, r.build/base.build, r.step/base.step, r.bound
         );
         std::fflush(stdout);
     }

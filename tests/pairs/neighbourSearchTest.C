@@ -5,7 +5,8 @@
 -------------------------------------------------------------------------------
 Description
     Tests of neighbourSearch.H: the cell and Verlet pair lists against the
-    direct all-pairs sum (Sec. 7.3, Remark 1), and the rebuild policy.
+    direct all-pairs sum (Sec. 7.3, Remark 1), the rebuild policy and the
+    layout of the list (partners before their particle in cell order).
 
     Force tolerance. A particle's force is a sum of at most ~20 pair
     forces, added in another order by the list than by the direct loop:
@@ -368,6 +369,68 @@ TEST(neighbourSearch, cellOrderGivesSameForces)
     for (std::size_t a = 0; a < F.size(); ++a)
     {
         ASSERT_LE((Fsorted[a] - expected[a]).norm(), relTol*S[a]);
+    }
+}
+
+
+// Data in cell order (inCellOrder, then a rebuild): the pairs come row by
+// row in increasing i, each partner j before its particle (j < i), so an
+// evaluation reads each particle's data first in its own row, in order.
+TEST(neighbourSearch, partnersComeBeforeTheirParticleInCellOrder)
+{
+    const emp::PairForceCoeffs c = allOn();
+    const emp::Box box({0, 0, 0}, {30, 27, 24.2}, {{true, false, true}});
+    emp::NeighbourSearch search(box, emp::interactionRange(1, c), 0.3);
+    const Particles p(2000, box, 7);
+    search.build(p.x);
+    const vectorList x = search.inCellOrder(p.x);
+    search.build(x);
+
+    int lastRow = -1;
+    int outOfOrder = 0;
+    int partnersAfter = 0;
+    search.forEachPair
+    (
+        x,
+        [&](const int i, const int j, const Eigen::Vector3d&)
+        {
+            outOfOrder += i < lastRow;
+            partnersAfter += j >= i;
+            lastRow = i;
+        }
+    );
+    EXPECT_GT(lastRow, 0);
+    EXPECT_EQ(outOfOrder, 0);
+    EXPECT_EQ(partnersAfter, 0);
+}
+
+
+// Periodic directions of exactly 3 cells, where the neighbours of a cell
+// wrap onto all other cells (and "before" in cell order is every one of
+// them for the last cell): still the very pairs and forces of the direct
+// loop, each pair once, also with a closed direction of one cell.
+TEST(neighbourSearch, equalsDirectSumWithThreePeriodicCells)
+{
+    const emp::PairForceCoeffs c = allOn();
+    const double range = emp::interactionRange(1, c);
+
+    const emp::Box boxes[] =
+    {
+        emp::Box({0, 0, 0}, {8.5, 8.5, 8.5}, {{true, true, true}}),
+        emp::Box({0, 0, 0}, {8.5, 2, 9}, {{true, false, true}})
+    };
+
+    for (const emp::Box& box : boxes)
+    {
+        const Particles p(400, box, 8);
+        const PairForceOf force{p, c};
+        const DirectSums direct(box, range, p, force);
+        emp::NeighbourSearch search(box, range, 0.3);
+        search.build(p.x);
+        EXPECT_EQ(search.nCells()[0], 3);
+        EXPECT_EQ(search.nCells()[2], 3);
+        EXPECT_GT(direct.pairs.size(), 400u);
+        compareWithDirect(search, p, direct, force);
     }
 }
 

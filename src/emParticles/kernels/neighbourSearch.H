@@ -32,18 +32,18 @@ Description
     the box go to the edge cells.
 
     Layout. A build counting-sorts the particles by cell index (x fastest,
-    z slowest) and stores the list compressed by row over the particles in
-    cell order, a pair in the row of its later particle: every partner
-    comes before its particle. The evaluation streams through the list,
-    and when the caller's arrays are in cell order (reorder them with
-    inCellOrder() after a build, then build again, as MD codes sort their
-    particles every few hundred steps) it reads them in order too: a
-    particle's data are first read in its own row, as one stream the
-    hardware prefetches, and read again as a partner while still cached.
-    (With the partners after their particle, those one cell layer ahead
-    in z, N^(2/3) particles on, would be first read out of order from
-    memory: the cost per particle would grow threefold from N = 1e3 to
-    1e6; benchmarks/neighbourSearch.)
+    z slowest; stable, so data in cell order keep their order) and stores
+    the list compressed by row over the particles in cell order, each pair
+    in the row of its later particle: every partner comes before its
+    particle. The evaluation streams through the list; when the caller's
+    arrays are in cell order too (reorder them with inCellOrder() after a
+    build, then build again, as MD codes sort their particles every few
+    hundred steps), it reads each particle's data first in the particle's
+    own row, one sequential stream the hardware prefetches, and again as a
+    partner while still in cache. Listed the other way round, a particle
+    is first read as the partner of one a cell layer (N^(2/3) particles)
+    before it, far ahead of the stream, from memory: the cost per particle
+    then grew threefold from N = 1e3 to 1e6 (benchmarks/neighbourSearch).
 
     Indices refer to the positions given at the last build: call build()
     after adding, removing or reordering particles (update() rebuilds by
@@ -495,10 +495,16 @@ class NeighbourSearch
                 return true;
             }
 
+            // The minimum image of a displacement is never longer than the
+            // displacement: only one past the limit needs it
             const double limit2 = 0.25*skin_*skin_;
             for (std::size_t i = 0; i < x.size(); ++i)
             {
-                if (box_.separation(x0_[i], x[i]).squaredNorm() > limit2)
+                if
+                (
+                    (x[i] - x0_[i]).squaredNorm() > limit2
+                 && box_.separation(x0_[i], x[i]).squaredNorm() > limit2
+                )
                 {
                     return true;
                 }
