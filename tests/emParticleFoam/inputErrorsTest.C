@@ -117,6 +117,20 @@ TEST(inputErrors, overlappingParticles)
 }
 
 
+// An overlap across the cyclic pair x1 = 0 | 2 is one too (minimum image):
+// centres 2 - 1.9995 + 0.0008 = 0.0013 m apart, R_i + R_j = 0.002 m
+TEST(inputErrors, overlapAcrossPeriodicPatch)
+{
+    const std::string msg = cloudError("overlapPeriodic", withParticle
+        (
+            "{ position (0.0008 0.5 0.5); U (0 0 0); }\n"
+            "{ position (1.9995 0.5 0.5); U (0 0 0); }",
+            defaults
+        ));
+    EXPECT_NE(msg.find("particles 0 and 1"), std::string::npos) << msg;
+}
+
+
 TEST(inputErrors, particleOutsideMesh)
 {
     const std::string msg = cloudError("outside", withParticle

@@ -96,7 +96,7 @@ void Foam::emParticleCloud::injectInitialParticles(const dictionary& dict)
 
 void Foam::emParticleCloud::checkOverlaps() const
 {
-    // All-pairs over the gathered particles: initial clouds only
+    // Over the particles gathered on the master: initial clouds only
     const label me = Pstream::myProcNo();
     List<List<vector>> centres(Pstream::nProcs());
     List<scalarList> radii(Pstream::nProcs());
@@ -116,6 +116,12 @@ void Foam::emParticleCloud::checkOverlaps() const
     Pstream::gatherList(radii);
     Pstream::gatherList(ids);
 
+    // Minimum image across the periodic (cyclic, reinsert) directions when
+    // the mesh fills its bounding box
+    const boundBox& bb = mesh_.bounds();
+    const bool boxMesh =
+        mag(gSum(mesh_.V()) - bb.volume()) <= 1e-9*bb.volume();
+
     if (!Pstream::master())
     {
         return;
@@ -127,22 +133,54 @@ void Foam::emParticleCloud::checkOverlaps() const
     const labelList id(ListListOps::combine<labelList>
         (ids, accessOp<labelList>()));
 
-    label nOverlaps = 0;
-    OStringStream pairs;
+    const Vector<bool> periodic =
+        boxMesh ? patchInteraction_.periodicDirections()
+                : Vector<bool>(false, false, false);
+    const emp::Box box
+    (
+        toEigen(bb.min()),
+        toEigen(bb.max()),
+        {periodic.x(), periodic.y(), periodic.z()}
+    );
+    std::vector<Eigen::Vector3d> xe(x.size());
+    scalar Rmax = 0;
     forAll(x, i)
     {
-        for (label j = i + 1; j < x.size(); ++j)
+        xe[i] = toEigen(x[i]);
+        Rmax = max(Rmax, R[i]);
+    }
+
+    label nOverlaps = 0;
+    OStringStream pairs;
+    auto visit = [&](const int i, const int j, const Eigen::Vector3d& rij)
+    {
+        const scalar d = rij.norm();
+        if (d < R[i] + R[j] && nOverlaps++ < 10)
         {
-            if (mag(x[i] - x[j]) < R[i] + R[j])
-            {
-                if (nOverlaps++ < 10)
-                {
-                    pairs<< "    particles " << id[i] << " and " << id[j]
-                        << ": distance " << mag(x[i] - x[j])
-                        << " < R_i + R_j = " << R[i] + R[j] << nl;
-                }
-            }
+            pairs<< "    particles " << id[i] << " and " << id[j]
+                << ": distance " << d << " < R_i + R_j = " << R[i] + R[j]
+                << nl;
         }
+    };
+    const scalar range = max(2*Rmax, SMALL);
+    bool searched = false;
+    if (x.size() > 1000)
+    {
+        try
+        {
+            emp::NeighbourSearch search(box, range, 0);
+            search.build(xe);
+            search.forEachPair(xe, visit);
+            searched = true;
+        }
+        catch (const std::invalid_argument&)
+        {
+            // A periodic box shorter than 3 ranges: the direct sum below
+        }
+    }
+    if (!searched)
+    {
+        emp::forEachPairDirect(box, range, xe, visit);
     }
 
     if (nOverlaps)
