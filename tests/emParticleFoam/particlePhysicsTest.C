@@ -284,12 +284,7 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
     B.setTime(0);
 
     const Foam::vector x = p.position(), v = Foam::Zero, Uf = Foam::Zero;
-    emp::LinearizedForce F;
-    F.Q = 0;
-    F.B.setZero();
-    F.beta = 0;
-    F.u.setZero();
-    F.Fexplicit.setZero();
+    emp::LinearizedForce F = emp::noForce();
     cloud.forcePtr("magnetization")->add({p, x, v, p.cell(), Uf}, F);
 
     const double h = 1e-5, gamma = 2e-3;
@@ -322,7 +317,7 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
     foamCase cu(tcu.dir());
     Foam::emParticleCloud cloudU(cu.fluid);
     const Foam::emParticle& pu = only(cloudU);
-    F.Fexplicit.setZero();
+    F = emp::noForce();
     cloudU.forcePtr("magnetization")->add({pu, x, v, pu.cell(), Uf}, F);
     EXPECT_EQ(F.Fexplicit.norm(), 0);
 }

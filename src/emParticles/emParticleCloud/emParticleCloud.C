@@ -581,12 +581,7 @@ emp::LinearizedForce Foam::emParticleCloud::linearizedForce
     const vector& Uf
 ) const
 {
-    emp::LinearizedForce F;
-    F.Q = 0;
-    F.B.setZero();
-    F.beta = 0;
-    F.u.setZero();
-    F.Fexplicit.setZero();
+    emp::LinearizedForce F = emp::noForce();
 
     const particleForceInput in{p, x, v, p.cell(), Uf};
     for (const particleForce& f : forces_)

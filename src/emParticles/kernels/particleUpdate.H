@@ -88,6 +88,17 @@ struct LinearizedForce
 };
 
 
+//- The zero force, to accumulate the parts into
+inline LinearizedForce noForce()
+{
+    return
+    {
+        0, Eigen::Vector3d::Zero(), 0, Eigen::Vector3d::Zero(),
+        Eigen::Vector3d::Zero()
+    };
+}
+
+
 //- Value of the linearized force at velocity v
 inline Eigen::Vector3d linearizedForce
 (
