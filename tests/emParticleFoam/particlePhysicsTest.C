@@ -485,7 +485,7 @@ TEST(particlePhysics, unnamedEffectsAreNotConstructed)
     EXPECT_EQ(cloud.forcePtr("magnetization"), nullptr);
     EXPECT_NE(cloud.forcePtr("drag"), nullptr);
     EXPECT_EQ(cloud.nExternalFields(), 0);
-    EXPECT_NE(text.find("not simulated: lorentz magnetization"),
+    EXPECT_NE(text.find("not simulated: lorentz magnetization pairInteractions"),
         std::string::npos) << text;
 }
 
@@ -582,6 +582,86 @@ TEST(particlePhysics, reinsertOntoNonPlanarPatchIsAnError)
     }
     EXPECT_NE(message.find("walls"), std::string::npos) << message;
     EXPECT_NE(message.find("not planar"), std::string::npos) << message;
+}
+
+
+// Pair contact through the cloud (Eqs. 5.2-5.4, overlap law): two equal
+// particles approach head-on along x1, touch, and separate. No drag, a
+// frozen fluid: total momentum is conserved to round-off (1e-15 kg m/s,
+// the pair force is antisymmetric bit for bit); the bounce is elastic up to
+// the trapezoidal rule's energy error O((omega dt)^2), omega ~ 160 1/s at
+// the deepest overlap, (omega dt)^2 = 1e-3 at dt = 2e-4 s: tolerance 1e-4
+// on the kinetic energy gained (1.2e-3 at dt = 1e-3); and the pair is found
+// across the cyclic x1 pair too (the second run places the particles on
+// both sides of x1 = 0 | 2).
+TEST(particlePhysics, headOnContactThroughTheCloud)
+{
+    struct pairCase { std::string name, xa, xb; };
+    for (const pairCase& pc :
+        {
+            pairCase{"contact", "(0.9 0.5 0.5)", "(1.1 0.5 0.5)"},
+            pairCase{"contactPeriodic", "(1.9 0.5 0.5)", "(0.1 0.5 0.5)"}
+        })
+    {
+        testCase tc
+        (
+            pc.name,
+            {
+                {"system/controlDict", controlDict("2", "2e-4")},
+                {"constant/transportProperties", prescribedFlow()},
+                {"0/U", uniformU("(0 0 0)")},
+                {"constant/emCloudProperties", {"dictionary",
+                    cloudProperties
+                    (
+                        "dynamic",
+                        "{ position " + pc.xa + "; U (0.1 0 0); }\n"
+                        "{ position " + pc.xb + "; U (-0.1 0 0); }",
+                        "walls { type rebound; e 1; }",
+                        "radius 0.05; density 1000; charge 0; gamma 0;"
+                        " species 1;"
+                    )
+                  + "integration { phi 0.5; tolerance 1e-14;"
+                    " maxIterations 100; }\n"
+                    "forces {}\n"
+                    "pairInteractions { contact { model overlap; Kp 1e6;"
+                    " pp 1; } }\n"}}
+            }
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        const double m = 1000*4.0/3.0*pi*std::pow(0.05, 3);
+        const double E0 = 2*0.5*m*0.1*0.1;
+        double minGap = 1;
+        while (c.runTime.loop())
+        {
+            c.fluid.solve();
+            cloud.evolve();
+            Foam::vector P(Foam::Zero);
+            std::vector<Foam::point> x;
+            for (const Foam::emParticle& p : cloud)
+            {
+                P += p.mass()*p.U();
+                x.push_back(p.position());
+            }
+            ASSERT_LT(Foam::mag(P), 1e-15) << pc.name << " t " << c.runTime.value();
+            double d = std::abs(x[0].x() - x[1].x());
+            d = std::min(d, 2 - d);
+            minGap = std::min(minGap, d - 0.1);
+        }
+
+        // They touched and bounced: velocities reversed, energy not gained
+        EXPECT_LT(minGap, 0) << pc.name;
+        double E = 0;
+        for (const Foam::emParticle& p : cloud)
+        {
+            E += 0.5*p.mass()*Foam::magSqr(p.U());
+            EXPECT_LT(p.U().x()*(p.id() == 0 ? 1 : -1), 0) << pc.name;
+        }
+        std::cout << "    " << pc.name << ": kinetic energy after/before - 1 = "
+            << E/E0 - 1 << '\n';
+        EXPECT_LE(E, E0*(1 + 1e-4)) << pc.name;
+        EXPECT_GT(E, 0.9*E0) << pc.name;
+    }
 }
 
 
