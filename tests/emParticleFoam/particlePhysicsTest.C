@@ -176,6 +176,34 @@ TEST(particlePhysics, uniformElectricFieldAccelerates)
 }
 
 
+// A time-varying field through OpenFOAM's Function1: E(t) = (t, 0, 0) V/m
+// as a table, q/m = 1 C/kg, from rest: v1(t) = t^2/2. The trapezoidal rule
+// integrates a force linear in t exactly: v1(1) = 0.5 to 1e-12.
+TEST(particlePhysics, timeVaryingUniformField)
+{
+    testCase tc
+    (
+        "function1",
+        {
+            {"system/controlDict", controlDict("1", "0.01")},
+            {"constant/transportProperties", prescribedFlow()},
+            {"0/U", uniformU("(0 0 0)")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (0.5 0.5 0.5); U (0 0 0); }",
+                "lorentz {}",
+                "electricField { type uniform;"
+                " value table ((0 (0 0 0)) (10 (10 0 0))); }"
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    run(c, cloud);
+    EXPECT_NEAR(only(cloud).U().x(), 0.5, 1e-12);
+}
+
+
 // Stokes relaxation (SPEC.md Sec. 1): in a uniform flow u, with Stokes drag
 // 6 pi mu R (u - v), v = u (1 - exp(-t/tau)), tau = m/(6 pi mu R).
 // rho_p = 5000, R = 1 mm, mu = 1000*1e-5 = 0.01: tau = 0.1111 s. Over
