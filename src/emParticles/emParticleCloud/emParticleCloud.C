@@ -121,6 +121,9 @@ void Foam::emParticleCloud::checkOverlaps() const
     const boundBox& bb = mesh_.bounds();
     const bool boxMesh =
         mag(gSum(mesh_.V()) - bb.volume()) <= 1e-9*bb.volume();
+    const Vector<bool> periodic =
+        boxMesh ? patchInteraction_.periodicDirections()
+                : Vector<bool>(false, false, false);
 
     if (!Pstream::master())
     {
@@ -133,9 +136,6 @@ void Foam::emParticleCloud::checkOverlaps() const
     const labelList id(ListListOps::combine<labelList>
         (ids, accessOp<labelList>()));
 
-    const Vector<bool> periodic =
-        boxMesh ? patchInteraction_.periodicDirections()
-                : Vector<bool>(false, false, false);
     const emp::Box box
     (
         toEigen(bb.min()),
@@ -218,13 +218,6 @@ void Foam::emParticleCloud::readPairInteractions()
     const dictionary& dict = *dictPtr;
     withPairs_ = true;
 
-    if (Pstream::parRun())
-    {
-        FatalIOErrorInFunction(dict)
-            << "pairInteractions (" << dict.name() << ") are not supported"
-            << " in parallel runs yet" << exit(FatalIOError);
-    }
-
     // Contact
     const dictionary& contact = dict.subDict("contact");
     const word model = contact.get<word>("model");
@@ -283,20 +276,13 @@ void Foam::emParticleCloud::readPairInteractions()
         pairCoeffs_.nearField.cutoff = readPositive(*nf, "cutoff");
     }
 
-    // Near-field weights s_i of each particle (constant over the run)
-    pR_.clear();
-    pw_.clear();
+    nearFieldBasis_ = basis;
     scalar Rmax = 0;
     for (const emParticle& p : *this)
     {
-        pR_.push_back(p.R());
-        pw_.push_back
-        (
-            nf ? emp::nearFieldStrength(basis, p.R(), p.mass(), p.Q(), p.c())
-               : 1.0
-        );
         Rmax = max(Rmax, p.R());
     }
+    reduce(Rmax, maxOp<scalar>());
 
     // The box and its periodic directions
     const boundBox& bb = mesh_.bounds();
@@ -462,6 +448,9 @@ Foam::emParticleCloud::emParticleCloud
     withPairs_(false),
     pairCoeffs_(),
     search_(),
+    nearFieldBasis_(emp::NearFieldBasis::mass),
+    pairOffset_(0),
+    rebuildSearch_(true),
     pairTime_(0),
     maxIterationsUsed_(0),
     nNotConverged_(0),
@@ -599,22 +588,67 @@ void Foam::emParticleCloud::evaluatePairForces
 )
 {
     const clock_t started = std::clock();
-    const std::size_t n = s.size();
-    px_.resize(n);
-    pv_.resize(n);
-    pF_.assign(n, Eigen::Vector3d::Zero());
-    for (std::size_t i = 0; i < n; ++i)
+    const label n = label(s.size());
+
+    if (Pstream::parRun())
     {
-        px_[i] = s[i].r;
-        pv_[i] = s[i].v;
+        // Every processor gets every particle, in processor order
+        const label me = Pstream::myProcNo();
+        List<List<vector>> x(Pstream::nProcs()), v(Pstream::nProcs());
+        List<scalarList> R(Pstream::nProcs()), w(Pstream::nProcs());
+        x[me].setSize(n);
+        v[me].setSize(n);
+        R[me].setSize(n);
+        w[me].setSize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            x[me][i] = toFoam(s[i].r);
+            v[me][i] = toFoam(s[i].v);
+            R[me][i] = localR_[i];
+            w[me][i] = localW_[i];
+        }
+        Pstream::gatherList(x);
+        Pstream::scatterList(x);
+        Pstream::gatherList(v);
+        Pstream::scatterList(v);
+        Pstream::gatherList(R);
+        Pstream::scatterList(R);
+        Pstream::gatherList(w);
+        Pstream::scatterList(w);
+
+        px_.clear();
+        pv_.clear();
+        pR_.clear();
+        pw_.clear();
+        forAll(x, proci)
+        {
+            if (proci == me)
+            {
+                pairOffset_ = label(px_.size());
+            }
+            forAll(x[proci], i)
+            {
+                px_.push_back(toEigen(x[proci][i]));
+                pv_.push_back(toEigen(v[proci][i]));
+                pR_.push_back(R[proci][i]);
+                pw_.push_back(w[proci][i]);
+            }
+        }
     }
-    if (pR_.size() != n)
+    else
     {
-        FatalErrorInFunction
-            << "The cloud has " << n << " particles, the pair data "
-            << pR_.size() << ": pair interactions do not support injection"
-            << exit(FatalError);
+        px_.resize(n);
+        pv_.resize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            px_[i] = s[i].r;
+            pv_[i] = s[i].v;
+        }
+        pR_ = localR_;
+        pw_ = localW_;
+        pairOffset_ = 0;
     }
+    pF_.assign(px_.size(), Eigen::Vector3d::Zero());
 
     pairCoeffs_.friction.dt = dt;
     const emp::PairForceCoeffs& coeffs = pairCoeffs_;
@@ -622,7 +656,15 @@ void Foam::emParticleCloud::evaluatePairForces
     const std::vector<double>& R = pR_;
     const std::vector<double>& w = pw_;
 
-    search_->update(px_);
+    if (rebuildSearch_)
+    {
+        search_->build(px_);
+        rebuildSearch_ = false;
+    }
+    else
+    {
+        search_->update(px_);
+    }
     search_->accumulatePairForces
     (
         px_,
@@ -714,6 +756,26 @@ void Foam::emParticleCloud::beginStep()
     }
     end_ = start_;
 
+    if (withPairs_)
+    {
+        localR_.clear();
+        localW_.clear();
+        for (const emParticle& p : *this)
+        {
+            localR_.push_back(p.R());
+            localW_.push_back
+            (
+                pairCoeffs_.withNearField
+              ? emp::nearFieldStrength
+                (
+                    nearFieldBasis_, p.R(), p.mass(), p.Q(), p.c()
+                )
+              : 1.0
+            );
+        }
+        rebuildSearch_ = rebuildSearch_ || Pstream::parRun();
+    }
+
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(t0);
     if (withPairs_)
@@ -728,7 +790,7 @@ void Foam::emParticleCloud::beginStep()
             linearizedForce(p, p.position(), p.U(), Uf0_[i]);
         if (withPairs_)
         {
-            F.Fexplicit += pF_[i];
+            F.Fexplicit += pF_[pairOffset_ + i];
         }
         F0_[i] = emp::linearizedForce(F, start_[i].v);
         drag0_[i] = F.beta*(F.u - start_[i].v);
@@ -787,7 +849,8 @@ Foam::emParticleCloud::solveParticles()
         List<bool> converged(n, false);
         label nUnconverged = n;
         label iter = 0;
-        while (nUnconverged && iter++ < controls_.maxIterations)
+        bool iterate = true;
+        while (iterate && iter++ < controls_.maxIterations)
         {
             if (withPairs_)
             {
@@ -808,7 +871,7 @@ Foam::emParticleCloud::solveParticles()
                 );
                 if (withPairs_)
                 {
-                    F1[i].Fexplicit += pF_[i];
+                    F1[i].Fexplicit += pF_[pairOffset_ + i];
                 }
                 const emp::ParticleState trial = emp::particleUpdate
                 (
@@ -824,6 +887,12 @@ Foam::emParticleCloud::solveParticles()
                     ++nUnconverged;
                 }
             }
+            // With pair forces every processor iterates alike (each
+            // evaluation exchanges the particles)
+            iterate =
+                withPairs_
+              ? returnReduce(nUnconverged, sumOp<label>()) > 0
+              : nUnconverged > 0;
         }
         maxIterationsUsed_ = max(maxIterationsUsed_, iter);
         nNotConverged_ = max(nNotConverged_, nUnconverged);

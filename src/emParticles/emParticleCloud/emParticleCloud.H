@@ -106,7 +106,10 @@ Usage
     is exactly what the particles lose.
 
     Pair interactions need an axis-aligned box mesh; a direction is periodic
-    for them when a cyclic or reinsert patch pair spans it. Serial only.
+    for them when a cyclic or reinsert patch pair spans it. In parallel
+    every processor evaluates the pairs over all particles (gathered), so
+    pairs across processor boundaries are found exactly once, as in serial;
+    this costs an all-to-all exchange per evaluation.
 
     With 'trajectories', postProcessing/<cloudName>/<startTime>/
     trajectories.dat receives one row per particle every 'interval' steps
@@ -221,9 +224,21 @@ private:
 
             autoPtr<emp::NeighbourSearch> search_;
 
-            //- Work arrays of the pair-force evaluation
+            //- Basis of the near-field weights
+            emp::NearFieldBasis nearFieldBasis_;
+
+            //- Radius and near-field weight of this processor's particles
+            std::vector<double> localR_, localW_;
+
+            //- Work arrays of the pair-force evaluation: all particles of
+            //  all processors, this processor's from pairOffset_ on
             std::vector<Eigen::Vector3d> px_, pv_, pF_;
             std::vector<double> pR_, pw_;
+            label pairOffset_;
+
+            //- Rebuild the lists at the next evaluation (the particles
+            //  may have changed processor: their order changed)
+            bool rebuildSearch_;
 
 
         // State of the step being computed (dynamic motion), in cloud order

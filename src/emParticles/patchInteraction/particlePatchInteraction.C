@@ -305,6 +305,11 @@ Foam::Vector<bool> Foam::particlePatchInteraction::periodicDirections() const
             }
         }
     }
+    // A cyclic pair may lie on other processors only
+    for (direction dir = 0; dir < 3; ++dir)
+    {
+        reduce(periodic[dir], orOp<bool>());
+    }
     return periodic;
 }
 

@@ -1,0 +1,140 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    A parallel run equals the serial one: two particles collide head-on
+    across the processor boundary of a 2-way decomposition (x1 = 1), then
+    cross the cyclic pair; the solver's time series (reduced particle
+    velocity range and momentum, every step) must match to 1e-12.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+using namespace emptest;
+
+namespace
+{
+
+std::vector<std::vector<double>> series(const Foam::fileName& dir)
+{
+    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream ls(line);
+        std::vector<double> row;
+        double x;
+        while (ls >> x)
+        {
+            row.push_back(x);
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+std::string text(const Foam::fileName& path)
+{
+    std::ifstream is(path);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+} // End anonymous namespace
+
+
+TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
+{
+    const std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom startTime; startTime 0;\n"
+            "stopAt endTime; endTime 1.5; deltaT 1e-3;\n"
+            "writeControl runTime; writeInterval 1.5; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 10;\n"
+            "runTimeModifiable false; logInterval 500;\n"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type slip; } }"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position (0.9 0.5 0.5); U (0.1 0 0); }\n"
+                "{ position (1.1 0.52 0.5); U (-0.1 0 0); }\n"
+                "{ position (1.8 0.3 0.3); U (0.3 0 0); }",
+                "walls { type rebound; e 1; }",
+                "radius 0.05; density 1000; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100; }\n"
+            "forces {}\n"
+            "pairInteractions { contact { model overlap; Kp 1e6; pp 1; }"
+            " friction { Kf 10; muS 0.3; muD 0.2; } }\n"}}
+    };
+    testCase serial("parallelSerial", files);
+    testCase parallel("parallelRanks", files);
+
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << text(serial.dir()/"log.test");
+    ASSERT_EQ
+    (
+        runInCase
+        (
+            parallel.dir(),
+            "decomposePar > log.decomposePar 2>&1 && mpirun"
+            " --allow-run-as-root --oversubscribe -np 2"
+            " emParticleFoam -parallel"
+        ),
+        0
+    ) << text(parallel.dir()/"log.test");
+
+    const std::string log = text(parallel.dir()/"log.test");
+    ASSERT_NE(log.find("nProcs : 2"), std::string::npos) << log;
+    ASSERT_TRUE(Foam::isDir(parallel.dir()/"processor1"));
+
+    const auto a = series(serial.dir());
+    const auto b = series(parallel.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 1000u);
+    double worst = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        ASSERT_EQ(a[r].size(), b[r].size());
+        // velocity range (columns 9-14) and particle momentum (22-24)
+        for (const int c : {8, 9, 10, 11, 12, 13, 21, 22, 23})
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+        }
+        ASSERT_EQ(a[r][17], 3) << "particle count at row " << r;
+        ASSERT_EQ(b[r][17], 3) << "particle count at row " << r;
+    }
+    std::cout << "    serial vs 2 ranks: largest difference " << worst
+        << " over " << a.size() << " steps\n";
+    EXPECT_LT(worst, 1e-12);
+
+    // The pair did collide: particle 0 moves backwards at the end
+    EXPECT_LT(a.back()[8], -0.05);
+}
+
+
+// ************************************************************************* //
