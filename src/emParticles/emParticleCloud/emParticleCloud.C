@@ -1152,7 +1152,9 @@ void Foam::emParticleCloud::info() const
 {
     Info<< "Cloud " << name() << ": " << nTotal() << " particles, "
         << returnReduce(patchInteraction_.nEscaped(), sumOp<label>())
-        << " escaped, " << patchInteraction_.nDeposited() << " deposited";
+        << " escaped, " << patchInteraction_.nDeposited() << " deposited, "
+        << returnReduce(patchInteraction_.nReinserted(), sumOp<label>())
+        << " re-inserted";
     if (motion_ == motionType::dynamic)
     {
         Info<< ", iterations <= "
