@@ -18,6 +18,7 @@ Description
 #include <fstream>
 #include <sstream>
 #include <vector>
+#include <map>
 
 using namespace emptest;
 
@@ -250,6 +251,75 @@ TEST(coupling, terminalVelocityInStillFluid)
         EXPECT_NEAR(p.U().x(), vt, 1e-6*vt) << lc.law;
         EXPECT_NEAR(p.U().y(), 0, 1e-12*vt) << lc.law;
     }
+}
+
+
+// A restart restores the step's start exactly: run A starts with a dt too
+// large for TOL and restarts its first step (fluid U, p, phi, the particle
+// force and the particles go back to t = 0); run B starts directly with the
+// dt A finally accepted. From then on the two must be the same run: every
+// row of the time series equal to 1e-12 relative (a state not restored
+// would differ at the size of one step's change, ~1e-2).
+TEST(coupling, restartRestoresTheStepExactly)
+{
+    const auto files = [](const std::string& deltaT)
+    {
+        return std::map<std::string, std::pair<std::string, std::string>>
+        {
+            {"system/controlDict", controlDict("1", deltaT)},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-5; Kd 3; maxDeltaT 0.2;"
+                " minDeltaT 1e-6; }\n"
+            )},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
+                "forces { drag { law Chow; } }\n"
+                "initialParticles { density 3000; charge 0; gamma 0;"
+                " species 1;\n"
+                " particles (\n"
+                "  { position (0.7 0.5 0.5); U (0.3 0.1 0); radius 0.15; }\n"
+                "  { position (1.5 0.4 0.6); U (-0.2 0 0.1); radius 0.04; }\n"
+                " ); }\n"
+                "patchInteraction { walls { type rebound; e 1; } }\n"}}
+        };
+    };
+
+    testCase a("restartA", files("0.2"));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    const auto rowsA = timeSeries(a.dir());
+    ASSERT_GT(rowsA.size(), 2u);
+    ASSERT_GE(rowsA[0][4], 1) << "run A did not restart its first step";
+
+    std::ostringstream dt;
+    dt.precision(17);
+    dt << rowsA[0][1];
+    testCase b("restartB", files(dt.str()));
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    const auto rowsB = timeSeries(b.dir());
+    EXPECT_EQ(rowsB[0][4], 0);
+
+    ASSERT_EQ(rowsA.size(), rowsB.size());
+    double worst = 0;
+    for (std::size_t r = 0; r < rowsA.size(); ++r)
+    {
+        for (std::size_t c = 0; c < rowsA[r].size(); ++c)
+        {
+            if (c == 4)
+            {
+                continue;       // the restart count itself
+            }
+            const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
+            worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
+        }
+    }
+    std::cout << "    restarts in A's first step: " << rowsA[0][4]
+        << ", largest relative difference A - B " << worst << " over "
+        << rowsA.size() << " steps\n";
+    EXPECT_LT(worst, 1e-12);
 }
 
 

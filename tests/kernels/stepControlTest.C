@@ -123,6 +123,20 @@ TEST(stepControl, restartsReachAnAcceptedStep)
 }
 
 
+// Just above TOL at K_d, Eq. (7.14) asks for almost no shrink; the
+// restart shrinks by restartMax (0.9) at least.
+TEST(stepControl, restartShrinksAtLeastByRestartMax)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    const emp::StepVerdict v =
+        emp::stepVerdict(c, 0.1, c.tol*1.01, c.Kd, 0.01);
+    ASSERT_EQ(v.decision, emp::StepDecision::restart);
+    EXPECT_GT(emp::stepRatio(c.tol, 0.1, c.tol*1.01, c.Kd, c.Kd, c.p), 0.99);
+    EXPECT_EQ(v.Lambda, 0.9);
+    EXPECT_NEAR(v.dt, 0.009, 1e-17);
+}
+
+
 // dt never exceeds dtMax.
 TEST(stepControl, stepBoundedByDtMax)
 {

@@ -123,7 +123,7 @@ int main(int argc, char *argv[])
         );
         mkDir(dir);
         series.reset(new OFstream(dir/"timeSeries.dat"));
-        series().precision(10);
+        series().precision(17);
         series()
             << "# t dt K w restarts"
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"

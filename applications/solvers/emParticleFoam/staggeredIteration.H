@@ -22,6 +22,7 @@ Usage
         minDeltaT       1e-9;   // floor: a restart below it stops the run
         maxGrowth       2;      // largest dt factor per step, > 1
         minShrink       0.2;    // smallest dt factor per decision, (0, 1)
+        maxRestartRatio 0.9;    // a restart shrinks dt at least this much
     }
     \endverbatim
 
@@ -71,6 +72,10 @@ struct staggeredIteration
         coeffs.dtMin = readInRange(dict, "minDeltaT", 0, coeffs.dtMax, 1e-9);
         coeffs.growthMax = readInRange(dict, "maxGrowth", 1, 100, 2);
         coeffs.shrinkMin = readInRange(dict, "minShrink", SMALL, 1, 0.2);
+        coeffs.restartMax = readInRange
+        (
+            dict, "maxRestartRatio", coeffs.shrinkMin, 1 - SMALL, 0.9
+        );
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)

@@ -24,7 +24,8 @@ Description
         step is accepted and Lambda = growthMax;
       - Lambda is clipped to [shrinkMin, growthMax] (defaults 0.2, 2):
         an early, lucky iterate cannot blow dt up, nor a single bad one
-        collapse it; a restart never grows dt;
+        collapse it; a restart shrinks dt by at least restartMax (0.9), so
+        restarts cannot crawl towards Z = 1 in tiny steps;
       - a w_K that is not finite (a diverged iterate) restarts with
         shrinkMin;
       - a restart whose new dt would fall below dtMin fails: decision
@@ -73,6 +74,9 @@ struct StepControlCoeffs
     //- Largest and smallest factor applied to dt per decision
     double growthMax = 2;
     double shrinkMin = 0.2;
+
+    //- Largest factor of a restart: a restart shrinks dt at least this much
+    double restartMax = 0.9;
 };
 
 
@@ -148,8 +152,10 @@ inline StepVerdict stepVerdict
     }
     else
     {
-        // Eq. (7.14) gives Lambda < 1 here (w_K > TOL); never grow on restart
-        v.Lambda = std::min(v.Lambda, 1.0);
+        // Eq. (7.14) gives Lambda < 1 here (w_K > TOL), but as w_K/TOL -> 1
+        // it tends to 1: without restartMax a w_K that falls more slowly
+        // with dt than dt^p approaches Z = 1 in many tiny restarts
+        v.Lambda = std::min(v.Lambda, c.restartMax);
         v.dt = std::min(v.Lambda*dt, c.dtMax);
         v.decision =
             v.dt < c.dtMin ? StepDecision::fail : StepDecision::restart;
