@@ -137,4 +137,130 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 }
 
 
+// Re-insertion across processors: particles gyrating in B = (0 0 2) T
+// leave through plain x1 and x2 patches and re-enter at the opposite face,
+// often on the other processor of a 2 x 2 decomposition. Their
+// trajectories (every 10 steps, by id) must equal the serial run's to 1e-9.
+TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
+{
+    const std::string blockMesh =
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) simpleGrading (1 1 1));\n"
+        "boundary (\n"
+        " xMin { type patch; faces ((0 4 7 3)); }\n"
+        " xMax { type patch; faces ((1 2 6 5)); }\n"
+        " yMin { type patch; faces ((0 1 5 4)); }\n"
+        " yMax { type patch; faces ((3 7 6 2)); }\n"
+        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
+        ");\n";
+    const std::string fixedU =
+        "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+        "boundaryField { \".*\" { type fixedValue; value uniform (0 0 0); } }";
+    const std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/blockMeshDict", {"dictionary", blockMesh}},
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom startTime; startTime 0;\n"
+            "stopAt endTime; endTime 3; deltaT 0.01;\n"
+            "writeControl runTime; writeInterval 3; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 10;\n"
+            "runTimeModifiable false; logInterval 100;\n"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 4; method simple;\n"
+            "simpleCoeffs { n (2 2 1); delta 0.001; }\n"}},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"0/U", {"volVectorField", fixedU}},
+        {"0/p", {"volScalarField",
+            "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+            "boundaryField { \".*\" { type zeroGradient; } }"}},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic;\n"
+            "integration { phi 0.5; tolerance 1e-14; maxIterations 50; }\n"
+            "forces { lorentz {} }\n"
+            "magneticField { type uniform; value constant (0 0 2); }\n"
+            "trajectories { interval 10; }\n"
+            "initialParticles { radius 0.01; density 1000; specificCharge 1;"
+            " gamma 0; species 1;\n"
+            " particles (\n"
+            "  { position (1.9 0.5 0.5); U (1.2 0.3 0.05); }\n"
+            "  { position (0.2 0.9 0.3); U (-0.8 0.9 -0.02); }\n"
+            "  { position (1.1 0.1 0.7); U (0.4 -1.5 0); }\n"
+            "  { position (0.6 0.4 0.5); U (-1 -1 0.1); }\n"
+            " ); }\n"
+            "patchInteraction {\n"
+            " xMin { type reinsert; neighbourPatch xMax; }\n"
+            " xMax { type reinsert; neighbourPatch xMin; }\n"
+            " yMin { type reinsert; neighbourPatch yMax; }\n"
+            " yMax { type reinsert; neighbourPatch yMin; }\n"
+            " walls { type rebound; e 1; }\n"
+            "}\n"}}
+    };
+    testCase serial("reinsertSerial", files);
+    testCase parallel("reinsertRanks", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << text(serial.dir()/"log.test");
+    ASSERT_EQ
+    (
+        runInCase
+        (
+            parallel.dir(),
+            "decomposePar > log.decomposePar 2>&1 && mpirun"
+            " --allow-run-as-root --oversubscribe -np 4"
+            " emParticleFoam -parallel"
+        ),
+        0
+    ) << text(parallel.dir()/"log.test");
+
+    // Rows t id x y z Ux Uy Uz, keyed by (step, id)
+    const auto read = [](const Foam::fileName& dir)
+    {
+        std::map<std::pair<long, int>, std::vector<double>> rows;
+        std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
+        std::string line;
+        while (std::getline(is, line))
+        {
+            if (line.empty() || line[0] == '#')
+            {
+                continue;
+            }
+            std::istringstream ls(line);
+            double t;
+            int id;
+            ls >> t >> id;
+            std::vector<double> v(6);
+            for (double& c : v)
+            {
+                ls >> c;
+            }
+            rows[{std::lround(t*100), id}] = v;
+        }
+        return rows;
+    };
+    const auto a = read(serial.dir());
+    const auto b = read(parallel.dir());
+    ASSERT_EQ(a.size(), 4u*31u);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (const auto& row : a)
+    {
+        const auto it = b.find(row.first);
+        ASSERT_TRUE(it != b.end()) << "t " << row.first.first << " id "
+            << row.first.second;
+        for (int c = 0; c < 6; ++c)
+        {
+            worst = std::max(worst, std::abs(row.second[c] - it->second[c]));
+        }
+    }
+    const std::string log = text(serial.dir()/"log.test");
+    std::cout << "    serial vs 4 ranks with re-insertion: largest difference "
+        << worst << '\n';
+    EXPECT_LT(worst, 1e-9);
+    // Particles did leave and re-enter
+    EXPECT_EQ(log.find(" 0 re-inserted"), std::string::npos) << log;
+}
+
+
 // ************************************************************************* //

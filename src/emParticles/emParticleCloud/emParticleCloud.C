@@ -14,6 +14,9 @@
 #include "fvMesh.H"
 #include "OSspecific.H"
 #include "ListListOps.H"
+#include "Map.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 #include <ctime>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -457,6 +460,12 @@ Foam::emParticleCloud::emParticleCloud
     trajectoryInterval_(0),
     trajectoryFile_()
 {
+    // Build the geometry the particles use lazily on every processor now:
+    // the cell-centre field exchanges processor-patch values, and a
+    // processor without particles would otherwise miss the exchange
+    (void)mesh_.C();
+    (void)mesh_.cellCells();
+
     if (const dictionary* dict = properties_.findDict("trajectories"))
     {
         trajectoryInterval_ =
@@ -959,7 +968,133 @@ void Foam::emParticleCloud::endStep()
     }
     emParticle::trackingData td(*this);
     Cloud<emParticle>::move(*this, td, dt);
+    if (Pstream::parRun())
+    {
+        reinsertPending();
+    }
     writeTrajectories();
+}
+
+
+void Foam::emParticleCloud::reinsertPending()
+{
+    typedef particlePatchInteraction::pendingParticle pendingParticle;
+    const scalar dt = mesh_.time().deltaTValue();
+    const label me = Pstream::myProcNo();
+
+    for (label round = 0; ; ++round)
+    {
+        // Every processor sees every pending particle
+        List<List<pendingParticle>> all(Pstream::nProcs());
+        all[me] = patchInteraction_.takePending();
+        List<List<point>> x(Pstream::nProcs());
+        List<List<vector>> U(Pstream::nProcs()), Us(Pstream::nProcs());
+        List<scalarList> data(Pstream::nProcs());
+        List<labelList> id(Pstream::nProcs());
+        for (const pendingParticle& q : all[me])
+        {
+            x[me].append(q.x);
+            U[me].append(q.U);
+            Us[me].append(q.Ustep);
+            for (const scalar v : {q.R, q.rho, q.Q, q.gamma, q.c, q.remaining})
+            {
+                data[me].append(v);
+            }
+            id[me].append(q.id);
+        }
+        Pstream::gatherList(x);
+        Pstream::scatterList(x);
+        Pstream::gatherList(U);
+        Pstream::scatterList(U);
+        Pstream::gatherList(Us);
+        Pstream::scatterList(Us);
+        Pstream::gatherList(data);
+        Pstream::scatterList(data);
+        Pstream::gatherList(id);
+        Pstream::scatterList(id);
+
+        label nPending = 0;
+        forAll(x, proci)
+        {
+            nPending += x[proci].size();
+        }
+        if (nPending == 0)
+        {
+            return;
+        }
+        if (round > 100)
+        {
+            FatalErrorInFunction
+                << nPending << " particles still pending re-insertion after "
+                << round << " rounds" << exit(FatalError);
+        }
+
+        // The lowest processor holding the new position takes the particle
+        List<label> cells;
+        labelList owner;
+        forAll(x, proci)
+        {
+            forAll(x[proci], i)
+            {
+                const label celli = mesh_.cellTree().findInside(x[proci][i]);
+                cells.append(celli);
+                owner.append(celli >= 0 ? me : Pstream::nProcs());
+            }
+        }
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+
+        // Track only the newcomers, for the rest of their step: the others
+        // wait outside the cloud
+        IDLList<emParticle> waiting;
+        waiting.transfer(*this);
+        Map<scalar> remaining;
+        label k = 0;
+        forAll(x, proci)
+        {
+            forAll(x[proci], i)
+            {
+                if (owner[k] == Pstream::nProcs())
+                {
+                    FatalErrorInFunction
+                        << "Particle " << id[proci][i] << " re-inserted at "
+                        << x[proci][i] << " lies in no processor's mesh"
+                        << exit(FatalError);
+                }
+                if (owner[k] == me)
+                {
+                    const scalarList& d = data[proci];
+                    const label j = 6*i;
+                    emParticle* p = new emParticle
+                    (
+                        mesh_, x[proci][i], cells[k], U[proci][i],
+                        d[j], d[j + 1], d[j + 2], d[j + 3], d[j + 4],
+                        id[proci][i]
+                    );
+                    const scalar left = d[j + 5];
+                    p->Ustep() = left*Us[proci][i];
+                    remaining.set(id[proci][i], left);
+                    addParticle(p);
+                }
+                ++k;
+            }
+        }
+
+        emParticle::trackingData td(*this);
+        Cloud<emParticle>::move(*this, td, dt);
+        for (emParticle& p : *this)
+        {
+            const scalar left = remaining.lookup(p.id(), 1);
+            if (left > 0)
+            {
+                p.Ustep() /= left;
+            }
+        }
+        while (waiting.size())
+        {
+            addParticle(waiting.removeHead());
+        }
+    }
 }
 
 

@@ -321,6 +321,11 @@ private:
         //- Tracer and ballistic motion
         void prescribeVelocities();
 
+        //- Parallel re-insertion: give the particles that left through a
+        //  reinsert patch to the processors holding their new positions
+        //  and track them for the rest of the step
+        void reinsertPending();
+
         //- Append the particles' state to the trajectory file
         void writeTrajectories();
 

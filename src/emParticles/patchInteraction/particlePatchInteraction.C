@@ -63,33 +63,42 @@ void Foam::particlePatchInteraction::readPatch
 Foam::vector Foam::particlePatchInteraction::planeNormal
 (
     const polyPatch& pp,
-    const dictionary& dict
+    const dictionary& dict,
+    point& origin
 ) const
 {
+    // Over all processors: a decomposed patch may have no face here
     const vectorField Sf(pp.faceAreas());
     const vectorField Cf(pp.faceCentres());
-    if (Sf.empty())
+    if (returnReduce(Sf.size(), sumOp<label>()) == 0)
     {
         FatalIOErrorInFunction(dict)
             << "Patch " << pp.name() << " of " << dict.name()
             << " has no faces" << exit(FatalIOError);
     }
-    const vector Stot(sum(Sf));
+    const vector Stot(gSum(Sf));
     const vector n(Stot/mag(Stot));
+    origin = gAverage(Cf);
     const scalar tol = 1e-6*mag(mesh_.bounds().span());
+    label bad = -1;
     forAll(Sf, facei)
     {
         if
         (
             ((Sf[facei]/mag(Sf[facei])) & n) < 1 - 1e-6
-         || mag((Cf[facei] - Cf[0]) & n) > tol
+         || mag((Cf[facei] - origin) & n) > tol
         )
         {
-            FatalIOErrorInFunction(dict)
-                << "Patch " << pp.name() << " (" << dict.name() << ") is not"
-                << " planar at face " << facei << ": type reinsert needs a"
-                << " plane patch" << exit(FatalIOError);
+            bad = facei;
+            break;
         }
+    }
+    if (returnReduce(bad >= 0, orOp<bool>()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Patch " << pp.name() << " (" << dict.name() << ") is not"
+            << " planar: type reinsert needs a plane patch"
+            << exit(FatalIOError);
     }
     return n;
 }
@@ -101,12 +110,6 @@ void Foam::particlePatchInteraction::readReinsert
     const dictionary& dict
 )
 {
-    if (Pstream::parRun())
-    {
-        FatalIOErrorInFunction(dict)
-            << "type reinsert in " << dict.name() << " is not supported in"
-            << " parallel runs; use a cyclic patch pair" << exit(FatalIOError);
-    }
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     const word nbrName = dict.get<word>("neighbourPatch");
     const label nbri = pbm.findPatchID(nbrName);
@@ -117,8 +120,9 @@ void Foam::particlePatchInteraction::readReinsert
             << " is not another patch of the mesh; patches: "
             << flatOutput(pbm.names()) << exit(FatalIOError);
     }
-    const vector n = planeNormal(pbm[patchi], dict);
-    const vector nNbr = planeNormal(pbm[nbri], dict);
+    point origin, originNbr;
+    const vector n = planeNormal(pbm[patchi], dict, origin);
+    const vector nNbr = planeNormal(pbm[nbri], dict, originNbr);
     if ((n & nNbr) > -1 + 1e-6)
     {
         FatalIOErrorInFunction(dict)
@@ -127,16 +131,28 @@ void Foam::particlePatchInteraction::readReinsert
             << " normals " << n << " and " << nNbr << exit(FatalIOError);
     }
     normal_[patchi] = n;
-    translation_[patchi] =
-        ((pbm[nbri].faceCentres()[0] - pbm[patchi].faceCentres()[0]) & n)*n;
+    translation_[patchi] = ((originNbr - origin) & n)*n;
 }
 
 
-void Foam::particlePatchInteraction::reinsert(emParticle& p) const
+bool Foam::particlePatchInteraction::reinsert(emParticle& p)
 {
     const label patchi = p.patch();
     const point x =
         p.position() + translation_[patchi] + nudge_*normal_[patchi];
+
+    if (Pstream::parRun())
+    {
+        // The new position may lie on another processor: the particle is
+        // handed over after the move (emParticleCloud::endStep)
+        pending_.append
+        ({
+            x, p.U(), p.Ustep(), p.R(), p.rho(), p.Q(), p.gamma(), p.c(),
+            p.id(), 1 - p.stepFraction()
+        });
+        return false;
+    }
+
     const label celli = mesh_.cellTree().findInside(x);
     if (celli < 0)
     {
@@ -148,6 +164,7 @@ void Foam::particlePatchInteraction::reinsert(emParticle& p) const
             << exit(FatalError);
     }
     p.relocate(x, celli);
+    return true;
 }
 
 
@@ -251,7 +268,7 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::reinsert:
         {
-            reinsert(p);
+            keepParticle = reinsert(p);
             ++nReinserted_;
             return true;
         }

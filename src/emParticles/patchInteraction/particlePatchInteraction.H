@@ -19,8 +19,9 @@ Description
         leaves through this planar patch re-enters through the parallel,
         opposite patch 'neighbourPatch' at the translated position, with
         its exit velocity. The fluid sees ordinary patches there (e.g. a
-        fixed velocity). Give the pair both ways. Serial runs only (a
-        parallel run stops with an error; use a cyclic pair there).
+        fixed velocity). Give the pair both ways. In parallel the particle
+        is handed to the processor that holds its new position, which
+        tracks it for the rest of the step (emParticleCloud::endStep).
       - escape:  the particle leaves the domain and is removed.
       - stick:   the particle deposits on the face and is removed; the
         number and mass deposited per face are accumulated in the fields
@@ -51,6 +52,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "Enum.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -66,6 +68,20 @@ class particlePatchInteraction
 public:
 
     enum class interactionType { none, rebound, escape, stick, reinsert };
+
+    //- A particle re-inserted in a parallel run, waiting for the processor
+    //  that holds its new position
+    struct pendingParticle
+    {
+        point x;
+        vector U;
+        vector Ustep;
+        scalar R, rho, Q, gamma, c;
+        label id;
+
+        //- Fraction of the step still to be tracked
+        scalar remaining;
+    };
 
     static const Enum<interactionType> interactionTypeNames;
 
@@ -93,6 +109,9 @@ private:
         //- Particles re-inserted since the start of the run
         label nReinserted_;
 
+        //- Parallel re-insertions of the current move
+        DynamicList<pendingParticle> pending_;
+
         //- Number of particles deposited per face
         volScalarField depositedNumber_;
 
@@ -110,14 +129,21 @@ private:
 
         void readPatch(const label patchi, const dictionary& dict);
 
-        //- The outward unit normal of a planar patch; error otherwise
-        vector planeNormal(const polyPatch& pp, const dictionary& dict) const;
+        //- The outward unit normal of a planar patch and a point of it
+        //  (all processors); error otherwise
+        vector planeNormal
+        (
+            const polyPatch& pp,
+            const dictionary& dict,
+            point& origin
+        ) const;
 
         //- Check and store the translation of a reinsert patch
         void readReinsert(const label patchi, const dictionary& dict);
 
-        //- Move the particle onto the neighbour patch of its patch
-        void reinsert(emParticle& p) const;
+        //- Move the particle onto the neighbour patch of its patch; in
+        //  parallel record it as pending and return false (remove it)
+        bool reinsert(emParticle& p);
 
         volScalarField depositField(const word& name, const dimensionSet&);
 
@@ -142,6 +168,14 @@ public:
         label nReinserted() const
         {
             return nReinserted_;
+        }
+
+        //- Take the parallel re-insertions recorded since the last call
+        DynamicList<pendingParticle> takePending()
+        {
+            DynamicList<pendingParticle> taken;
+            taken.transfer(pending_);
+            return taken;
         }
 
         //- The coordinate directions spanned by a cyclic (translational)
