@@ -1,0 +1,278 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "coupledSolver.H"
+#include "checkedRead.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::scalar relativeChange(const Foam::scalar change, const Foam::scalar mag)
+{
+    return change/Foam::max(mag, Foam::VSMALL);
+}
+
+void writeVector(Foam::OFstream& os, const Foam::vector& v)
+{
+    os  << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+double Foam::coupledSolver::seconds(const wallClock::time_point& since)
+{
+    return std::chrono::duration<double>(wallClock::now() - since).count();
+}
+
+
+bool Foam::coupledSolver::iterate(stepReport& report)
+{
+    wallClock::time_point t = wallClock::now();
+    cloud_.beginStep();
+    particleTime_ += seconds(t);
+
+    scalar w0 = 0;
+    for (report.K = 1; ; ++report.K)
+    {
+        // 1. the fluid, with the particle force of iterate K-1
+        t = wallClock::now();
+        if (fluid_.solveIterate())
+        {
+            ++nFluidSolves_;
+        }
+        const std::pair<scalar, scalar> fc = fluid_.iterateChange();
+        fluidTime_ += seconds(t);
+
+        // 2. the particles, with the fluid of iterate K
+        t = wallClock::now();
+        const emParticleCloud::iterationChange pc = cloud_.solveParticles();
+        particleTime_ += seconds(t);
+
+        if (!staggered_.enabled)
+        {
+            return true;
+        }
+
+        // 3. w_K and the decision of Eq. (7.14)
+        report.w =
+            staggered_.wf*relativeChange(fc.first, fc.second)
+          + staggered_.wp*relativeChange(pc.change, pc.magnitude);
+        if (report.K == 1)
+        {
+            w0 = report.w;
+        }
+        report.verdict = emp::stepVerdict
+        (
+            staggered_.coeffs, w0, report.w, int(report.K),
+            runTime_.deltaTValue()
+        );
+
+        switch (report.verdict.decision)
+        {
+            case emp::StepDecision::accept:
+                return true;
+            case emp::StepDecision::iterate:
+                break;
+            case emp::StepDecision::restart:
+                restart(report.verdict);
+                ++report.restarts;
+                return false;
+            case emp::StepDecision::fail:
+                FatalErrorInFunction
+                    << "The staggered iteration did not reach TOL "
+                    << staggered_.coeffs.tol << " in K_d = "
+                    << staggered_.coeffs.Kd << " iterations at t = "
+                    << runTime_.value() - runTime_.deltaTValue()
+                    << " (w_K = " << report.w << ") and the next step "
+                    << report.verdict.dt << " would be below minDeltaT "
+                    << staggered_.coeffs.dtMin << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::coupledSolver::restart(const emp::StepVerdict& verdict)
+{
+    const scalar t0 = runTime_.value() - runTime_.deltaTValue();
+    fluid_.restoreStepStart();
+    runTime_.setDeltaT(verdict.dt, false);
+    runTime_.setTime(t0 + verdict.dt, runTime_.timeIndex());
+    fluid_.beginStep();
+}
+
+
+void Foam::coupledSolver::writeSeries(const stepReport& report)
+{
+    const emParticleCloud::statistics s = cloud_.stats();
+    const vector Pf = fluid_.momentum();
+    const vector Uf = fluid_.meanU();
+    if (!series_.valid())
+    {
+        return;
+    }
+    OFstream& os = series_();
+    os  << runTime_.value() << ' ' << report.dt << ' ' << report.K << ' '
+        << report.w << ' ' << report.restarts;
+    writeVector(os, s.meanU);
+    writeVector(os, s.minU);
+    writeVector(os, s.maxU);
+    writeVector(os, Uf);
+    os  << ' ' << s.n;
+    writeVector(os, Pf);
+    writeVector(os, s.momentum);
+    writeVector(os, s.meanUstep);
+    os  << nl;
+    os.flush();
+}
+
+
+void Foam::coupledSolver::log(const stepReport& report) const
+{
+    const double elapsed = seconds(started_);
+    const scalar tEnd = runTime_.endTime().value();
+    const scalar done = (runTime_.value() - tStart_)/(tEnd - tStart_);
+    const double total = max(fluidTime_ + particleTime_, VSMALL);
+    Info<< "Time = " << runTime_.timeName() << "  dt " << report.dt
+        << "  K " << report.K << "  w " << report.w << "  restarts "
+        << report.restarts << "  Co " << fluid_.CourantNumber() << nl
+        << "    wall " << elapsed << " s: fluid "
+        << label(100*fluidTime_/total) << "%, particles "
+        << label(100*(particleTime_ - pairTime_)/total) << "%, pairs "
+        << label(100*pairTime_/total) << "%;  " << label(100*done)
+        << "% done, about " << label(done > 0 ? elapsed*(1 - done)/done : 0)
+        << " s left" << nl;
+    cloud_.info();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::coupledSolver::coupledSolver
+(
+    Time& runTime,
+    incompressibleFluid& fluid,
+    emParticleCloud& cloud
+)
+:
+    runTime_(runTime),
+    fluid_(fluid),
+    cloud_(cloud),
+    staggered_(fluid.mesh()),
+    logInterval_
+    (
+        label(readInRange(runTime.controlDict(), "logInterval", 1, labelMax, 1))
+    ),
+    series_(),
+    tStart_(runTime.value()),
+    started_(wallClock::now()),
+    fluidTime_(0),
+    particleTime_(0),
+    pairTime_(0),
+    nSteps_(0),
+    nFluidSolves_(0),
+    sumK_(0)
+{
+    if (staggered_.enabled)
+    {
+        Info<< "Staggered iteration: TOL " << staggered_.coeffs.tol
+            << ", K_d " << staggered_.coeffs.Kd << ", p "
+            << staggered_.coeffs.p << ", wf " << staggered_.wf << ", wp "
+            << staggered_.wp << ", dt in [" << staggered_.coeffs.dtMin
+            << ", " << staggered_.coeffs.dtMax << "]" << nl;
+    }
+    else
+    {
+        Info<< "Sequential coupling: one fluid and one particle solve per"
+            << " step, fixed deltaT (no 'staggered' in fvSolution)" << nl;
+    }
+
+    if (Pstream::master())
+    {
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"/"emParticleFoam"
+           /runTime.timeName()
+        );
+        mkDir(dir);
+        series_.reset(new OFstream(dir/"timeSeries.dat"));
+        series_().precision(17);
+        series_()
+            << "# t dt K w restarts"
+            << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
+            << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)" << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
+{
+    stepReport report{0, 0, 0, 0, {emp::StepDecision::accept, 0, 1, 0}};
+    fluid_.beginStep();
+    while (!iterate(report))
+    {}
+
+    report.dt = runTime_.deltaTValue();
+    const wallClock::time_point t = wallClock::now();
+    cloud_.endStep();
+    particleTime_ += seconds(t);
+    pairTime_ += cloud_.pairTime();
+    ++nSteps_;
+    sumK_ += report.K;
+    return report;
+}
+
+
+void Foam::coupledSolver::record(const stepReport& report)
+{
+    writeSeries(report);
+    if
+    (
+        nSteps_ % logInterval_ == 0
+     || runTime_.writeTime()
+     || !runTime_.run()
+    )
+    {
+        log(report);
+    }
+}
+
+
+void Foam::coupledSolver::setNextDeltaT(const stepReport& report)
+{
+    if (!staggered_.enabled)
+    {
+        return;
+    }
+    // Land on endTime rather than step past it (after Time's own
+    // adjustment to the write times)
+    runTime_.setDeltaT(report.verdict.dt);
+    const scalar left = runTime_.endTime().value() - runTime_.value();
+    if (left > 0 && runTime_.deltaTValue() > left*(1 - 1e-9))
+    {
+        runTime_.setDeltaT(left, false);
+    }
+}
+
+
+void Foam::coupledSolver::summary() const
+{
+    Info<< nl << nSteps_ << " steps, mean K " << sumK_/max(nSteps_, 1)
+        << ", wall " << seconds(started_) << " s (fluid " << fluidTime_
+        << " s in " << nFluidSolves_ << " solves, particles "
+        << particleTime_ - pairTime_ << " s, pairs " << pairTime_ << " s)"
+        << nl;
+}
+
+
+// ************************************************************************* //
