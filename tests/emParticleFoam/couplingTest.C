@@ -83,40 +83,8 @@ foamFile fvSolutionFile(const std::string& staggered)
     };
 }
 
-//- Rows of the solver's time series
-std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir)
-{
-    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(is, line))
-    {
-        if (line.empty() || line[0] == '#')
-        {
-            continue;
-        }
-        std::istringstream ls(line);
-        std::vector<double> row;
-        double x;
-        while (ls >> x)
-        {
-            row.push_back(x);
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
-
 //- Columns of timeSeries.dat (0-based): fluid and particle momentum
 const int fluidMomentum = 18, particleMomentum = 21;
-
-std::string fileText(const Foam::fileName& path)
-{
-    std::ifstream is(path);
-    std::stringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
 
 } // End anonymous namespace
 

@@ -20,41 +20,7 @@ Description
 
 using namespace emptest;
 
-namespace
-{
 
-std::vector<std::vector<double>> series(const Foam::fileName& dir)
-{
-    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(is, line))
-    {
-        if (line.empty() || line[0] == '#')
-        {
-            continue;
-        }
-        std::istringstream ls(line);
-        std::vector<double> row;
-        double x;
-        while (ls >> x)
-        {
-            row.push_back(x);
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
-
-std::string text(const Foam::fileName& path)
-{
-    std::ifstream is(path);
-    std::stringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-} // End anonymous namespace
 
 
 TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
@@ -95,25 +61,19 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
     testCase parallel("parallelRanks", files);
 
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
-        << text(serial.dir()/"log.test");
+        << fileText(serial.dir()/"log.test");
     ASSERT_EQ
     (
-        runInCase
-        (
-            parallel.dir(),
-            "decomposePar > log.decomposePar 2>&1 && mpirun"
-            " --allow-run-as-root --oversubscribe -np 2"
-            " emParticleFoam -parallel"
-        ),
+        runParallel(parallel.dir(), 2),
         0
-    ) << text(parallel.dir()/"log.test");
+    ) << fileText(parallel.dir()/"log.test");
 
-    const std::string log = text(parallel.dir()/"log.test");
+    const std::string log = fileText(parallel.dir()/"log.test");
     ASSERT_NE(log.find("nProcs : 2"), std::string::npos) << log;
     ASSERT_TRUE(Foam::isDir(parallel.dir()/"processor1"));
 
-    const auto a = series(serial.dir());
-    const auto b = series(parallel.dir());
+    const auto a = timeSeries(serial.dir());
+    const auto b = timeSeries(parallel.dir());
     ASSERT_EQ(a.size(), b.size());
     ASSERT_GT(a.size(), 1000u);
     double worst = 0;
@@ -201,18 +161,12 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
     testCase serial("reinsertSerial", files);
     testCase parallel("reinsertRanks", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
-        << text(serial.dir()/"log.test");
+        << fileText(serial.dir()/"log.test");
     ASSERT_EQ
     (
-        runInCase
-        (
-            parallel.dir(),
-            "decomposePar > log.decomposePar 2>&1 && mpirun"
-            " --allow-run-as-root --oversubscribe -np 4"
-            " emParticleFoam -parallel"
-        ),
+        runParallel(parallel.dir(), 4),
         0
-    ) << text(parallel.dir()/"log.test");
+    ) << fileText(parallel.dir()/"log.test");
 
     // Rows t id x y z Ux Uy Uz, keyed by (step, id)
     const auto read = [](const Foam::fileName& dir)
@@ -254,7 +208,7 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
             worst = std::max(worst, std::abs(row.second[c] - it->second[c]));
         }
     }
-    const std::string log = text(serial.dir()/"log.test");
+    const std::string log = fileText(serial.dir()/"log.test");
     std::cout << "    serial vs 4 ranks with re-insertion: largest difference "
         << worst << '\n';
     EXPECT_LT(worst, 1e-9);

@@ -7,6 +7,7 @@
 #include "testCase.H"
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -66,6 +67,51 @@ int emptest::runInCase(const Foam::fileName& dir, const std::string& command)
     const std::string cmd =
         "cd '" + dir + "' && " + command + " > log.test 2>&1";
     return std::system(cmd.c_str());
+}
+
+
+int emptest::runParallel(const Foam::fileName& dir, const int nProcs)
+{
+    return runInCase
+    (
+        dir,
+        "decomposePar > log.decomposePar 2>&1 && mpirun --allow-run-as-root"
+        " --oversubscribe -np " + std::to_string(nProcs)
+      + " emParticleFoam -parallel"
+    );
+}
+
+
+std::vector<std::vector<double>> emptest::timeSeries(const Foam::fileName& dir)
+{
+    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream ls(line);
+        std::vector<double> row;
+        double x;
+        while (ls >> x)
+        {
+            row.push_back(x);
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+
+std::string emptest::fileText(const Foam::fileName& path)
+{
+    std::ifstream is(path);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
 }
 
 

@@ -19,6 +19,7 @@ Description
 #include <string>
 #include <map>
 #include <ostream>
+#include <vector>
 
 namespace Foam
 {
@@ -45,6 +46,15 @@ void writeFoamFile
 
 //- Run a shell command in the case folder; returns its exit status
 int runInCase(const Foam::fileName& dir, const std::string& command);
+
+//- decomposePar, then the solver on nProcs ranks; returns the exit status
+int runParallel(const Foam::fileName& dir, const int nProcs);
+
+//- The rows of the solver's postProcessing/emParticleFoam/0/timeSeries.dat
+std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir);
+
+//- The whole text of a file (empty if it cannot be read)
+std::string fileText(const Foam::fileName& path);
 
 class testCase
 {
