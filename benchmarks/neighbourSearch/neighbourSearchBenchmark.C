@@ -242,25 +242,11 @@ double triadBandwidth()
 }
 
 
-//- The benchmark's pair force on i of pair i, j of the particles
-struct PairForceOf
+//- The pair force over the particles' arrays
+emp::PairForceOver forceOf(const Particles& p, const emp::PairForceCoeffs& c)
 {
-    const Particles& p;
-    const emp::PairForceCoeffs& c;
-
-    Eigen::Vector3d operator()
-    (
-        const int i,
-        const int j,
-        const Eigen::Vector3d& r
-    ) const
-    {
-        return emp::pairForce
-        (
-            r, p.v[j] - p.v[i], p.R[i], p.R[j], p.s[i]*p.s[j], c
-        );
-    }
-};
+    return {p.v, p.R, p.s, c};
+}
 
 
 //- Zero F, then add the pair forces of p over search's list
@@ -273,7 +259,7 @@ void evaluate
 )
 {
     std::fill(F.begin(), F.end(), Eigen::Vector3d::Zero());
-    search.accumulatePairForces(p.x, PairForceOf{p, c}, F);
+    search.accumulatePairForces(p.x, forceOf(p, c), F);
 }
 
 

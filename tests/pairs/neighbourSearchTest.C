@@ -75,25 +75,11 @@ emp::PairForceCoeffs allOn()
 }
 
 
-//- The force on i of pair i, j of the particles
-struct PairForceOf
+//- The pair force over the particles' arrays
+emp::PairForceOver forceOf(const Particles& p, const emp::PairForceCoeffs& c)
 {
-    const Particles& p;
-    const emp::PairForceCoeffs& c;
-
-    Eigen::Vector3d operator()
-    (
-        const int i,
-        const int j,
-        const Eigen::Vector3d& rij
-    ) const
-    {
-        return emp::pairForce
-        (
-            rij, p.v[j] - p.v[i], p.R[i], p.R[j], p.s[i]*p.s[j], c
-        );
-    }
-};
+    return {p.v, p.R, p.s, c};
+}
 
 
 //- Sorted pairs (lower index first) of the list
@@ -130,7 +116,7 @@ struct DirectSums
         const emp::Box& box,
         const double range,
         const Particles& p,
-        const PairForceOf& force
+        const emp::PairForceOver& force
     )
     :
         F(p.x.size(), Eigen::Vector3d::Zero()),
@@ -160,7 +146,7 @@ void compareWithDirect
     const emp::NeighbourSearch& search,
     const Particles& p,
     const DirectSums& direct,
-    const PairForceOf& force
+    const emp::PairForceOver& force
 )
 {
     const pairList listed = listedPairs(search, p.x);
@@ -203,7 +189,7 @@ TEST(neighbourSearch, equalsDirectSumInClosedPeriodicAndMixedBoxes)
     for (const emp::Box& box : boxes)
     {
         const Particles p(10000, box, 1);
-        const PairForceOf force{p, c};
+        const emp::PairForceOver force = forceOf(p, c);
         const DirectSums direct(box, range, p, force);
         emp::NeighbourSearch search(box, range, 0.3);
         search.build(p.x);
@@ -220,7 +206,7 @@ TEST(neighbourSearch, accumulatePairForcesDirectIsTheDirectSum)
     const emp::PairForceCoeffs c = allOn();
     const emp::Box box({0, 0, 0}, {30, 27, 24.2}, {{true, false, true}});
     const Particles p(2000, box, 6);
-    const PairForceOf force{p, c};
+    const emp::PairForceOver force = forceOf(p, c);
     const DirectSums direct(box, 2.5, p, force);
 
     vectorList F(p.x.size(), Eigen::Vector3d::Zero());
@@ -259,7 +245,7 @@ TEST(neighbourSearch, staysEqualDirectSumOverARun)
             }
         }
         search.update(p.x);
-        const PairForceOf force{p, c};
+        const emp::PairForceOver force = forceOf(p, c);
         compareWithDirect
         (
             search, p, DirectSums(box, search.range(), p, force), force
@@ -352,9 +338,9 @@ TEST(neighbourSearch, cellOrderGivesSameForces)
     search.build(p.x);
 
     vectorList F(p.x.size(), Eigen::Vector3d::Zero());
-    search.accumulatePairForces(p.x, PairForceOf{p, c}, F);
+    search.accumulatePairForces(p.x, forceOf(p, c), F);
     const std::vector<double> S =
-        search.inCellOrder(DirectSums(box, range, p, PairForceOf{p, c}).S);
+        search.inCellOrder(DirectSums(box, range, p, forceOf(p, c)).S);
     const vectorList expected = search.inCellOrder(F);
 
     Particles sorted(p);
@@ -365,7 +351,7 @@ TEST(neighbourSearch, cellOrderGivesSameForces)
     search.build(sorted.x);
 
     vectorList Fsorted(p.x.size(), Eigen::Vector3d::Zero());
-    search.accumulatePairForces(sorted.x, PairForceOf{sorted, c}, Fsorted);
+    search.accumulatePairForces(sorted.x, forceOf(sorted, c), Fsorted);
     for (std::size_t a = 0; a < F.size(); ++a)
     {
         ASSERT_LE((Fsorted[a] - expected[a]).norm(), relTol*S[a]);
@@ -423,7 +409,7 @@ TEST(neighbourSearch, equalsDirectSumWithThreePeriodicCells)
     for (const emp::Box& box : boxes)
     {
         const Particles p(400, box, 8);
-        const PairForceOf force{p, c};
+        const emp::PairForceOver force = forceOf(p, c);
         const DirectSums direct(box, range, p, force);
         emp::NeighbourSearch search(box, range, 0.3);
         search.build(p.x);

@@ -660,11 +660,6 @@ void Foam::emParticleCloud::evaluatePairForces
     pF_.assign(px_.size(), Eigen::Vector3d::Zero());
 
     pairCoeffs_.friction.dt = dt;
-    const emp::PairForceCoeffs& coeffs = pairCoeffs_;
-    const std::vector<Eigen::Vector3d>& v = pv_;
-    const std::vector<double>& R = pR_;
-    const std::vector<double>& w = pw_;
-
     if (rebuildSearch_)
     {
         search_->build(px_);
@@ -676,15 +671,7 @@ void Foam::emParticleCloud::evaluatePairForces
     }
     search_->accumulatePairForces
     (
-        px_,
-        [&](const int i, const int j, const Eigen::Vector3d& rij)
-        {
-            return emp::pairForce
-            (
-                rij, v[j] - v[i], R[i], R[j], w[i]*w[j], coeffs
-            );
-        },
-        pF_
+        px_, emp::PairForceOver{pv_, pR_, pw_, pairCoeffs_}, pF_
     );
     pairTime_ += scalar(std::clock() - started)/CLOCKS_PER_SEC;
 }

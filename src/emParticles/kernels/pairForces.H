@@ -47,6 +47,7 @@ Reference
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <vector>
 
 namespace emp
 {
@@ -148,6 +149,26 @@ inline Eigen::Vector3d pairForce
 
     return F;
 }
+
+//- pairForce() over particle arrays, for the pair loops of neighbourSearch.H:
+//  velocity v, radius R and near-field strength s by particle index
+struct PairForceOver
+{
+    const std::vector<Eigen::Vector3d>& v;
+    const std::vector<double>& R;
+    const std::vector<double>& s;
+    const PairForceCoeffs& coeffs;
+
+    Eigen::Vector3d operator()
+    (
+        const int i,
+        const int j,
+        const Eigen::Vector3d& rij
+    ) const
+    {
+        return pairForce(rij, v[j] - v[i], R[i], R[j], s[i]*s[j], coeffs);
+    }
+};
 
 } // End namespace emp
 
