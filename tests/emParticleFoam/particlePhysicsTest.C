@@ -6,10 +6,10 @@
 Description
     The forces, fields and integrator wired through the OpenFOAM cloud
     (the kernels have their own tests in tests/kernels): closed-form
-    trajectories of SPEC.md Sec. 1 in a prescribed flow, magnetization
-    against a finite difference of the field, volField against the
-    analytic field it samples, opt-in construction of effects, and the
-    reinsert patch.
+    trajectories of doc/physics.md Sec. 1 and 4 in a prescribed flow,
+    magnetization against a finite difference of the field, volField
+    against the analytic field it samples, opt-in construction of effects,
+    and the reinsert patch.
 
 \*---------------------------------------------------------------------------*/
 
@@ -104,7 +104,7 @@ const Foam::emParticle& only(const Foam::emParticleCloud& cloud)
 } // End anonymous namespace
 
 
-// Helix, E = 0 (SPEC.md Sec. 1): q/m = 1 C/kg, B = 10 T along z gives
+// Helix, E = 0 (doc/physics.md Sec. 1): q/m = 1 C/kg, B = 10 T along z gives
 // omega = 10 rad/s; v0 = 2 m/s along x gives the gyration radius 0.2 m.
 // x = x0 + r sin(wt), y = y0 + r (cos(wt) - 1). The trapezoidal rule
 // (phi = 0.5) rotates by 2 atan(w dt/2) per step: over 500 steps of
@@ -140,7 +140,7 @@ TEST(particlePhysics, helixInUniformMagneticField)
 }
 
 
-// B = 0 (SPEC.md Sec. 1): a constant force q E gives x = x0 + a t^2/2.
+// B = 0 (doc/physics.md Sec. 1): a constant force q E gives x = x0 + a t^2/2.
 // phi = 0.5 integrates it exactly (1e-12); phi = 1 moves with the new
 // velocity and overshoots by exactly a t dt/2 (1e-12): phi reaches the
 // tracking, not only the velocity.
@@ -204,8 +204,8 @@ TEST(particlePhysics, timeVaryingUniformField)
 }
 
 
-// Stokes relaxation (SPEC.md Sec. 1): in a uniform flow u, with Stokes drag
-// 6 pi mu R (u - v), v = u (1 - exp(-t/tau)), tau = m/(6 pi mu R).
+// Stokes relaxation (doc/physics.md Sec. 4): in a uniform flow u, with Stokes
+// drag 6 pi mu R (u - v), v = u (1 - exp(-t/tau)), tau = m/(6 pi mu R).
 // rho_p = 5000, R = 1 mm, mu = 1000*1e-5 = 0.01: tau = 0.1111 s. Over
 // t = 0.3 with dt = 1e-3 the trapezoidal rule errs by about
 // (t/tau)(dt/tau)^2/12 |u - v| = 2e-5 |u - v|; tolerance 1e-5 * |u|.

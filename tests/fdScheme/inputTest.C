@@ -264,7 +264,7 @@ TEST(fdInput, particlesMustFitThePeriodicBox)
 }
 
 
-// The paper's cases set E and B (SPEC.md Sec. 7)
+// The paper's cases set E and B (doc/physics.md Sec. 7)
 TEST(fdInput, rveCases)
 {
     Eigen::Vector3d E, B;

@@ -6,7 +6,7 @@
 Description
     The particles of the standalone finite-difference scheme: spheres in
     the box of the node grid, periodic in every direction, every force from
-    the kernels of src/emParticles/kernels (SPEC.md Sec. 1-4):
+    the kernels of src/emParticles/kernels (doc/physics.md Sec. 1-5):
 
         F_i = F_drag + Q (E + v x B) + F_mag + sum_j F_ij    Eqs. (5.1), (5.10)
 

@@ -7,7 +7,7 @@ Description
     The paper's own scheme, standalone (no OpenFOAM), to cross-check
     emParticleFoam: the finite-difference fluid of fdFluid.H two-way coupled
     to the particles of fdParticles.H by the staggered iteration with
-    adaptive time steps of Sec. 4.1 and 7.3 (SPEC.md Sec. 6).
+    adaptive time steps of Sec. 4.1 and 7.3 (doc/numerics.md Sec. 4, 5).
 
     A step from t to t + dt iterates K = 1, 2, ..., iterate 0 being the
     state at t:

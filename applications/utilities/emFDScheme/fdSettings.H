@@ -11,7 +11,7 @@ Description
     the key and the valid range. A key the settings do not read (unknown,
     or e.g. Kp without a contact model) is an error too.
 
-    Grid and fluid (SPEC.md Sec. 5; paper Sec. 7)
+    Grid and fluid (doc/physics.md Sec. 6; paper Sec. 7)
         boxLength        L1 L2 L3  required, each > 0: the box [0, L]
         cells            n1 n2 n3  required, integers in [2, 4096]:
                                    (n1+1)(n2+1)(n3+1) nodes
@@ -28,7 +28,7 @@ Description
         fluidSweeps      integer in [1, 1000], default 1: fixed-point
                          sweeps of Eq. (7.11) per staggered iterate
 
-    Particles (SPEC.md Sec. 1, 3, 4)
+    Particles (doc/physics.md Sec. 1, 3-5)
         nParticles       integer in [0, 10000000], required: randomly
                          placed, non-overlapping (randomPacking.H), in a
                          box periodic in all directions
@@ -69,7 +69,8 @@ Description
         gradB            9 numbers dB_i/dx_j, row by row, default zero:
                          B(x) = B + gradB (x - box centre)
 
-    Time stepping and the staggered iteration (SPEC.md Sec. 6, stepControl.H)
+    Time stepping and the staggered iteration (doc/numerics.md Sec. 4, 5,
+    stepControl.H)
         endTime          required, (0, inf)
         dt               required, (0, inf): the first step
         dtMax            required, [dt, inf): dt_lim
@@ -108,7 +109,7 @@ namespace emp
 namespace fd
 {
 
-//- How the particle charge is given, SPEC.md Sec. 1
+//- How the particle charge is given, doc/physics.md Sec. 1
 enum class ChargeKind
 {
     charge,

@@ -7,7 +7,7 @@ Class
     Foam::incompressibleFluid
 
 Description
-    Incompressible Newtonian fluid (SPEC.md Sec. 5) solved with PISO
+    Incompressible Newtonian fluid (doc/physics.md Sec. 6) solved with PISO
     pressure-velocity coupling as in icoFoam, with a momentum source from the
     particles (Eq. 6.6):
 

@@ -5,8 +5,9 @@
 -------------------------------------------------------------------------------
 Description
     The adaptive time-step control of the staggered fluid-particle iteration,
-    Sec. 4.1 and 7.3 (SPEC.md Sec. 6). After iterate K of a step of size dt,
-    with w_K the iteration error and w_0 the error of the first iterate:
+    Sec. 4.1 and 7.3 (doc/numerics.md Sec. 5). After iterate K of a step of
+    size dt, with w_K the iteration error and w_0 the error of the first
+    iterate:
 
         Z_K      = w_K/TOL
         Lambda_K = (TOL/w_0)^(1/(p K_d)) / (w_K/w_0)^(1/(p K))    Eq. (7.14)

@@ -14,16 +14,17 @@ Description
       - uniform:         F(t), a Function1 of time (constant, table, sine...)
       - linearGradient:  F = F0 + G (x - x0), G_ij = dF_i/dx_j
       - dipole:          the field of a point magnetic dipole
-      - volField:        a volVectorField read from the case's start time,
+      - volField:        a volVectorField read from constant/<field>,
                          optionally scaled by a Function1 of time
 
-    setTime(t) is called once per time level; value and gradMagSqr are then
-    evaluated per particle and iterate. celli is the cell the particle
-    started the step in (used by volField only).
+    setTime(t) is called before the fields are evaluated at time t: at the
+    start of each step and at the end of each particle sub-step, again in
+    every staggered iterate. value and gradMagSqr are then evaluated per
+    particle and iterate. celli is the cell the particle started the step
+    in (used by volField only).
 
 SourceFiles
     externalField.C
-    externalFieldNew.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -46,7 +47,8 @@ class externalField
 {
 protected:
 
-    //- Name of the field ("E" or "B"), for messages
+    //- Name of its dictionary ("electricField" or "magneticField"), for
+    //  messages
     const word name_;
 
     //- Its dictionary (for error messages)
