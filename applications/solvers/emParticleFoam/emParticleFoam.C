@@ -68,7 +68,6 @@ int main(int argc, char *argv[])
 
     incompressibleFluid fluid(mesh);
     emParticleCloud cloud(fluid);
-    cloud.printParityRatio();
 
     coupledSolver solver(runTime, fluid, cloud);
 

@@ -40,9 +40,10 @@ int main(int argc, char *argv[])
 
     #include "createMesh.H"
 
+    // The cloud's parity report (parityRatioFunctionObject) prints L as
+    // the cloud is constructed
     incompressibleFluid fluid(mesh);
     emParticleCloud cloud(fluid);
-    cloud.printParityRatio();
 
     Info<< "End\n" << endl;
 

@@ -4,7 +4,7 @@
     License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
 
 Description
-    The cells "inside" a particle (SPEC.md Sec. 4): those whose centres lie
+    The cells "inside" a particle (doc/physics.md Sec. 4): those whose centres lie
     within its radius, found by a breadth-first walk over cell neighbours
     from the cell containing its centre; when no centre lies inside (a
     particle smaller than the grid), the containing cell alone. Used for the

@@ -4,7 +4,9 @@
     License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
 \*---------------------------------------------------------------------------*/
 
-#include "emParticleCloud.H"
+#include "emParticle.H"
+#include "particlePatchInteraction.H"
+#include "Cloud.H"
 #include "transform.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -19,7 +21,7 @@ namespace Foam
 
 bool Foam::emParticle::move
 (
-    emParticleCloud& cloud,
+    Cloud<emParticle>& cloud,
     trackingData& td,
     const scalar trackTime
 )
@@ -40,19 +42,23 @@ bool Foam::emParticle::move
 }
 
 
-bool Foam::emParticle::hitPatch(emParticleCloud& cloud, trackingData& td)
+bool Foam::emParticle::hitPatch(Cloud<emParticle>&, trackingData& td)
 {
-    return cloud.patchInteraction().correct(*this, td.keepParticle);
+    return td.patches.correct(*this, td.keepParticle);
 }
 
 
-void Foam::emParticle::hitProcessorPatch(emParticleCloud&, trackingData& td)
+void Foam::emParticle::hitProcessorPatch
+(
+    Cloud<emParticle>&,
+    trackingData& td
+)
 {
     td.switchProcessor = true;
 }
 
 
-void Foam::emParticle::hitWallPatch(emParticleCloud&, trackingData&)
+void Foam::emParticle::hitWallPatch(Cloud<emParticle>&, trackingData&)
 {
     FatalErrorInFunction
         << "Particle " << id_ << " reached wall patch "

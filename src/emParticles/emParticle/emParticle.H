@@ -41,8 +41,8 @@ SourceFiles
 namespace Foam
 {
 
-class emParticleCloud;
 class emParticle;
+class particlePatchInteraction;
 Ostream& operator<<(Ostream&, const emParticle&);
 
 /*---------------------------------------------------------------------------*\
@@ -58,7 +58,8 @@ class emParticle
         //- Velocity at the end of the step [m/s]
         vector U_;
 
-        //- Velocity at the start of the step [m/s]
+        //- Mean velocity over the step just taken: its displacement over dt,
+        //  along which tracking moves the particle [m/s]
         vector Ustep_;
 
         //- Radius [m]
@@ -84,14 +85,20 @@ public:
 
     friend class Cloud<emParticle>;
 
-    //- Data passed to the tracking functions
+    //- Data passed to the tracking functions: the patch interactions
     class trackingData
     :
         public particle::trackingData
     {
     public:
 
-        inline explicit trackingData(emParticleCloud& cloud);
+        particlePatchInteraction& patches;
+
+        inline trackingData
+        (
+            const Cloud<emParticle>& cloud,
+            particlePatchInteraction& patches
+        );
     };
 
 
@@ -176,18 +183,23 @@ public:
         // Tracking
 
             //- Track over trackTime along trackTime*Ustep
-            bool move(emParticleCloud&, trackingData&, const scalar trackTime);
+            bool move
+            (
+                Cloud<emParticle>&,
+                trackingData&,
+                const scalar trackTime
+            );
 
 
         // Patch interactions
 
-            //- Non-coupled patches: the cloud's patch interaction decides
-            bool hitPatch(emParticleCloud& cloud, trackingData& td);
+            //- Non-coupled patches: the patch interaction decides
+            bool hitPatch(Cloud<emParticle>&, trackingData& td);
 
-            void hitProcessorPatch(emParticleCloud&, trackingData& td);
+            void hitProcessorPatch(Cloud<emParticle>&, trackingData& td);
 
             //- Walls are handled in hitPatch; reaching here is a logic error
-            void hitWallPatch(emParticleCloud&, trackingData&);
+            void hitWallPatch(Cloud<emParticle>&, trackingData&);
 
             virtual void transformProperties(const tensor& T);
 

@@ -10,10 +10,12 @@
 
 inline Foam::emParticle::trackingData::trackingData
 (
-    emParticleCloud& cloud
+    const Cloud<emParticle>& cloud,
+    particlePatchInteraction& patches
 )
 :
-    particle::trackingData(cloud)
+    particle::trackingData(cloud),
+    patches(patches)
 {}
 
 

@@ -9,7 +9,8 @@ Class
 Description
     The physical properties of one particle read from a dictionary, checked.
 
-    The charge is given in exactly one of three ways (SPEC.md Sec. 1):
+    The charge is given in exactly one of three ways
+    (doc/physics.md Sec. 1):
       - charge          Q [C] per particle
       - chargeDensity   q [C/m^3], Q = q V        (the paper's Sec. 3)
       - specificCharge  q [C/kg], Q = q m         (the paper's Sec. 8)
@@ -41,6 +42,24 @@ struct particleProperties
     scalar Q;
     scalar gamma;
     scalar c;
+
+    particleProperties() = default;
+
+    particleProperties
+    (
+        const scalar R,
+        const scalar rho,
+        const scalar Q,
+        const scalar gamma,
+        const scalar c
+    )
+    :
+        R(R),
+        rho(rho),
+        Q(Q),
+        gamma(gamma),
+        c(c)
+    {}
 
     explicit particleProperties(const dictionary& dict)
     :
@@ -94,6 +113,18 @@ struct particleProperties
         return factor[found]*dict.get<scalar>(keys[found]);
     }
 };
+
+inline Ostream& operator<<(Ostream& os, const particleProperties& p)
+{
+    return os << p.R << token::SPACE << p.rho << token::SPACE << p.Q
+        << token::SPACE << p.gamma << token::SPACE << p.c;
+}
+
+
+inline Istream& operator>>(Istream& is, particleProperties& p)
+{
+    return is >> p.R >> p.rho >> p.Q >> p.gamma >> p.c;
+}
 
 } // End namespace Foam
 

@@ -79,6 +79,37 @@ struct PairForceCoeffs
 };
 
 
+//- One pair i, j as a pair law sees it (the force it returns acts on i)
+struct PairInput
+{
+    //- r_j - r_i and its length
+    Eigen::Vector3d rij;
+    double d;
+
+    //- unitNormal(rij, d)
+    Eigen::Vector3d n;
+
+    //- v_j - v_i
+    Eigen::Vector3d vij;
+
+    //- Radii and masses
+    double Ri, Rj, mi, mj;
+
+    //- Near-field weight s_i s_j
+    double wij;
+};
+
+
+//- What the laws of one pair accumulate, in the order they are listed:
+//  the force on i, and the magnitude of the normal contact force (set by
+//  the contact law, read by friction)
+struct PairResult
+{
+    Eigen::Vector3d F;
+    double fn;
+};
+
+
 //- Magnitude of the normal contact force of the selected law
 inline double normalContactForce
 (

@@ -34,13 +34,13 @@ Description
         (a I + [c]x)^-1 = (I - [s]x + s s^T) / (a (1 + s.s)),
 
     which exists for every c, so that stability does not depend on
-    omega dt, SPEC Sec. 8. With phi = 0.5, uniform B and no other force the
-    step is the Cayley transform of dt Q B/(2 m): it rotates v and conserves
-    |v| exactly. In floating point the input F(t) carries a round-off of
-    eps |F(t)| ~ eps omega m |v| in every direction; along B the solve
-    passes it on undamped, so for large omega dt a step is accurate to
-    eps omega dt relative, not eps (zero for B along a coordinate axis,
-    where the cross product has no round-off along B).
+    omega dt, doc/numerics.md Sec. 2. With phi = 0.5, uniform B and no
+    other force the step is the Cayley transform of dt Q B/(2 m): it
+    rotates v and conserves |v| exactly. In floating point the input F(t)
+    carries a round-off of eps |F(t)| ~ eps omega m |v| in every direction;
+    along B the solve passes it on undamped, so for large omega dt a step
+    is accurate to eps omega dt relative, not eps (zero for B along a
+    coordinate axis, where the cross product has no round-off along B).
 
     F(t), the total force at the old time, is an input; once the iteration
     over a step has converged, linearizedForce(F1, v1) is F(t) of the next.
@@ -96,6 +96,48 @@ inline LinearizedForce noForce()
         0, Eigen::Vector3d::Zero(), 0, Eigen::Vector3d::Zero(),
         Eigen::Vector3d::Zero()
     };
+}
+
+
+//- Add a part Q v x B: exactly (Q, B) when it is the first such part,
+//  else their sum as the single term 1 v x (Q_1 B_1 + Q B)
+inline void addMagnetic
+(
+    LinearizedForce& F,
+    const double Q,
+    const Eigen::Vector3d& B
+)
+{
+    if (F.Q == 0)
+    {
+        F.Q = Q;
+        F.B = B;
+        return;
+    }
+    F.B = F.Q*F.B + Q*B;
+    F.Q = 1;
+}
+
+
+//- Add a drag-like part beta (u - v), beta >= 0: exactly (beta, u) when
+//  it is the first such part, else the coefficients add and u becomes
+//  their beta-weighted mean, so that the sum of the parts is kept
+inline void addDrag
+(
+    LinearizedForce& F,
+    const double beta,
+    const Eigen::Vector3d& u
+)
+{
+    if (F.beta == 0)
+    {
+        F.beta = beta;
+        F.u = u;
+        return;
+    }
+    const double sum = F.beta + beta;
+    F.u = (F.beta*F.u + beta*u)/sum;
+    F.beta = sum;
 }
 
 

@@ -144,10 +144,11 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
     if (Pstream::parRun())
     {
         // The new position may lie on another processor: the particle is
-        // handed over after the move (emParticleCloud::endStep)
+        // handed over after the move (parallelReinsertion.H)
         pending_.append
         ({
-            x, p.U(), p.Ustep(), p.R(), p.rho(), p.Q(), p.gamma(), p.c(),
+            x, p.U(), p.Ustep(),
+            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
             p.id(), 1 - p.stepFraction()
         });
         return false;

@@ -21,7 +21,7 @@ Description
         its exit velocity. The fluid sees ordinary patches there (e.g. a
         fixed velocity). Give the pair both ways. In parallel the particle
         is handed to the processor that holds its new position, which
-        tracks it for the rest of the step (emParticleCloud::endStep).
+        tracks it for the rest of the step (parallelReinsertion.H).
       - escape:  the particle leaves the domain and is removed.
       - stick:   the particle deposits on the face and is removed; the
         number and mass deposited per face are accumulated in the fields
@@ -53,6 +53,7 @@ SourceFiles
 #include "volFields.H"
 #include "Enum.H"
 #include "DynamicList.H"
+#include "particleProperties.H"
 
 namespace Foam
 {
@@ -76,7 +77,7 @@ public:
         point x;
         vector U;
         vector Ustep;
-        scalar R, rho, Q, gamma, c;
+        particleProperties props;
         label id;
 
         //- Fraction of the step still to be tracked
@@ -185,6 +186,53 @@ public:
         //- Total number of deposited particles (all processors)
         scalar nDeposited() const;
 };
+
+//- Equal in every member (List's IO compares entries)
+inline bool operator==
+(
+    const particlePatchInteraction::pendingParticle& a,
+    const particlePatchInteraction::pendingParticle& b
+)
+{
+    return
+        a.x == b.x && a.U == b.U && a.Ustep == b.Ustep
+     && a.props.R == b.props.R && a.props.rho == b.props.rho
+     && a.props.Q == b.props.Q && a.props.gamma == b.props.gamma
+     && a.props.c == b.props.c && a.id == b.id
+     && a.remaining == b.remaining;
+}
+
+
+inline bool operator!=
+(
+    const particlePatchInteraction::pendingParticle& a,
+    const particlePatchInteraction::pendingParticle& b
+)
+{
+    return !(a == b);
+}
+
+
+inline Ostream& operator<<
+(
+    Ostream& os,
+    const particlePatchInteraction::pendingParticle& q
+)
+{
+    return os << q.x << token::SPACE << q.U << token::SPACE << q.Ustep
+        << token::SPACE << q.props << token::SPACE << q.id << token::SPACE
+        << q.remaining;
+}
+
+
+inline Istream& operator>>
+(
+    Istream& is,
+    particlePatchInteraction::pendingParticle& q
+)
+{
+    return is >> q.x >> q.U >> q.Ustep >> q.props >> q.id >> q.remaining;
+}
 
 } // End namespace Foam
 

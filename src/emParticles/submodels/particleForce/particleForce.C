@@ -16,7 +16,8 @@ namespace Foam
 Foam::autoPtr<Foam::particleForce> Foam::particleForce::New
 (
     const word& name,
-    emParticleCloud& cloud,
+    externalFieldTable& fields,
+    const incompressibleFluid& fluid,
     const dictionary& dict
 )
 {
@@ -33,7 +34,7 @@ Foam::autoPtr<Foam::particleForce> Foam::particleForce::New
         ) << exit(FatalIOError);
     }
 
-    return cstrIter()(cloud, dict);
+    return cstrIter()(fields, fluid, dict);
 }
 
 

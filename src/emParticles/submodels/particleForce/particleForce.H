@@ -12,9 +12,16 @@ Description
     particleUpdate.H): F(v) = Q v x B + beta (u - v) + Fexplicit. The parts
     linear in the velocity (Q B from the Lorentz force, beta from drag) are
     solved exactly per particle; everything else goes into Fexplicit.
+    Forces only add to F (emp::addMagnetic, emp::addDrag, Fexplicit +=).
+
+    A coupled force reacts on the fluid: minus its value is the particles'
+    momentum source of Eq. (6.6) (drag). The others (Lorentz,
+    magnetization) act on the particles alone.
 
     Runtime selectable by the keyword of its sub-dictionary in the cloud's
-    'forces' dictionary; a force that is not named is not constructed.
+    'forces' dictionary; a force that is not named is not constructed. A
+    force gets the cloud's external fields (constructed on first request)
+    and the fluid's properties, nothing else of the cloud.
 
 SourceFiles
     particleForce.C
@@ -25,14 +32,14 @@ SourceFiles
 #define particleForce_H
 
 #include "emParticle.H"
+#include "externalFieldTable.H"
+#include "incompressibleFluid.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "particleUpdate.H"
 
 namespace Foam
 {
-
-class emParticleCloud;
 
 //- What a force may use of one particle at one iterate
 struct particleForceInput
@@ -70,10 +77,11 @@ public:
         particleForce,
         dictionary,
         (
-            emParticleCloud& cloud,
+            externalFieldTable& fields,
+            const incompressibleFluid& fluid,
             const dictionary& dict
         ),
-        (cloud, dict)
+        (fields, fluid, dict)
     );
 
 
@@ -85,7 +93,8 @@ public:
         static autoPtr<particleForce> New
         (
             const word& name,
-            emParticleCloud& cloud,
+            externalFieldTable& fields,
+            const incompressibleFluid& fluid,
             const dictionary& dict
         );
 
@@ -98,6 +107,12 @@ public:
         //- Evaluate time dependences (fields) at time t
         virtual void setTime(const scalar t)
         {}
+
+        //- Does the force react on the fluid (Eq. 6.6)?
+        virtual bool coupled() const
+        {
+            return false;
+        }
 
         //- Add this force to the linearized force F
         virtual void add

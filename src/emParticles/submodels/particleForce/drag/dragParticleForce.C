@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dragParticleForce.H"
-#include "emParticleCloud.H"
 #include "eigenVector.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
@@ -41,13 +40,14 @@ emp::DragLaw Foam::dragParticleForce::readLaw(const dictionary& dict)
 
 Foam::dragParticleForce::dragParticleForce
 (
-    emParticleCloud& cloud,
+    externalFieldTable&,
+    const incompressibleFluid& fluid,
     const dictionary& dict
 )
 :
     law_(readLaw(dict)),
-    rhoF_(cloud.fluid().rho()),
-    mu_(cloud.fluid().rho()*cloud.fluid().nu())
+    rhoF_(fluid.rho()),
+    mu_(fluid.rho()*fluid.nu())
 {}
 
 
@@ -58,8 +58,12 @@ void Foam::dragParticleForce::add
 ) const
 {
     const scalar slip = mag(in.Uf - in.v);
-    F.beta += emp::dragCoefficientBeta(law_, in.p.R(), rhoF_, mu_, slip);
-    F.u = toEigen(in.Uf);
+    emp::addDrag
+    (
+        F,
+        emp::dragCoefficientBeta(law_, in.p.R(), rhoF_, mu_, slip),
+        toEigen(in.Uf)
+    );
 }
 
 

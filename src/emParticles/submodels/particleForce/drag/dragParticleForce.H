@@ -59,17 +59,29 @@ class dragParticleForce
 
     const scalar mu_;
 
-    static emp::DragLaw readLaw(const dictionary& dict);
-
 public:
 
     TypeName("drag");
 
-    dragParticleForce(emParticleCloud& cloud, const dictionary& dict);
+    //- The drag law of a drag dictionary ('law', and 'Cd' for constant)
+    static emp::DragLaw readLaw(const dictionary& dict);
+
+    dragParticleForce
+    (
+        externalFieldTable& fields,
+        const incompressibleFluid& fluid,
+        const dictionary& dict
+    );
 
     const emp::DragLaw& law() const
     {
         return law_;
+    }
+
+    //- Drag reacts on the fluid, Eq. (6.6)
+    virtual bool coupled() const
+    {
+        return true;
     }
 
     virtual void add

@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "lorentzParticleForce.H"
-#include "emParticleCloud.H"
 #include "eigenVector.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -18,17 +17,18 @@ namespace Foam
 
 Foam::lorentzParticleForce::lorentzParticleForce
 (
-    emParticleCloud& cloud,
-    const dictionary& dict
+    externalFieldTable& fields,
+    const incompressibleFluid&,
+    const dictionary&
 )
 :
-    E_(cloud.externalFieldPtr("electricField")),
-    B_(cloud.externalFieldPtr("magneticField"))
+    E_(fields.get("electricField")),
+    B_(fields.get("magneticField"))
 {
     if (!E_ && !B_)
     {
-        FatalIOErrorInFunction(cloud.properties())
-            << "The lorentz force in " << cloud.properties().name()
+        FatalIOErrorInFunction(fields.properties())
+            << "The lorentz force in " << fields.properties().name()
             << " needs an electricField or a magneticField dictionary"
             << exit(FatalIOError);
     }
@@ -42,14 +42,13 @@ void Foam::lorentzParticleForce::add
 ) const
 {
     const scalar Q = in.p.Q();
-    F.Q = Q;
     if (E_)
     {
         F.Fexplicit += Q*toEigen(E_->value(in.x, in.celli));
     }
     if (B_)
     {
-        F.B = toEigen(B_->value(in.x, in.celli));
+        emp::addMagnetic(F, Q, toEigen(B_->value(in.x, in.celli)));
     }
 }
 

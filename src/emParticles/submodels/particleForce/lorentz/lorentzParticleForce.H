@@ -53,7 +53,12 @@ public:
 
     TypeName("lorentz");
 
-    lorentzParticleForce(emParticleCloud& cloud, const dictionary& dict);
+    lorentzParticleForce
+    (
+        externalFieldTable& fields,
+        const incompressibleFluid& fluid,
+        const dictionary& dict
+    );
 
     virtual void add
     (

@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "magnetizationParticleForce.H"
-#include "emParticleCloud.H"
 #include "eigenVector.H"
 #include "magnetizationForce.H"
 #include "addToRunTimeSelectionTable.H"
@@ -24,11 +23,12 @@ namespace Foam
 
 Foam::magnetizationParticleForce::magnetizationParticleForce
 (
-    emParticleCloud& cloud,
+    externalFieldTable& fields,
+    const incompressibleFluid&,
     const dictionary&
 )
 :
-    B_(cloud.externalFieldRef("magneticField", "magnetization"))
+    B_(fields.require("magneticField", "magnetization"))
 {}
 
 

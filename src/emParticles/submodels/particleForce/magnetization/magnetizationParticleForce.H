@@ -49,7 +49,12 @@ public:
 
     TypeName("magnetization");
 
-    magnetizationParticleForce(emParticleCloud& cloud, const dictionary&);
+    magnetizationParticleForce
+    (
+        externalFieldTable& fields,
+        const incompressibleFluid& fluid,
+        const dictionary& dict
+    );
 
     virtual void add
     (

@@ -1,0 +1,43 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The check that no two initial particles overlap (|r_j - r_i| < R_i +
+    R_j), by minimum image across the periodic (cyclic, reinsert)
+    directions when the mesh fills its bounding box; over the particles
+    gathered on the master, with the bin-list search of
+    kernels/neighbourSearch.H for more than 1000 particles.
+
+SourceFiles
+    initialOverlaps.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef initialOverlaps_H
+#define initialOverlaps_H
+
+#include "emParticle.H"
+#include "Cloud.H"
+#include "fvMesh.H"
+#include "IOdictionary.H"
+
+namespace Foam
+{
+
+//- Stop with an error naming (up to ten of) the overlapping pairs, and the
+//  cloud properties 'properties' the particles came from
+void checkInitialOverlaps
+(
+    const Cloud<emParticle>& cloud,
+    const fvMesh& mesh,
+    const Vector<bool>& periodic,
+    const IOdictionary& properties
+);
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

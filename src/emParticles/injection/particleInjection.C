@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "particleInjection.H"
+#include "particleProperties.H"
+#include "volMesh.H"
+#include "OSspecific.H"
+
+bool Foam::cloudInCurrentTime(const Cloud<emParticle>& cloud)
+{
+    const fileName dir
+    (
+        cloud.db().time().timePath()/cloud::prefix/cloud.name()
+    );
+    return returnReduce
+    (
+        isFile(dir/"positions") || isFile(dir/"coordinates"),
+        orOp<bool>()
+    );
+}
+
+
+void Foam::injectInitialParticles
+(
+    Cloud<emParticle>& cloud,
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+{
+    const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
+
+    forAll(entries, i)
+    {
+        dictionary pdict(dict);
+        pdict.remove("particles");
+        pdict.merge(entries[i]);
+        pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
+
+        const particleProperties props(pdict);
+        const vector position = pdict.get<vector>("position");
+        const label celli = mesh.findCell(position);
+
+        if (returnReduce(celli, maxOp<label>()) < 0)
+        {
+            FatalIOErrorInFunction(pdict)
+                << "Particle " << i << " of " << dict.name()
+                << " has position " << position
+                << ", which is outside the mesh" << exit(FatalIOError);
+        }
+
+        // Of the processors holding the position, the lowest adds it
+        const label owner =
+            returnReduce
+            (
+                celli >= 0 ? Pstream::myProcNo() : Pstream::nProcs(),
+                minOp<label>()
+            );
+
+        if (owner == Pstream::myProcNo())
+        {
+            cloud.addParticle
+            (
+                new emParticle
+                (
+                    mesh, position, celli, pdict.get<vector>("U"),
+                    props.R, props.rho, props.Q, props.gamma, props.c, i
+                )
+            );
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,65 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Where a cloud's particles come from at the start of a run: the current
+    time's lagrangian/<cloudName>/ folder when it holds the cloud (a
+    restart), else the 'initialParticles' list of the cloud properties,
+    checked for particles outside the mesh and for overlaps
+    (initialOverlaps.H) before anything is written.
+
+Usage
+    In constant/<cloud>Properties:
+    \verbatim
+    initialParticles
+    {
+        // defaults for every particle; each entry may override any of them
+        // (keys: emParticle/particleProperties.H)
+        radius          1e-3;
+        density         5000;
+        chargeDensity   1;
+        gamma           0;
+        species         1;
+
+        particles
+        (
+            { position (0.5 0.5 0.5); U (0.1 0 0); }
+            { position (1.5 0.5 0.5); U (0 0 0); radius 2e-3; }
+        );
+    }
+    \endverbatim
+
+SourceFiles
+    particleInjection.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleInjection_H
+#define particleInjection_H
+
+#include "emParticle.H"
+#include "Cloud.H"
+#include "fvMesh.H"
+
+namespace Foam
+{
+
+//- Did the current time's lagrangian folder hold the cloud?
+bool cloudInCurrentTime(const Cloud<emParticle>& cloud);
+
+//- Add the particles listed in the initialParticles dictionary; stops with
+//  an error naming the particle when one lies outside the mesh
+void injectInitialParticles
+(
+    Cloud<emParticle>& cloud,
+    const fvMesh& mesh,
+    const dictionary& dict
+);
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "parallelReinsertion.H"
+#include "gatherAll.H"
+#include "Map.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- For each pending particle: the cell holding its new position on this
+//  processor (-1: none), and the lowest processor that holds it
+void findOwners
+(
+    const Foam::fvMesh& mesh,
+    const Foam::List<Foam::particlePatchInteraction::pendingParticle>& all,
+    Foam::labelList& cells,
+    Foam::labelList& owner
+)
+{
+    using namespace Foam;
+    cells.setSize(all.size());
+    owner.setSize(all.size());
+    forAll(all, k)
+    {
+        cells[k] = mesh.cellTree().findInside(all[k].x);
+        owner[k] = cells[k] >= 0 ? Pstream::myProcNo() : Pstream::nProcs();
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+    forAll(all, k)
+    {
+        if (owner[k] == Pstream::nProcs())
+        {
+            FatalErrorInFunction
+                << "Particle " << all[k].id << " re-inserted at " << all[k].x
+                << " lies in no processor's mesh" << exit(FatalError);
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::reinsertPending
+(
+    Cloud<emParticle>& cloud,
+    particlePatchInteraction& patches,
+    const scalar dt
+)
+{
+    typedef particlePatchInteraction::pendingParticle pendingParticle;
+    const fvMesh& mesh = refCast<const fvMesh>(cloud.pMesh());
+
+    for (label round = 0; ; ++round)
+    {
+        label offset;
+        const List<pendingParticle> all
+        (
+            allGather(List<pendingParticle>(patches.takePending()), offset)
+        );
+        if (all.empty())
+        {
+            return;
+        }
+        if (round > 100)
+        {
+            FatalErrorInFunction
+                << all.size() << " particles still pending re-insertion after "
+                << round << " rounds" << exit(FatalError);
+        }
+        labelList cells, owner;
+        findOwners(mesh, all, cells, owner);
+
+        // Track only the newcomers, for the rest of their step: the others
+        // wait outside the cloud
+        IDLList<emParticle> waiting;
+        waiting.transfer(cloud);
+        Map<scalar> remaining;
+        forAll(all, k)
+        {
+            if (owner[k] != Pstream::myProcNo())
+            {
+                continue;
+            }
+            const pendingParticle& q = all[k];
+            emParticle* p = new emParticle
+            (
+                mesh, q.x, cells[k], q.U, q.props.R, q.props.rho,
+                q.props.Q, q.props.gamma, q.props.c, q.id
+            );
+            p->Ustep() = q.remaining*q.Ustep;
+            remaining.set(q.id, q.remaining);
+            cloud.addParticle(p);
+        }
+
+        emParticle::trackingData td(cloud, patches);
+        cloud.move(cloud, td, dt);
+        for (emParticle& p : cloud)
+        {
+            const scalar left = remaining.lookup(p.id(), 1);
+            if (left > 0)
+            {
+                p.Ustep() /= left;
+            }
+        }
+        while (waiting.size())
+        {
+            cloud.addParticle(waiting.removeHead());
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,240 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "pairInteraction.H"
+#include "eigenVector.H"
+#include "gatherAll.H"
+#include "checkedRead.H"
+#include "volMesh.H"
+#include <chrono>
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::pairInteraction::readLaws(const dictionary& dict)
+{
+    const dictionary& contact = dict.subDict("contact");
+    const word model(contact.get<word>("model"));
+    if (model != "none")
+    {
+        laws_.append(pairLaw::New(model, contact, "contact model"));
+        if (!laws_.last().contact())
+        {
+            FatalIOErrorInFunction(contact)
+                << "Entry 'model' in " << contact.name() << " is " << model
+                << ", which is not a contact law; valid contact models are"
+                << " overlap, Hertz, springDashpot and none"
+                << exit(FatalIOError);
+        }
+    }
+    for (const word name : {"friction", "nearField"})
+    {
+        if (const dictionary* lawDict = dict.findDict(name))
+        {
+            laws_.append(pairLaw::New(name, *lawDict, "pair law"));
+        }
+    }
+}
+
+
+void Foam::pairInteraction::exchange
+(
+    const std::vector<emp::ParticleState>& s
+)
+{
+    const label n = label(s.size());
+    List<vector> x(n), v(n);
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = toFoam(s[i].r);
+        v[i] = toFoam(s[i].v);
+    }
+    const List<vector> xAll(allGather(x, offset_));
+    const List<vector> vAll(allGather(v, offset_));
+    const scalarList RAll(allGather(localR_, offset_));
+    const scalarList mAll(allGather(localM_, offset_));
+    const scalarList wAll(allGather(localW_, offset_));
+
+    const label N = xAll.size();
+    x_.resize(N);
+    v_.resize(N);
+    R_.resize(N);
+    m_.resize(N);
+    w_.resize(N);
+    for (label i = 0; i < N; ++i)
+    {
+        x_[i] = toEigen(xAll[i]);
+        v_[i] = toEigen(vAll[i]);
+        R_[i] = RAll[i];
+        m_[i] = mAll[i];
+        w_[i] = wAll[i];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::pairInteraction::pairInteraction
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const Vector<bool>& periodic,
+    const scalar Rmax
+)
+:
+    laws_(),
+    search_(),
+    periodic_(periodic),
+    offset_(0),
+    rebuild_(true),
+    time_(0)
+{
+    readLaws(dict);
+
+    const boundBox& bb = mesh.bounds();
+    if (mag(gSum(mesh.V()) - bb.volume()) > 1e-9*bb.volume())
+    {
+        FatalIOErrorInFunction(dict)
+            << "pairInteractions (" << dict.name() << ") need a mesh that"
+            << " fills an axis-aligned box: the cell volumes sum to "
+            << gSum(mesh.V()) << ", the bounding box " << bb << " holds "
+            << bb.volume() << exit(FatalIOError);
+    }
+
+    scalar range = 0;
+    for (const pairLaw& law : laws_)
+    {
+        range = max(range, law.range(Rmax));
+    }
+    const scalar skin = readInRange(dict, "skin", 0, 10, 0.2)*Rmax;
+    const label refresh =
+        label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
+    try
+    {
+        search_.reset
+        (
+            new emp::NeighbourSearch
+            (
+                emp::Box
+                (
+                    toEigen(bb.min()),
+                    toEigen(bb.max()),
+                    {periodic.x(), periodic.y(), periodic.z()}
+                ),
+                max(range, SMALL),
+                skin,
+                int(refresh)
+            )
+        );
+    }
+    catch (const std::invalid_argument& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "pairInteractions (" << dict.name() << "): " << err.what()
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
+(
+    const fvMesh& mesh,
+    const dictionary& cloudProperties,
+    const Vector<bool>& periodic,
+    const Cloud<emParticle>& particles
+)
+{
+    const dictionary* dict = cloudProperties.findDict("pairInteractions");
+    if (!dict)
+    {
+        return nullptr;
+    }
+    scalar Rmax = 0;
+    for (const emParticle& p : particles)
+    {
+        Rmax = max(Rmax, p.R());
+    }
+    reduce(Rmax, maxOp<scalar>());
+    return autoPtr<pairInteraction>::New(mesh, *dict, periodic, Rmax);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
+{
+    localR_.clear();
+    localM_.clear();
+    localW_.clear();
+    for (const emParticle& p : particles)
+    {
+        scalar w = 1;
+        for (const pairLaw& law : laws_)
+        {
+            w *= law.weight(p.R(), p.mass(), p.Q(), p.c());
+        }
+        localR_.append(p.R());
+        localM_.append(p.mass());
+        localW_.append(w);
+    }
+    rebuild_ = rebuild_ || Pstream::parRun();
+}
+
+
+void Foam::pairInteraction::evaluate
+(
+    const std::vector<emp::ParticleState>& s,
+    const scalar h
+)
+{
+    const auto started = std::chrono::steady_clock::now();
+
+    exchange(s);
+    F_.assign(x_.size(), Eigen::Vector3d::Zero());
+    for (pairLaw& law : laws_)
+    {
+        law.setSubStep(h);
+    }
+    if (rebuild_)
+    {
+        search_->build(x_);
+        rebuild_ = false;
+    }
+    else
+    {
+        search_->update(x_);
+    }
+    search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, laws_}, F_);
+
+    time_ += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - started
+    ).count();
+}
+
+
+Foam::scalar Foam::pairInteraction::takeTime()
+{
+    const scalar t = time_;
+    time_ = 0;
+    return t;
+}
+
+
+void Foam::pairInteraction::describe(Ostream& os) const
+{
+    os  << "pair interactions:";
+    for (const pairLaw& law : laws_)
+    {
+        os  << nl << "        ";
+        law.describe(os);
+    }
+    os  << nl << "        neighbour search range " << search_->range()
+        << " skin " << search_->skin() << ", periodic (" << periodic_.x()
+        << ' ' << periodic_.y() << ' ' << periodic_.z() << ")";
+}
+
+
+// ************************************************************************* //

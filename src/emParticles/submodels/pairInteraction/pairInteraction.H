@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::pairInteraction
+
+Description
+    The forces between particles (doc/physics.md Sec. 5): owns the pair
+    settings, the runtime-selected pair laws (pairLaw), the bin-list/Verlet
+    neighbour search (kernels/neighbourSearch.H), the exchange of particles
+    between processors and the wall time spent. Constructed only when the
+    cloud names 'pairInteractions'.
+
+    The laws of a pair are evaluated in the order contact, friction, near
+    field (pairLawSum); the search's loop visits every pair once and adds
+    +F to i and -F to j.
+
+    Needs an axis-aligned box mesh; a direction is periodic for the pairs
+    when a cyclic or reinsert patch pair spans it. In parallel every
+    processor evaluates the pairs over all particles (gathered), so pairs
+    across processor boundaries are found exactly once, as in serial; this
+    costs an all-to-all exchange per evaluation.
+
+Usage
+    In constant/<cloud>Properties:
+    \verbatim
+    pairInteractions
+    {
+        contact     { model overlap; Kp 0.01; pp 2; }   // overlapPairLaw.H
+                 // { model Hertz; Estar 1e7; }         // HertzPairLaw.H
+                 // { model springDashpot; kn 1e4; e 0.9; }
+                 // { model none; }
+        friction    { Kf 0.01; muS 0.3; muD 0.2; }      // optional
+        nearField   { basis mass; a1 1e-3; beta1 2;     // optional
+                      a2 1e-9; beta2 4; cutoff 5e-3; }
+        skin            0.2;    // Verlet skin / largest radius, [0, 10]
+        refreshInterval 0;      // extra rebuild every n updates (0: off)
+    }
+    \endverbatim
+
+SourceFiles
+    pairInteraction.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pairInteraction_H
+#define pairInteraction_H
+
+#include "pairLaw.H"
+#include "emParticle.H"
+#include "Cloud.H"
+#include "fvMesh.H"
+#include "PtrList.H"
+#include "DynamicList.H"
+#include "neighbourSearch.H"
+#include "particleUpdate.H"
+#include <vector>
+
+namespace Foam
+{
+
+//- The pair laws over particle arrays (velocity, radius, mass and pair
+//  weight by index), for the pair loops of the neighbour search
+struct pairLawSum
+{
+    const std::vector<Eigen::Vector3d>& v;
+    const std::vector<double>& R;
+    const std::vector<double>& m;
+    const std::vector<double>& w;
+    const PtrList<pairLaw>& laws;
+
+    Eigen::Vector3d operator()
+    (
+        const int i,
+        const int j,
+        const Eigen::Vector3d& rij
+    ) const
+    {
+        const double d = rij.norm();
+        const emp::PairInput pair
+        {
+            rij, d, emp::unitNormal(rij, d), v[j] - v[i],
+            R[i], R[j], m[i], m[j], w[i]*w[j]
+        };
+        emp::PairResult sum{Eigen::Vector3d::Zero(), 0};
+        for (const pairLaw& law : laws)
+        {
+            law.add(pair, sum);
+        }
+        return sum.F;
+    }
+};
+
+
+/*---------------------------------------------------------------------------*\
+                       Class pairInteraction Declaration
+\*---------------------------------------------------------------------------*/
+
+class pairInteraction
+{
+    // Private Data
+
+        //- In evaluation order: contact, friction, near field
+        PtrList<pairLaw> laws_;
+
+        autoPtr<emp::NeighbourSearch> search_;
+
+        const Vector<bool> periodic_;
+
+        //- Radius, mass and pair weight of this processor's particles
+        DynamicList<scalar> localR_, localM_, localW_;
+
+        //- All particles of all processors, this processor's from offset_
+        std::vector<Eigen::Vector3d> x_, v_, F_;
+        std::vector<double> R_, m_, w_;
+        label offset_;
+
+        //- Rebuild the lists at the next evaluation (the particles may have
+        //  changed processor: their order changed)
+        bool rebuild_;
+
+        //- Wall time of the evaluations since the last takeTime() [s]
+        scalar time_;
+
+
+    // Private Member Functions
+
+        void readLaws(const dictionary& dict);
+
+        //- Every processor's particles at the states s, into x_, v_, ...
+        void exchange(const std::vector<emp::ParticleState>& s);
+
+
+public:
+
+    //- Construct from the pairInteractions dictionary for a box mesh with
+    //  the given periodic directions and particles of radius at most Rmax
+    pairInteraction
+    (
+        const fvMesh& mesh,
+        const dictionary& dict,
+        const Vector<bool>& periodic,
+        const scalar Rmax
+    );
+
+    //- The pair interaction the cloud properties name, or nullptr
+    static autoPtr<pairInteraction> New
+    (
+        const fvMesh& mesh,
+        const dictionary& cloudProperties,
+        const Vector<bool>& periodic,
+        const Cloud<emParticle>& particles
+    );
+
+
+    // Member Functions
+
+        //- Take this processor's particle properties at the step's start
+        void beginStep(const Cloud<emParticle>& particles);
+
+        //- Pair forces at the states s (this processor's particles, in
+        //  cloud order) over a particle sub-step h
+        void evaluate(const std::vector<emp::ParticleState>& s, const scalar h);
+
+        //- Pair force on this processor's particle i, of the last evaluation
+        const Eigen::Vector3d& force(const label i) const
+        {
+            return F_[offset_ + i];
+        }
+
+        //- Wall time of the evaluations since the last call [s]
+        scalar takeTime();
+
+        void describe(Ostream& os) const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::overlapPairLaw
+
+Description
+    The paper's normal contact law, Eqs. (5.2)-(5.4): a repulsion
+    K_p |delta|^p_p A_ij with the normalized overlap delta of Eq. (5.3) and
+    the area A_ij of the circle where the two surfaces cross, Eqs.
+    (10.1)-(10.6) (kernels/contactForce.H, doc/physics.md Sec. 5).
+
+Usage
+    In pairInteractions of constant/<cloud>Properties:
+    \verbatim
+    contact { model overlap; Kp 0.01; pp 2; }   // Kp [N/m^2] > 0, pp > 0
+    \endverbatim
+
+SourceFiles
+    overlapPairLaw.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef overlapPairLaw_H
+#define overlapPairLaw_H
+
+#include "pairLaw.H"
+
+namespace Foam
+{
+
+class overlapPairLaw
+:
+    public pairLaw
+{
+    const emp::OverlapContactCoeffs coeffs_;
+
+public:
+
+    TypeName("overlap");
+
+    explicit overlapPairLaw(const dictionary& dict);
+
+    virtual void add
+    (
+        const emp::PairInput& pair,
+        emp::PairResult& sum
+    ) const
+    {
+        sum.fn = emp::overlapContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
+        sum.F += -sum.fn*pair.n;
+    }
+
+    virtual scalar range(const scalar Rmax) const
+    {
+        return 2*Rmax;
+    }
+
+    virtual bool contact() const
+    {
+        return true;
+    }
+
+    virtual void describe(Ostream& os) const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

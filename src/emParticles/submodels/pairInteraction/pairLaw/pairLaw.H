@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::pairLaw
+
+Description
+    One law of the force between two particles (doc/physics.md Sec. 5):
+    the evaluator of one pair, apart from the neighbour search, the
+    exchange between processors and the loop over pairs, which
+    pairInteraction does once for every law (as HOOMD's EvaluatorPair*
+    under PotentialPair, or OpenFOAM's PairModel under PairCollision).
+
+    The laws of a cloud are evaluated in the order contact, friction, near
+    field, each adding to the pair's emp::PairResult: a contact law sets
+    the normal force magnitude fn that friction reads. Each law is the thin
+    wrapper of a kernel (src/emParticles/kernels), which holds the formula.
+
+    Runtime selectable by name: the contact laws by the 'model' key of the
+    'contact' dictionary, the others by their dictionary's keyword.
+
+    Adding a law: a kernel header with the formula, one file pair here
+    deriving from pairLaw, and addToRunTimeSelectionTable in its .C;
+    README.md "Adding a model" walks through springDashpot.
+
+SourceFiles
+    pairLaw.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pairLaw_H
+#define pairLaw_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "pairForces.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class pairLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+class pairLaw
+{
+public:
+
+    TypeName("pairLaw");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        pairLaw,
+        dictionary,
+        (
+            const dictionary& dict
+        ),
+        (dict)
+    );
+
+
+    // Constructors
+
+        pairLaw() = default;
+
+        //- Select by name; 'what' names the family in the error message
+        static autoPtr<pairLaw> New
+        (
+            const word& name,
+            const dictionary& dict,
+            const word& what
+        );
+
+
+    virtual ~pairLaw() = default;
+
+
+    // Member Functions
+
+        //- Add the force of this law on i of the pair to 'sum'
+        virtual void add
+        (
+            const emp::PairInput& pair,
+            emp::PairResult& sum
+        ) const = 0;
+
+        //- Distance between centres beyond which the law exerts no force,
+        //  for particles of radius at most Rmax
+        virtual scalar range(const scalar Rmax) const = 0;
+
+        //- Does this law set the normal contact force fn?
+        virtual bool contact() const
+        {
+            return false;
+        }
+
+        //- This law's factor of a particle's pair weight (the near-field
+        //  strength s_i of Eq. (11.1)); 1 when the law has none
+        virtual scalar weight
+        (
+            const scalar R,
+            const scalar m,
+            const scalar Q,
+            const scalar c
+        ) const
+        {
+            return 1;
+        }
+
+        //- The particle sub-step h (laws that depend on it: friction)
+        virtual void setSubStep(const scalar h)
+        {}
+
+        //- One line for the log
+        virtual void describe(Ostream& os) const = 0;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::particleForceList
+
+Description
+    The forces the cloud's 'forces' dictionary names, each constructed only
+    when named. linearize() sums them into the particle's linearized force
+    and, separately, the coupled ones (those that react on the fluid,
+    particleForce::coupled()) into the force whose negative the fluid
+    receives (Eq. 6.6). The coupled forces are added first, so the coupled
+    sum is the total's first part, taken without a second evaluation.
+
+Usage
+    \verbatim
+    forces
+    {
+        lorentz         {}              // lorentzParticleForce.H
+        magnetization   {}              // magnetizationParticleForce.H
+        drag            { law Chow; }   // dragParticleForce.H
+    }
+    \endverbatim
+
+SourceFiles
+    particleForceList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleForceList_H
+#define particleForceList_H
+
+#include "particleForce.H"
+#include "PtrList.H"
+
+namespace Foam
+{
+
+class particleForceList
+{
+    //- In the order of the dictionary
+    PtrList<particleForce> forces_;
+
+    //- Indices into forces_: the coupled forces first
+    labelList order_;
+
+    //- Number of coupled forces
+    label nCoupled_;
+
+public:
+
+    //- Construct the forces named in the 'forces' dictionary
+    particleForceList
+    (
+        const dictionary& dict,
+        externalFieldTable& fields,
+        const incompressibleFluid& fluid
+    );
+
+
+    // Member Functions
+
+        label size() const
+        {
+            return forces_.size();
+        }
+
+        //- The force of the given type name, or nullptr if not named
+        const particleForce* find(const word& name) const;
+
+        void setTime(const scalar t);
+
+        //- The linearized total force F and its coupled part Fcoupled at
+        //  the iterate 'in'
+        void linearize
+        (
+            const particleForceInput& in,
+            emp::LinearizedForce& F,
+            emp::LinearizedForce& Fcoupled
+        ) const;
+
+        //- One log line per force
+        void describe(Ostream& os) const;
+
+        //- The names of the forces not named (not simulated)
+        wordList inactive() const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "particleMotion.H"
+#include "particleForce.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(particleMotion, 0);
+    defineRunTimeSelectionTable(particleMotion, dictionary);
+}
+
+
+Foam::autoPtr<Foam::particleMotion> Foam::particleMotion::New
+(
+    const dictionary& cloudProperties,
+    const context& cloud
+)
+{
+    const word name(cloudProperties.get<word>("motion"));
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            cloudProperties,
+            "motion",
+            name,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return cstrIter()(cloudProperties, cloud);
+}
+
+
+void Foam::particleMotion::describeEffects(Ostream& os) const
+{
+    os  << "    not simulated:";
+    for
+    (
+        const word& name
+      : particleForce::dictionaryConstructorTablePtr_->sortedToc()
+    )
+    {
+        os  << ' ' << name;
+    }
+    os  << " pairInteractions" << nl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,156 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::particleMotion
+
+Description
+    How the particles move over a time step t -> t + dt, selected by the
+    cloud's 'motion' key:
+      - tracer:    each particle moves with the fluid velocity of its cell
+                   (tracerMotion.H);
+      - ballistic: each particle keeps its velocity; only patches change it
+                   (ballisticMotion.H);
+      - dynamic:   Newton's law under the named forces and pair
+                   interactions, integrated with the phi-scheme
+                   (phiSchemeMotion.H).
+
+    The staggered iteration calls beginStep() once per step, solve() once
+    per fluid iterate (with the fluid frozen at that iterate), and
+    setTrackingVelocities() when the step is accepted, before the cloud
+    tracks the particles along Ustep.
+
+SourceFiles
+    particleMotion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleMotion_H
+#define particleMotion_H
+
+#include "emParticle.H"
+#include "Cloud.H"
+#include "incompressibleFluid.H"
+#include "externalFieldTable.H"
+#include "particlePatchInteraction.H"
+#include "particleFluidExchange.H"
+#include "runTimeSelectionTables.H"
+
+namespace Foam
+{
+
+class particleForce;
+
+/*---------------------------------------------------------------------------*\
+                        Class particleMotion Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleMotion
+{
+public:
+
+    //- What of the cloud a motion model may use
+    struct context
+    {
+        Cloud<emParticle>& particles;
+        incompressibleFluid& fluid;
+        externalFieldTable& fields;
+        const particlePatchInteraction& patches;
+        particleFluidExchange& exchange;
+    };
+
+    //- Sums over the particles for the staggered iteration's error
+    //  (doc/numerics.md Sec. 4): sum |v^K - v^(K-1)| and sum |v^K|
+    struct iterationChange
+    {
+        scalar change;
+        scalar magnitude;
+    };
+
+
+protected:
+
+    context cloud_;
+
+
+public:
+
+    TypeName("particleMotion");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        particleMotion,
+        dictionary,
+        (
+            const dictionary& cloudProperties,
+            const context& cloud
+        ),
+        (cloudProperties, cloud)
+    );
+
+
+    // Constructors
+
+        explicit particleMotion(const context& cloud)
+        :
+            cloud_(cloud)
+        {}
+
+        //- Select by the 'motion' key of the cloud properties
+        static autoPtr<particleMotion> New
+        (
+            const dictionary& cloudProperties,
+            const context& cloud
+        );
+
+
+    virtual ~particleMotion() = default;
+
+
+    // Member Functions
+
+        //- Start the step t -> t + dt (the particles are at t)
+        virtual void beginStep()
+        {}
+
+        //- The particles' sub-solve with the fluid frozen at its current
+        //  iterate; the change from the previous sub-solve
+        virtual iterationChange solve()
+        {
+            return {0, 0};
+        }
+
+        //- Set U and Ustep of every particle for tracking
+        virtual void setTrackingVelocities() = 0;
+
+        //- The force of the given name, nullptr if none
+        virtual const particleForce* force(const word& name) const
+        {
+            return nullptr;
+        }
+
+        //- Wall time of pair forces since the last call [s]
+        virtual scalar takePairTime()
+        {
+            return 0;
+        }
+
+        //- The motion, for the cloud's first log line
+        virtual void describe(Ostream& os) const = 0;
+
+        //- Log lines of the effects simulated, and of those not simulated
+        virtual void describeEffects(Ostream& os) const;
+
+        //- Appended to the cloud's one-line step summary
+        virtual void info(Ostream& os) const
+        {}
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
