@@ -58,8 +58,13 @@ class emParticle
         //- Velocity at the end of the step [m/s]
         vector U_;
 
-        //- Mean velocity over the step just taken: its displacement over dt,
-        //  along which tracking moves the particle [m/s]
+        //- Mean velocity over the current step, (r(t + dt) - r(t))/dt,
+        //  along which move() tracks the particle in a straight line [m/s]:
+        //  the phi-scheme's displacement over dt for dynamic motion, U for
+        //  tracer and ballistic motion. A rebound reflects it with U; while
+        //  a particle re-inserted on another processor is tracked for the
+        //  rest of its step it holds the displacement left over dt
+        //  (parallelReinsertion.C)
         vector Ustep_;
 
         //- Radius [m]
