@@ -28,75 +28,76 @@ void writeVector(Foam::OFstream& os, const Foam::vector& v)
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-double Foam::coupledSolver::seconds(const wallClock::time_point& since)
+Foam::scalar Foam::coupledSolver::iterate()
 {
-    return std::chrono::duration<double>(wallClock::now() - since).count();
-}
-
-
-bool Foam::coupledSolver::iterate(stepReport& report)
-{
-    wallClock::time_point t = wallClock::now();
-    cloud_.beginStep();
-    particleTime_ += seconds(t);
-
-    scalar w0 = 0;
-    for (report.K = 1; ; ++report.K)
+    // 1. the fluid, with the particle force of iterate K-1
+    std::pair<scalar, scalar> fc;
     {
-        // 1. the fluid, with the particle force of iterate K-1
-        t = wallClock::now();
+        const scopedTimer timer(fluidTime_);
         if (fluid_.solveIterate())
         {
             ++nFluidSolves_;
         }
-        const std::pair<scalar, scalar> fc = fluid_.iterateChange();
-        fluidTime_ += seconds(t);
+        fc = fluid_.iterateChange();
+    }
 
-        // 2. the particles, with the fluid of iterate K
-        t = wallClock::now();
-        const emParticleCloud::iterationChange pc = cloud_.solveParticles();
-        particleTime_ += seconds(t);
+    // 2. the particles, with the fluid of iterate K
+    emParticleCloud::iterationChange pc;
+    {
+        const scopedTimer timer(particleTime_);
+        pc = cloud_.solveParticles();
+    }
 
+    // 3. the iteration error w_K
+    return
+        staggered_.wf*relativeChange(fc.first, fc.second)
+      + staggered_.wp*relativeChange(pc.change, pc.magnitude);
+}
+
+
+emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
+{
+    {
+        const scopedTimer timer(particleTime_);
+        cloud_.beginStep();
+    }
+
+    scalar w0 = 0;
+    for (report.K = 1; ; ++report.K)
+    {
+        const scalar w = iterate();
         if (!staggered_.enabled)
         {
-            return true;
+            // Sequential coupling: one iterate at the fixed deltaT
+            return {emp::StepDecision::accept, 0, 1, runTime_.deltaTValue()};
         }
-
-        // 3. w_K and the decision of Eq. (7.14)
-        report.w =
-            staggered_.wf*relativeChange(fc.first, fc.second)
-          + staggered_.wp*relativeChange(pc.change, pc.magnitude);
+        report.w = w;
         if (report.K == 1)
         {
             w0 = report.w;
         }
-        report.verdict = emp::stepVerdict
+        const emp::StepVerdict verdict = emp::stepVerdict
         (
             staggered_.coeffs, w0, report.w, int(report.K),
             runTime_.deltaTValue()
         );
-
-        switch (report.verdict.decision)
+        if (verdict.decision != emp::StepDecision::iterate)
         {
-            case emp::StepDecision::accept:
-                return true;
-            case emp::StepDecision::iterate:
-                break;
-            case emp::StepDecision::restart:
-                restart(report.verdict);
-                ++report.restarts;
-                return false;
-            case emp::StepDecision::fail:
-                FatalErrorInFunction
-                    << "The staggered iteration did not reach TOL "
-                    << staggered_.coeffs.tol << " in K_d = "
-                    << staggered_.coeffs.Kd << " iterations at t = "
-                    << runTime_.value() - runTime_.deltaTValue()
-                    << " (w_K = " << report.w << ") and the next step "
-                    << report.verdict.dt << " would be below minDeltaT "
-                    << staggered_.coeffs.dtMin << exit(FatalError);
+            return verdict;
         }
     }
+}
+
+
+void Foam::coupledSolver::fail(const stepReport& report) const
+{
+    FatalErrorInFunction
+        << "The staggered iteration did not reach TOL "
+        << staggered_.coeffs.tol << " in K_d = " << staggered_.coeffs.Kd
+        << " iterations at t = " << runTime_.value() - runTime_.deltaTValue()
+        << " (w_K = " << report.w << ") and the next step "
+        << report.verdict.dt << " would be below minDeltaT "
+        << staggered_.coeffs.dtMin << exit(FatalError);
 }
 
 
@@ -137,7 +138,7 @@ void Foam::coupledSolver::writeSeries(const stepReport& report)
 
 void Foam::coupledSolver::log(const stepReport& report) const
 {
-    const double elapsed = seconds(started_);
+    const double elapsed = wallSeconds(started_);
     const scalar tEnd = runTime_.endTime().value();
     const scalar done = (runTime_.value() - tStart_)/(tEnd - tStart_);
     const double total = max(fluidTime_ + particleTime_, VSMALL);
@@ -219,13 +220,26 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 {
     stepReport report{0, 0, 0, 0, {emp::StepDecision::accept, 0, 1, 0}};
     fluid_.beginStep();
-    while (!iterate(report))
-    {}
+    for (;;)
+    {
+        report.verdict = attempt(report);
+        if (report.verdict.decision == emp::StepDecision::accept)
+        {
+            break;
+        }
+        if (report.verdict.decision == emp::StepDecision::fail)
+        {
+            fail(report);
+        }
+        restart(report.verdict);
+        ++report.restarts;
+    }
 
     report.dt = runTime_.deltaTValue();
-    const wallClock::time_point t = wallClock::now();
-    cloud_.endStep();
-    particleTime_ += seconds(t);
+    {
+        const scopedTimer timer(particleTime_);
+        cloud_.endStep();
+    }
     pairTime_ += cloud_.pairTime();
     ++nSteps_;
     sumK_ += report.K;
@@ -268,7 +282,7 @@ void Foam::coupledSolver::setNextDeltaT(const stepReport& report)
 void Foam::coupledSolver::summary() const
 {
     Info<< nl << nSteps_ << " steps, mean K " << sumK_/max(nSteps_, 1)
-        << ", wall " << seconds(started_) << " s (fluid " << fluidTime_
+        << ", wall " << wallSeconds(started_) << " s (fluid " << fluidTime_
         << " s in " << nFluidSolves_ << " solves, particles "
         << particleTime_ - pairTime_ << " s, pairs " << pairTime_ << " s)"
         << nl;

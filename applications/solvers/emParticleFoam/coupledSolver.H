@@ -7,12 +7,18 @@ Class
     Foam::coupledSolver
 
 Description
-    The time step of emParticleFoam as named phases: advance() runs the
-    staggered iteration of one step t -> t + dt (SPEC.md Sec. 6) until the
-    step is accepted, restarting it with a smaller dt when Eq. (7.14) says
-    so; record() writes the time series row and the log; setNextDeltaT()
-    applies the step control. Without a 'staggered' dictionary a step is one
-    fluid and one particle solve at the fixed deltaT.
+    The time step of emParticleFoam as named phases, each a member function:
+    advance() runs attempts of the staggered iteration of one step
+    t -> t + dt (doc/numerics.md Sec. 4, 5) and acts on each attempt's
+    verdict in plain sight: accept, or restart from t with the smaller dt
+    Eq. (7.14) asks for, or stop at the dt floor. attempt() runs the
+    iterates K = 1, 2, ... at one dt and returns the verdict; iterate() is
+    one fluid solve and one particle solve and returns w_K. record() writes
+    the time series row and the log; setNextDeltaT() applies the step
+    control. Without a 'staggered' dictionary a step is one fluid and one
+    particle solve at the fixed deltaT.
+
+    Timing: every share of the log is wall time, summed by scopedTimer.
 
 SourceFiles
     coupledSolver.C
@@ -26,7 +32,7 @@ SourceFiles
 #include "emParticleCloud.H"
 #include "staggeredIteration.H"
 #include "OFstream.H"
-#include <chrono>
+#include "scopedTimer.H"
 
 namespace Foam
 {
@@ -48,8 +54,6 @@ public:
 
 private:
 
-    typedef std::chrono::steady_clock wallClock;
-
     Time& runTime_;
     incompressibleFluid& fluid_;
     emParticleCloud& cloud_;
@@ -68,14 +72,19 @@ private:
 
     // Private Member Functions
 
-        static double seconds(const wallClock::time_point& since);
+        //- Iterate K: the fluid with the particle forces of iterate K-1,
+        //  the particles with the fluid of iterate K; returns w_K
+        scalar iterate();
 
-        //- Iterates K = 1, 2, ... of one attempt at the current dt; returns
-        //  false when the step must restart (dt already reduced)
-        bool iterate(stepReport& report);
+        //- Iterates K = 1, 2, ... at the current dt until Eq. (7.14)
+        //  accepts, asks for a restart or fails; K and w_K into report
+        emp::StepVerdict attempt(stepReport& report);
 
         //- Back to t with the step the verdict asks for
         void restart(const emp::StepVerdict& verdict);
+
+        //- Stop: the step would fall below the dt floor
+        void fail(const stepReport& report) const;
 
         void writeSeries(const stepReport& report);
 

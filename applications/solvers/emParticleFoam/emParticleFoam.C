@@ -13,7 +13,7 @@ Description
     Comp. Part. Mech. (2014) 1:27-45.
 
     Each time step t -> t + dt is the paper's staggered fixed-point
-    iteration (SPEC.md Sec. 6), K = 1, 2, ...:
+    iteration (doc/numerics.md Sec. 4, 5), K = 1, 2, ...:
       1. the fluid (incompressibleFluid: PISO, or a prescribed flow) with
          the particles' reverse drag frozen at iterate K-1 (skipped when
          that force has not changed: the solve would repeat itself);
@@ -27,7 +27,8 @@ Description
     particle solve at the fixed deltaT. The phases of a step are the member
     functions of coupledSolver.
 
-    The parity ratio L of Eqs. (3.4), (3.5) is printed at start.
+    The parity ratio L of Eqs. (3.4), (3.5) is printed at start (the
+    cloud's parityRatio function object).
 
     Output besides fields and lagrangian/<cloud>/: the time series
     postProcessing/emParticleFoam/<startTime>/timeSeries.dat, one row per

@@ -4,10 +4,10 @@
     License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
 
 Description
-    Settings of the staggered fluid-particle iteration (SPEC.md Sec. 6),
-    read from the 'staggered' dictionary of system/fvSolution. Without the
-    dictionary each step is one fluid solve then one particle solve with
-    the fixed deltaT of controlDict (sequential coupling).
+    Settings of the staggered fluid-particle iteration (doc/numerics.md
+    Sec. 4, 5), read from the 'staggered' dictionary of system/fvSolution.
+    Without the dictionary each step is one fluid solve then one particle
+    solve with the fixed deltaT of controlDict (sequential coupling).
 
 Usage
     \verbatim
