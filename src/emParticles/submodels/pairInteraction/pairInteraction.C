@@ -5,29 +5,21 @@
 \*---------------------------------------------------------------------------*/
 
 #include "pairInteraction.H"
+#include "contactLaw.H"
 #include "eigenVector.H"
 #include "gatherAll.H"
 #include "checkedRead.H"
 #include "volMesh.H"
-#include <chrono>
+#include "scopedTimer.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::pairInteraction::readLaws(const dictionary& dict)
 {
     const dictionary& contact = dict.subDict("contact");
-    const word model(contact.get<word>("model"));
-    if (model != "none")
+    if (contact.get<word>("model") != "none")
     {
-        laws_.append(pairLaw::New(model, contact, "contact model"));
-        if (!laws_.last().contact())
-        {
-            FatalIOErrorInFunction(contact)
-                << "Entry 'model' in " << contact.name() << " is " << model
-                << ", which is not a contact law; valid contact models are"
-                << " overlap, Hertz, springDashpot and none"
-                << exit(FatalIOError);
-        }
+        laws_.append(contactLaw::New(contact).ptr());
     }
     for (const word name : {"friction", "nearField"})
     {
@@ -189,7 +181,7 @@ void Foam::pairInteraction::evaluate
     const scalar h
 )
 {
-    const auto started = std::chrono::steady_clock::now();
+    const scopedTimer timer(time_);
 
     exchange(s);
     F_.assign(x_.size(), Eigen::Vector3d::Zero());
@@ -207,11 +199,6 @@ void Foam::pairInteraction::evaluate
         search_->update(x_);
     }
     search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, laws_}, F_);
-
-    time_ += std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - started
-    ).count();
 }
 
 

@@ -122,7 +122,7 @@ class pairInteraction
         bool rebuild_;
 
         //- Wall time of the evaluations since the last takeTime() [s]
-        scalar time_;
+        double time_;
 
 
     // Private Member Functions

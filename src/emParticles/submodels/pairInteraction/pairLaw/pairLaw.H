@@ -19,7 +19,8 @@ Description
     wrapper of a kernel (src/emParticles/kernels), which holds the formula.
 
     Runtime selectable by name: the contact laws by the 'model' key of the
-    'contact' dictionary, the others by their dictionary's keyword.
+    'contact' dictionary from a table of their own (contactLaw.H), the
+    others by their dictionary's keyword.
 
     Adding a law: a kernel header with the formula, one file pair here
     deriving from pairLaw, and addToRunTimeSelectionTable in its .C;

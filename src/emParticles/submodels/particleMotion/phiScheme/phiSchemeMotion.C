@@ -66,7 +66,7 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
 
     // Fixed-point iteration over the nonlinear forces: per particle without
     // pair forces, over the whole cloud with them
-    List<bool> converged(n, false);
+    std::vector<bool> converged(std::size_t(n), false);
     label nUnconverged = n;
     label iter = 0;
     bool iterate = true;

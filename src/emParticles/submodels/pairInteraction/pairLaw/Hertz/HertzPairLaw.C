@@ -11,7 +11,7 @@
 namespace Foam
 {
     defineTypeNameAndDebug(HertzPairLaw, 0);
-    addToRunTimeSelectionTable(pairLaw, HertzPairLaw, dictionary);
+    addToRunTimeSelectionTable(contactLaw, HertzPairLaw, dictionary);
 }
 
 

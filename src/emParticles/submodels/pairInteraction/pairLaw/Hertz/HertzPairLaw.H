@@ -25,14 +25,14 @@ SourceFiles
 #ifndef HertzPairLaw_H
 #define HertzPairLaw_H
 
-#include "pairLaw.H"
+#include "contactLaw.H"
 
 namespace Foam
 {
 
 class HertzPairLaw
 :
-    public pairLaw
+    public contactPairLaw<HertzPairLaw>
 {
     const emp::HertzContactCoeffs coeffs_;
 
@@ -42,24 +42,10 @@ public:
 
     explicit HertzPairLaw(const dictionary& dict);
 
-    virtual void add
-    (
-        const emp::PairInput& pair,
-        emp::PairResult& sum
-    ) const
+    //- The magnitude of the normal contact force
+    double normalForce(const emp::PairInput& pair) const
     {
-        sum.fn = emp::hertzContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
-        sum.F += -sum.fn*pair.n;
-    }
-
-    virtual scalar range(const scalar Rmax) const
-    {
-        return 2*Rmax;
-    }
-
-    virtual bool contact() const
-    {
-        return true;
+        return emp::hertzContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
     }
 
     virtual void describe(Ostream& os) const;

@@ -11,7 +11,7 @@
 namespace Foam
 {
     defineTypeNameAndDebug(overlapPairLaw, 0);
-    addToRunTimeSelectionTable(pairLaw, overlapPairLaw, dictionary);
+    addToRunTimeSelectionTable(contactLaw, overlapPairLaw, dictionary);
 }
 
 

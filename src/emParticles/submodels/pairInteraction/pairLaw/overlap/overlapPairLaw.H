@@ -26,14 +26,14 @@ SourceFiles
 #ifndef overlapPairLaw_H
 #define overlapPairLaw_H
 
-#include "pairLaw.H"
+#include "contactLaw.H"
 
 namespace Foam
 {
 
 class overlapPairLaw
 :
-    public pairLaw
+    public contactPairLaw<overlapPairLaw>
 {
     const emp::OverlapContactCoeffs coeffs_;
 
@@ -43,24 +43,10 @@ public:
 
     explicit overlapPairLaw(const dictionary& dict);
 
-    virtual void add
-    (
-        const emp::PairInput& pair,
-        emp::PairResult& sum
-    ) const
+    //- The magnitude of the normal contact force
+    double normalForce(const emp::PairInput& pair) const
     {
-        sum.fn = emp::overlapContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
-        sum.F += -sum.fn*pair.n;
-    }
-
-    virtual scalar range(const scalar Rmax) const
-    {
-        return 2*Rmax;
-    }
-
-    virtual bool contact() const
-    {
-        return true;
+        return emp::overlapContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
     }
 
     virtual void describe(Ostream& os) const;

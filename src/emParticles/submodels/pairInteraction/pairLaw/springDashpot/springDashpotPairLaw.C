@@ -11,7 +11,7 @@
 namespace Foam
 {
     defineTypeNameAndDebug(springDashpotPairLaw, 0);
-    addToRunTimeSelectionTable(pairLaw, springDashpotPairLaw, dictionary);
+    addToRunTimeSelectionTable(contactLaw, springDashpotPairLaw, dictionary);
 }
 
 

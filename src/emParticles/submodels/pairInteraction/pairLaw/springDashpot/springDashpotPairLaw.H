@@ -29,7 +29,7 @@ SourceFiles
 #ifndef springDashpotPairLaw_H
 #define springDashpotPairLaw_H
 
-#include "pairLaw.H"
+#include "contactLaw.H"
 #include "springDashpotContact.H"
 
 namespace Foam
@@ -37,7 +37,7 @@ namespace Foam
 
 class springDashpotPairLaw
 :
-    public pairLaw
+    public contactPairLaw<springDashpotPairLaw>
 {
     const emp::SpringDashpotCoeffs coeffs_;
 
@@ -47,28 +47,14 @@ public:
 
     explicit springDashpotPairLaw(const dictionary& dict);
 
-    virtual void add
-    (
-        const emp::PairInput& pair,
-        emp::PairResult& sum
-    ) const
+    //- The magnitude of the normal contact force
+    double normalForce(const emp::PairInput& pair) const
     {
-        sum.fn = emp::springDashpotNormalForce
+        return emp::springDashpotNormalForce
         (
             pair.rij, pair.vij, pair.d, pair.n,
             pair.Ri, pair.Rj, pair.mi, pair.mj, coeffs_
         );
-        sum.F += -sum.fn*pair.n;
-    }
-
-    virtual scalar range(const scalar Rmax) const
-    {
-        return 2*Rmax;
-    }
-
-    virtual bool contact() const
-    {
-        return true;
     }
 
     virtual void describe(Ostream& os) const;
