@@ -618,8 +618,9 @@ TEST(particlePhysics, reinsertOntoNonPlanarPatchIsAnError)
 // frozen fluid: total momentum is conserved to round-off (1e-15 kg m/s,
 // the pair force is antisymmetric bit for bit); the bounce is elastic up to
 // the trapezoidal rule's energy error O((omega dt)^2), omega ~ 160 1/s at
-// the deepest overlap, (omega dt)^2 = 1e-3 at dt = 2e-4 s: tolerance 1e-4
-// on the kinetic energy gained (1.2e-3 at dt = 1e-3); and the pair is found
+// the deepest overlap, (omega dt)^2 = 1e-3 at dt = 2e-4 s. Measured gain
+// 9.2e-8 (9.7e-6 while the contact's onset was taken explicitly, see
+// springDashpotCloudTest.C): tolerance 3e-7; and the pair is found
 // across the cyclic x1 pair too (the second run places the particles on
 // both sides of x1 = 0 | 2).
 TEST(particlePhysics, headOnContactThroughTheCloud)
@@ -687,7 +688,7 @@ TEST(particlePhysics, headOnContactThroughTheCloud)
         }
         std::cout << "    " << pc.name << ": kinetic energy after/before - 1 = "
             << E/E0 - 1 << '\n';
-        EXPECT_LE(E, E0*(1 + 1e-4)) << pc.name;
+        EXPECT_LE(E, E0*(1 + 3e-7)) << pc.name;
         EXPECT_GT(E, 0.9*E0) << pc.name;
     }
 }

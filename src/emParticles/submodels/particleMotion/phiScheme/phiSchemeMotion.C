@@ -100,10 +100,12 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             }
         }
         // With pair forces every processor iterates alike (each evaluation
-        // exchanges the particles)
+        // exchanges the particles), and at least twice: the first iterate
+        // is the start state, so only the second sees the pair forces at
+        // the new positions (a contact that begins within the sub-step)
         iterate =
             withPairs
-          ? returnReduce(nUnconverged, sumOp<label>()) > 0
+          ? iter < 2 || returnReduce(nUnconverged, sumOp<label>()) > 0
           : nUnconverged > 0;
     }
     maxIterationsUsed_ = max(maxIterationsUsed_, iter);

@@ -18,7 +18,10 @@ Description
     per particle a fixed-point iteration over the nonlinear forces with the
     linear part (Q v x B, drag's beta v) solved exactly, so any omega h is
     stable. Without pair forces each particle iterates on its own; with
-    them the whole cloud iterates, a pair evaluation per iterate.
+    them the whole cloud iterates, a pair evaluation per iterate, at least
+    two per sub-step so that the pair forces at the new positions are
+    always evaluated before a sub-step is accepted (else a contact that
+    begins within a sub-step would act only from the next one).
 
     Particle sub-steps: with subSteps n the particles take n steps of
     h = dt/n per fluid step, the fluid velocity they see interpolated
