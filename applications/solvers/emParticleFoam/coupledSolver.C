@@ -101,6 +101,99 @@ void Foam::coupledSolver::fail(const stepReport& report) const
 }
 
 
+Foam::scalar Foam::coupledSolver::landed(const scalar dt) const
+{
+    const scalar t = runTime_.value();
+    scalar target = runTime_.endTime().value();
+    const dictionary& controls = runTime_.controlDict();
+    if (controls.get<word>("writeControl") == "adjustableRunTime")
+    {
+        // The write times of Time: startTime + k writeInterval
+        const scalar interval = controls.get<scalar>("writeInterval");
+        const scalar t0 = runTime_.startTime().value();
+        const scalar k = std::floor((t - t0)/interval + 1e-6);
+        target = min(target, t0 + (k + 1)*interval);
+    }
+    const scalar left = target - t;
+    if (left <= 0)
+    {
+        return dt;
+    }
+    if (dt >= left*(1 - 1e-9))
+    {
+        return left;
+    }
+    if (dt > 0.5*left)
+    {
+        return 0.5*left;    // two equal steps rather than one and a sliver
+    }
+    return dt;
+}
+
+
+void Foam::coupledSolver::readState()
+{
+    IOobject io
+    (
+        "emParticleFoam",
+        runTime_.timeName(),
+        "uniform",
+        runTime_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary state(io);
+        nextDeltaT_ = state.get<scalar>("nextDeltaT");
+        return;
+    }
+    if (returnReduce(isFile(runTime_.timePath()/"uniform"/"time"), orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "Time " << runTime_.timeName() << " of "
+            << runTime_.globalPath() << " was written by a run"
+            << " (uniform/time) but has no uniform/emParticleFoam, which"
+            << " emParticleFoam writes last: the run was interrupted while"
+            << " writing it. Remove the time folder (in every processor*"
+            << " folder of a decomposed case) and restart from the time"
+            << " before it" << exit(FatalError);
+    }
+}
+
+
+void Foam::coupledSolver::writeState() const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            "emParticleFoam",
+            runTime_.timeName(),
+            "uniform",
+            runTime_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    state.add("nextDeltaT", nextDeltaT_);
+
+    // All digits: a restart continues with exactly this step
+    const unsigned precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
+    state.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
+    IOstream::defaultPrecision(precision);
+}
+
+
 void Foam::coupledSolver::restart(const emp::StepVerdict& verdict)
 {
     const scalar t0 = runTime_.value() - runTime_.deltaTValue();
@@ -174,6 +267,7 @@ Foam::coupledSolver::coupledSolver
     ),
     series_(),
     tStart_(runTime.value()),
+    nextDeltaT_(runTime.deltaTValue()),
     started_(wallClock::now()),
     fluidTime_(0),
     particleTime_(0),
@@ -182,8 +276,10 @@ Foam::coupledSolver::coupledSolver
     nFluidSolves_(0),
     sumK_(0)
 {
+    readState();
     if (staggered_.enabled)
     {
+        runTime_.setDeltaT(landed(nextDeltaT_), false);
         Info<< "Staggered iteration: TOL " << staggered_.coeffs.tol
             << ", K_d " << staggered_.coeffs.Kd << ", p "
             << staggered_.coeffs.p << ", wf " << staggered_.wf << ", wp "
@@ -268,13 +364,17 @@ void Foam::coupledSolver::setNextDeltaT(const stepReport& report)
     {
         return;
     }
-    // Land on endTime rather than step past it (after Time's own
-    // adjustment to the write times)
-    runTime_.setDeltaT(report.verdict.dt);
-    const scalar left = runTime_.endTime().value() - runTime_.value();
-    if (left > 0 && runTime_.deltaTValue() > left*(1 - 1e-9))
+    nextDeltaT_ = report.verdict.dt;
+    runTime_.setDeltaT(landed(nextDeltaT_), false);
+}
+
+
+void Foam::coupledSolver::write()
+{
+    runTime_.write();
+    if (runTime_.writeTime())
     {
-        runTime_.setDeltaT(left, false);
+        writeState();
     }
 }
 

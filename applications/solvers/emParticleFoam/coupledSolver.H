@@ -64,6 +64,10 @@ private:
     autoPtr<OFstream> series_;
 
     const scalar tStart_;
+
+    //- The step Eq. (7.14) asks for next, before landing on a write or
+    //  the end time; written with each time (uniform/emParticleFoam)
+    scalar nextDeltaT_;
     const wallClock::time_point started_;
     double fluidTime_, particleTime_, pairTime_;
     label nSteps_, nFluidSolves_;
@@ -86,6 +90,18 @@ private:
         //- Stop: the step would fall below the dt floor
         void fail(const stepReport& report) const;
 
+        //- dt shortened (never lengthened) to land on the next write time
+        //  (writeControl adjustableRunTime) and on endTime, in at most two
+        //  equal steps
+        scalar landed(const scalar dt) const;
+
+        //- On a restart: the state the run wrote with its start time
+        void readState();
+
+        //- The state a restart needs, written last: the marker of a
+        //  complete time
+        void writeState() const;
+
         void writeSeries(const stepReport& report);
 
         void log(const stepReport& report) const;
@@ -107,11 +123,16 @@ public:
         //  runTime++) until it is accepted
         stepReport advance();
 
+        //- The next dt: Eq. (7.14) within dt_lim, landing on write times
+        //  and endTime by shortening only
+        void setNextDeltaT(const stepReport& report);
+
+        //- Write the time's fields and cloud (when a write time), then the
+        //  solver's state
+        void write();
+
         //- Time series row, and the log line every logInterval steps
         void record(const stepReport& report);
-
-        //- The next dt: Eq. (7.14) within dt_lim, landing on endTime
-        void setNextDeltaT(const stepReport& report);
 
         //- The closing summary: steps, mean K, wall time by phase
         void summary() const;

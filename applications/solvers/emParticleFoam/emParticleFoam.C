@@ -78,9 +78,9 @@ int main(int argc, char *argv[])
     {
         runTime++;
         const coupledSolver::stepReport report = solver.advance();
-        runTime.write();
-        solver.record(report);
         solver.setNextDeltaT(report);
+        solver.write();
+        solver.record(report);
     }
 
     solver.summary();

@@ -8,6 +8,7 @@
 #include "IOstreams.H"
 #include "IOField.H"
 #include "Cloud.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -72,7 +73,16 @@ namespace Foam
         (
             new IOField<Type>(c.fieldIOobject(name, IOobject::MUST_READ), valid)
         );
-        c.checkFieldIOobject(c, tf());
+        if (valid && tf().size() != c.size())
+        {
+            FatalErrorInFunction
+                << "The per-particle field " << tf().objectPath() << " has "
+                << tf().size() << " entries for " << c.size()
+                << " particles (positions): the cloud of time "
+                << c.db().time().timeName() << " is incomplete or was"
+                << " edited; remove that time and restart from the one"
+                << " before" << exit(FatalError);
+        }
         return tf;
     }
 }

@@ -6,6 +6,7 @@
 
 #include "emParticleCloud.H"
 #include "particleInjection.H"
+#include "cloudTimeState.H"
 #include "initialOverlaps.H"
 #include "parallelReinsertion.H"
 
@@ -16,6 +17,7 @@ void Foam::emParticleCloud::createParticles()
     if (cloudInCurrentTime(*this))
     {
         emParticle::readFields(*this);
+        checkCloudCount(*this);
         Info<< "Cloud " << name() << ": read " << nTotal()
             << " particles from time " << mesh_.time().timeName() << endl;
     }
@@ -131,6 +133,20 @@ void Foam::emParticleCloud::evolve()
     beginStep();
     solveParticles();
     endStep();
+}
+
+
+bool Foam::emParticleCloud::writeObject
+(
+    IOstream::streamFormat fmt,
+    IOstream::versionNumber ver,
+    IOstream::compressionType cmp,
+    const bool valid
+) const
+{
+    const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
+    writeCloudState(*this);
+    return ok;
 }
 
 

@@ -224,6 +224,19 @@ public:
 
             //- Print a one-line summary of the last step
             void info() const;
+
+
+        // Output
+
+            //- Write the particles, then the marker of a complete cloud
+            //  (cloudTimeState.H)
+            virtual bool writeObject
+            (
+                IOstream::streamFormat fmt,
+                IOstream::versionNumber ver,
+                IOstream::compressionType cmp,
+                const bool valid
+            ) const;
 };
 
 } // End namespace Foam

@@ -104,7 +104,7 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
             "particleForce",
             mesh.time().timeName(),
             mesh,
-            IOobject::NO_READ,
+            IOobject::READ_IF_PRESENT,
             IOobject::AUTO_WRITE
         ),
         mesh,

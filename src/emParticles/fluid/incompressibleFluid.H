@@ -15,7 +15,9 @@ Description
 
     p is the kinematic pressure [m^2/s^2]; particleForce is the body force
     per unit fluid mass [m/s^2], i.e. the force density f of Eq. (6.6)
-    divided by rho.
+    divided by rho. It is written with each time and read back on a
+    restart: the first iterate of the next step starts from it, as in a
+    continuous run.
 
     With 'flow prescribed' the fluid is not solved: U keeps the field read
     from the start time (uniform or not; boundary conditions may vary in

@@ -7,21 +7,6 @@
 #include "particleInjection.H"
 #include "particleProperties.H"
 #include "volMesh.H"
-#include "OSspecific.H"
-
-bool Foam::cloudInCurrentTime(const Cloud<emParticle>& cloud)
-{
-    const fileName dir
-    (
-        cloud.db().time().timePath()/cloud::prefix/cloud.name()
-    );
-    return returnReduce
-    (
-        isFile(dir/"positions") || isFile(dir/"coordinates"),
-        orOp<bool>()
-    );
-}
-
 
 void Foam::injectInitialParticles
 (

@@ -6,9 +6,9 @@
 Description
     Where a cloud's particles come from at the start of a run: the current
     time's lagrangian/<cloudName>/ folder when it holds the cloud (a
-    restart), else the 'initialParticles' list of the cloud properties,
-    checked for particles outside the mesh and for overlaps
-    (initialOverlaps.H) before anything is written.
+    restart, cloudTimeState.H), else the 'initialParticles' list of the
+    cloud properties, checked for particles outside the mesh and for
+    overlaps (initialOverlaps.H) before anything is written.
 
 Usage
     In constant/<cloud>Properties:
@@ -45,9 +45,6 @@ SourceFiles
 
 namespace Foam
 {
-
-//- Did the current time's lagrangian folder hold the cloud?
-bool cloudInCurrentTime(const Cloud<emParticle>& cloud);
 
 //- Add the particles listed in the initialParticles dictionary; stops with
 //  an error naming the particle when one lies outside the mesh
