@@ -129,4 +129,28 @@ TEST(solverRun, badInputStopsBeforeWriting)
 }
 
 
+// timeSeriesInterval 3 in controlDict: a row every third step, and at the
+// write times (every 5 steps) and the last: of the 20 steps to t = 1 the
+// rows are steps 3, 5, 6, 9, 10, 12, 15, 18, 20 (t = 0.15, 0.25, ...).
+TEST(solverRun, timeSeriesInterval)
+{
+    std::map<std::string, std::pair<std::string, std::string>> f
+    (
+        restartFiles("1")
+    );
+    f["system/controlDict"].second += "\ntimeSeriesInterval 3;";
+    testCase tc("timeSeriesInterval", f);
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    const auto rows = timeSeries(tc.dir());
+    const std::vector<double> expected
+        {0.15, 0.25, 0.3, 0.45, 0.5, 0.6, 0.75, 0.9, 1};
+    ASSERT_EQ(rows.size(), expected.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        EXPECT_NEAR(rows[r][0], expected[r], 1e-9) << "row " << r;
+    }
+}
+
+
 // ************************************************************************* //

@@ -7,6 +7,8 @@
 #include "coupledSolver.H"
 #include "checkedRead.H"
 #include "OSspecific.H"
+#include <cstdio>
+#include <string>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -16,6 +18,14 @@ namespace
 Foam::scalar relativeChange(const Foam::scalar change, const Foam::scalar mag)
 {
     return change/Foam::max(mag, Foam::VSMALL);
+}
+
+//- Seconds to the millisecond, whatever the stream's precision
+std::string seconds(const double t)
+{
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.3f", t);
+    return text;
 }
 
 void writeVector(Foam::OFstream& os, const Foam::vector& v)
@@ -238,7 +248,7 @@ void Foam::coupledSolver::log(const stepReport& report) const
     Info<< "Time = " << runTime_.timeName() << "  dt " << report.dt
         << "  K " << report.K << "  w " << report.w << "  restarts "
         << report.restarts << "  Co " << fluid_.CourantNumber() << nl
-        << "    wall " << elapsed << " s: fluid "
+        << "    wall " << seconds(elapsed).c_str() << " s: fluid "
         << label(100*fluidTime_/total) << "%, particles "
         << label(100*(particleTime_ - pairTime_)/total) << "%, pairs "
         << label(100*pairTime_/total) << "%;  " << label(100*done)
@@ -264,6 +274,16 @@ Foam::coupledSolver::coupledSolver
     logInterval_
     (
         label(readInRange(runTime.controlDict(), "logInterval", 1, labelMax, 1))
+    ),
+    seriesInterval_
+    (
+        label
+        (
+            readInRange
+            (
+                runTime.controlDict(), "timeSeriesInterval", 1, labelMax, 1
+            )
+        )
     ),
     series_(),
     tStart_(runTime.value()),
@@ -345,13 +365,12 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 
 void Foam::coupledSolver::record(const stepReport& report)
 {
-    writeSeries(report);
-    if
-    (
-        nSteps_ % logInterval_ == 0
-     || runTime_.writeTime()
-     || !runTime_.run()
-    )
+    const bool due = runTime_.writeTime() || !runTime_.run();
+    if (due || nSteps_ % seriesInterval_ == 0)
+    {
+        writeSeries(report);
+    }
+    if (due || nSteps_ % logInterval_ == 0)
     {
         log(report);
     }
@@ -382,9 +401,11 @@ void Foam::coupledSolver::write()
 void Foam::coupledSolver::summary() const
 {
     Info<< nl << nSteps_ << " steps, mean K " << sumK_/max(nSteps_, 1)
-        << ", wall " << wallSeconds(started_) << " s (fluid " << fluidTime_
+        << ", wall " << seconds(wallSeconds(started_)).c_str() << " s (fluid "
+        << seconds(fluidTime_).c_str()
         << " s in " << nFluidSolves_ << " solves, particles "
-        << particleTime_ - pairTime_ << " s, pairs " << pairTime_ << " s)"
+        << seconds(particleTime_ - pairTime_).c_str() << " s, pairs "
+        << seconds(pairTime_).c_str() << " s)"
         << nl;
 }
 

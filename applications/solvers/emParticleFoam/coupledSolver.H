@@ -60,6 +60,9 @@ private:
     const staggeredIteration staggered_;
     const label logInterval_;
 
+    //- Steps between rows of the time series
+    const label seriesInterval_;
+
     //- postProcessing/emParticleFoam/<startTime>/timeSeries.dat (master)
     autoPtr<OFstream> series_;
 
@@ -131,7 +134,8 @@ public:
         //  solver's state
         void write();
 
-        //- Time series row, and the log line every logInterval steps
+        //- Time series row every timeSeriesInterval steps, the log line
+        //  every logInterval steps (and both at write times and the end)
         void record(const stepReport& report);
 
         //- The closing summary: steps, mean K, wall time by phase

@@ -45,6 +45,7 @@ Case files
                                     (staggeredIteration.H: keys, defaults)
     system/controlDict              as usual, plus
         logInterval  1;             // steps between log lines (>= 1)
+        timeSeriesInterval 1;       // steps between timeSeries.dat rows
 
 \*---------------------------------------------------------------------------*/
 

@@ -1,0 +1,400 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Restarts from disk: a run stopped at a write time and restarted from it
+    equals the continuous run, with the step control still changing dt, in
+    serial and on 2 ranks; dt never exceeds maxDeltaT while landing on the
+    write times; a cloud whose particles all left stays empty on a restart;
+    an interrupted write is refused with a message naming the time.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+#include <map>
+
+using namespace emptest;
+
+namespace
+{
+
+typedef std::pair<std::string, std::string> foamFile;
+typedef std::map<std::string, foamFile> caseFiles;
+
+const double maxDeltaT = 0.05;
+
+foamFile controlDict(const std::string& endTime)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom latestTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT 0.01;\n"
+        "writeControl adjustableRunTime; writeInterval 0.2;\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n"
+    };
+}
+
+//- Eight charged particles with contact, friction, drag, E and B, two-way
+//  coupled, the staggered iteration adapting dt (it still changes at the
+//  write times)
+caseFiles files
+(
+    const std::string& endTime,
+    const std::string& walls,
+    const double vy = 0.2
+)
+{
+    std::ostringstream particles;
+    for (int i = 0; i < 8; ++i)
+    {
+        const double x = 0.25 + 0.5*(i % 4);
+        const double y = i < 4 ? 0.3 : 0.7;
+        particles
+            << "  { position (" << x << ' ' << y << ' ' << 0.5 << "); U ("
+            << (i % 2 ? -0.4 : 0.4) << ' ' << (i < 4 ? -vy : vy)
+            << " 0.05); }\n";
+    }
+    return
+    {
+        {"system/controlDict", controlDict(endTime)},
+        {"system/fvSolution", {"dictionary",
+            "solvers {\n"
+            " p { solver PCG; preconditioner DIC; tolerance 1e-12;"
+            " relTol 0; }\n"
+            " pFinal { $p; }\n"
+            "}\n"
+            "PISO { momentumPredictor no; nCorrectors 2;"
+            " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
+            "staggered { tolerance 1e-4; Kd 4; maxDeltaT 0.05;"
+            " minDeltaT 1e-7; }\n"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic; coupling twoWay;\n"
+            "integration { phi 0.5; tolerance 1e-13; maxIterations 50;"
+            " subSteps 2; }\n"
+            "forces { drag { law Chow; } lorentz {} }\n"
+            "electricField { type uniform; value constant (0 0.5 0); }\n"
+            "magneticField { type uniform; value constant (0 0 2); }\n"
+            "pairInteractions { contact { model overlap; Kp 1e5; pp 2; }\n"
+            " friction { Kf 10; muS 0.3; muD 0.2; } }\n"
+            "initialParticles { radius 0.08; density 1000; charge 0.5;"
+            " gamma 0; species 1;\n particles (\n" + particles.str()
+          + " ); }\n"
+            "patchInteraction { " + walls + " }\n"}}
+    };
+}
+
+
+//- The numbers of a case file after its FoamFile header, in order
+std::vector<double> numbers(const Foam::fileName& path)
+{
+    std::string text = fileText(path);
+    const std::size_t header = text.find("FoamFile");
+    if (header != std::string::npos)
+    {
+        text = text.substr(text.find('}', header) + 1);
+    }
+    for (char& c : text)
+    {
+        if (c == '(' || c == ')' || c == ';' || c == '{' || c == '}')
+        {
+            c = ' ';
+        }
+    }
+    std::istringstream is(text);
+    std::vector<double> values;
+    std::string token;
+    while (is >> token)
+    {
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (end != token.c_str() && *end == '\0')
+        {
+            values.push_back(v);
+        }
+    }
+    return values;
+}
+
+
+//- Largest difference of two files' numbers relative to the largest value
+//  of the first; 1 if their counts differ or the first has none
+double fileDifference(const Foam::fileName& a, const Foam::fileName& b)
+{
+    const std::vector<double> x(numbers(a)), y(numbers(b));
+    if (x.empty() || x.size() != y.size())
+    {
+        return 1;
+    }
+    double scale = 1e-300, diff = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        scale = std::max(scale, std::abs(x[i]));
+        diff = std::max(diff, std::abs(x[i] - y[i]));
+    }
+    return diff/scale;
+}
+
+
+//- The rows of timeSeries.dat of the run started at 'start'
+std::vector<std::vector<double>> series
+(
+    const Foam::fileName& dir,
+    const std::string& start
+)
+{
+    std::ifstream is(dir/"postProcessing/emParticleFoam"/start/"timeSeries.dat");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (!line.empty() && line[0] != '#')
+        {
+            std::istringstream ls(line);
+            rows.emplace_back();
+            double v;
+            while (ls >> v)
+            {
+                rows.back().push_back(v);
+            }
+        }
+    }
+    return rows;
+}
+
+
+//- Set endTime of the case's controlDict (startFrom latestTime restarts)
+void setEndTime(const Foam::fileName& dir, const std::string& endTime)
+{
+    const foamFile cd = controlDict(endTime);
+    writeFoamFile(dir/"system/controlDict", cd.first, cd.second);
+}
+
+
+const char* walls = "walls { type rebound; e 1; }";
+
+const std::vector<std::string> comparedFiles
+{
+    "U", "p", "particleForce", "lagrangian/emCloud/U",
+    "lagrangian/emCloud/coordinates"
+};
+
+
+//- Compare run 'b' (restarted) with run 'a' (continuous) at time 'end'
+//  under the folder 'sub' (processor0/1 or the case), and their time
+//  series from 'restartAt' on
+void expectSameRun
+(
+    const Foam::fileName& a,
+    const Foam::fileName& b,
+    const std::string& sub,
+    const std::string& end
+)
+{
+    for (const std::string& f : comparedFiles)
+    {
+        const Foam::fileName fa(a/sub/end/f), fb(b/sub/end/f);
+        ASSERT_FALSE(numbers(fa).empty()) << fa;
+        const double d = fileDifference(fa, fb);
+        std::cout << "    " << sub << '/' << end << '/' << f
+            << ": largest difference " << d << " of the largest value\n";
+        EXPECT_LT(d, 1e-12) << fb;
+    }
+}
+
+
+void expectSameSeries
+(
+    const std::vector<std::vector<double>>& continuous,
+    const std::vector<std::vector<double>>& restarted,
+    const double restartAt
+)
+{
+    std::vector<std::vector<double>> tail;
+    for (const auto& row : continuous)
+    {
+        if (row[0] > restartAt + 1e-9)
+        {
+            tail.push_back(row);
+        }
+    }
+    ASSERT_EQ(tail.size(), restarted.size());
+    double worst = 0;
+    for (std::size_t r = 0; r < tail.size(); ++r)
+    {
+        // t, dt, K, w, restarts: the step control resumed where it was
+        for (std::size_t c = 0; c < 5; ++c)
+        {
+            const double scale = std::max(1e-30, std::abs(tail[r][c]));
+            worst =
+                std::max(worst, std::abs(tail[r][c] - restarted[r][c])/scale);
+        }
+    }
+    std::cout << "    time series after " << restartAt << ": " << tail.size()
+        << " steps, largest relative difference of t, dt, K, w, restarts "
+        << worst << "\n";
+    EXPECT_LT(worst, 1e-10);
+}
+
+} // End anonymous namespace
+
+
+// Serial: run A goes 0 -> 0.6 in one go, run B 0 -> 0.2, then restarts
+// from its write time 0.2 (startFrom latestTime) to 0.6. At a write time
+// the step control is mid-adaptation, so B continues only if the next dt
+// was saved, and the particles' force on the fluid, the fluid and the
+// particles are read back as they were. Every particle and field at 0.6
+// agrees to 1e-12 of its largest value (measured: round-off; a dt taken
+// from controlDict or a reverse force starting from zero differ by
+// 1e-4..1e-2), and every step after 0.2 has the same t, dt, K and w.
+// No step exceeds maxDeltaT: landing on the write times shortens only.
+TEST(restart, restartedRunEqualsContinuousRun)
+{
+    testCase a("restartContinuous", files("0.6", walls));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+
+    testCase b("restartRestarted", files("0.2", walls));
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    setEndTime(b.dir(), "0.6");
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    EXPECT_NE(fileText(b.dir()/"log.test").find("read 8 particles"),
+        std::string::npos) << "the restart did not read the cloud";
+
+    expectSameRun(a.dir(), b.dir(), "", "0.6");
+
+    const auto rowsA = series(a.dir(), "0");
+    expectSameSeries(rowsA, series(b.dir(), "0.2"), 0.2);
+
+    // The step control changes dt across the write times, within maxDeltaT
+    double dtMin = 1, dtMax = 0;
+    for (const auto& row : rowsA)
+    {
+        EXPECT_LE(row[1], maxDeltaT*(1 + 1e-12)) << "at t = " << row[0];
+        dtMin = std::min(dtMin, row[1]);
+        dtMax = std::max(dtMax, row[1]);
+    }
+    std::cout << "    dt from " << dtMin << " to " << dtMax << " over "
+        << rowsA.size() << " steps\n";
+    EXPECT_LT(dtMin, 0.5*dtMax) << "dt did not adapt: a weak test";
+}
+
+
+// The same on 2 ranks (decomposed along x1, particles on both sides):
+// the restarted parallel run equals the continuous parallel run in every
+// processor's particles and fields.
+TEST(restart, parallelRestartEqualsContinuousRun)
+{
+    testCase a("restartParallelContinuous", files("0.6", walls));
+    ASSERT_EQ(runParallel(a.dir(), 2), 0) << fileText(a.dir()/"log.test");
+
+    testCase b("restartParallelRestarted", files("0.2", walls));
+    ASSERT_EQ(runParallel(b.dir(), 2), 0) << fileText(b.dir()/"log.test");
+    setEndTime(b.dir(), "0.6");
+    ASSERT_EQ
+    (
+        runInCase
+        (
+            b.dir(),
+            "mpirun --allow-run-as-root --oversubscribe -np 2"
+            " emParticleFoam -parallel"
+        ),
+        0
+    ) << fileText(b.dir()/"log.test");
+
+    for (const std::string proc : {"processor0", "processor1"})
+    {
+        expectSameRun(a.dir(), b.dir(), proc, "0.6");
+    }
+    expectSameSeries(series(a.dir(), "0"), series(b.dir(), "0.2"), 0.2);
+}
+
+
+// Every particle (ballistic, 3 m/s across the walls) leaves through an
+// escape patch before the write time 0.2;
+// the restart from 0.2 reads an empty cloud, and does not inject the
+// initial particles again.
+TEST(restart, emptyCloudStaysEmpty)
+{
+    caseFiles f(files("0.2", "walls { type escape; }", 3));
+    std::string& cloud = f["constant/emCloudProperties"].second;
+    cloud.replace(cloud.find("motion dynamic"), 14, "motion ballistic");
+    testCase tc("restartEmpty", f);
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    const auto rows = series(tc.dir(), "0");
+    ASSERT_FALSE(rows.empty());
+    ASSERT_EQ(rows.back()[17], 0) << "particles left in the box: a weak test";
+
+    setEndTime(tc.dir(), "0.4");
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    const std::string log = fileText(tc.dir()/"log.test");
+    EXPECT_NE(log.find("read 0 particles"), std::string::npos) << log;
+    EXPECT_EQ(log.find("injected"), std::string::npos) << log;
+    for (const auto& row : series(tc.dir(), "0.2"))
+    {
+        EXPECT_EQ(row[17], 0) << "at t = " << row[0];
+    }
+}
+
+
+// A run killed while writing leaves a partial latest time. Each way it can
+// be partial stops the restart with a message naming the time, and a
+// non-zero exit (never a stack trace, never a silent re-injection):
+// the solver's marker (written last) missing, the cloud's marker missing,
+// the cloud folder missing, a per-particle field shorter than the
+// positions.
+TEST(restart, incompleteTimeIsRefused)
+{
+    struct damage
+    {
+        std::string name;
+        std::string command;
+        std::string message;
+    };
+    const std::vector<damage> cases
+    {
+        {"noSolverMarker", "rm 0.2/uniform/emParticleFoam",
+            "uniform/emParticleFoam"},
+        {"noCloudMarker", "rm 0.2/uniform/lagrangian/emCloud/cloudState",
+            "incomplete cloud"},
+        {"noCloudFolder", "rm -r 0.2/lagrangian", "incomplete cloud"},
+        {"shortField",
+            "sed -i 's/^8(([^)]*) /7(/' 0.2/lagrangian/emCloud/U",
+            "per-particle field"}
+    };
+    for (const damage& d : cases)
+    {
+        testCase tc("restartIncomplete_" + d.name, files("0.2", walls));
+        ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+            << fileText(tc.dir()/"log.test");
+        ASSERT_EQ(runInCase(tc.dir(), d.command), 0) << d.name;
+        setEndTime(tc.dir(), "0.4");
+        EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0) << d.name;
+        const std::string log = fileText(tc.dir()/"log.test");
+        EXPECT_NE(log.find(d.message), std::string::npos) << d.name << log;
+        EXPECT_NE(log.find("0.2"), std::string::npos) << d.name << log;
+        EXPECT_EQ(log.find("stack trace"), std::string::npos) << d.name << log;
+        EXPECT_EQ(log.find("injected"), std::string::npos) << d.name << log;
+        EXPECT_FALSE(Foam::isDir(tc.dir()/"0.4")) << d.name;
+    }
+}
+
+
+// ************************************************************************* //
