@@ -153,4 +153,21 @@ TEST(solverRun, timeSeriesInterval)
 }
 
 
+// The utilities on a fresh case (only 0/, constant/ and system/): the
+// parity report of the initial particles, not a search for fields in
+// constant/; and emFDScheme --help prints its usage and exits 0.
+TEST(solverRun, utilitiesOnFreshCase)
+{
+    testCase tc("utilitiesFresh", restartFiles("1"));
+    ASSERT_EQ(runInCase(tc.dir(), "emParityRatio"), 0)
+        << fileText(tc.dir()/"log.test");
+    EXPECT_NE(fileText(tc.dir()/"log.test").find("Parity ratio"),
+        std::string::npos) << fileText(tc.dir()/"log.test");
+    EXPECT_EQ(runInCase(tc.dir(), "emFDScheme --help"), 0);
+    EXPECT_NE(fileText(tc.dir()/"log.test").find("Usage: emFDScheme"),
+        std::string::npos);
+    EXPECT_NE(runInCase(tc.dir(), "emFDScheme"), 0);
+}
+
+
 // ************************************************************************* //

@@ -31,11 +31,19 @@ Usage
 
 int main(int argc, char* argv[])
 {
-    if (argc < 2 || argc > 3 || std::string(argv[1]) == "-help")
+    const std::string usage =
+        "Usage: emFDScheme <inputFile> [outputFile]\n"
+        "  keys of the input file: see fdSettings.H\n";
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (first == "-help" || first == "--help" || first == "-h")
     {
-        std::cerr << "Usage: emFDScheme <inputFile> [outputFile]\n"
-                  << "  keys of the input file: see fdSettings.H\n";
-        return argc == 2 ? 0 : 1;
+        std::cout << usage;
+        return 0;
+    }
+    if (argc < 2 || argc > 3)
+    {
+        std::cerr << usage;
+        return 1;
     }
 
     try

@@ -35,7 +35,13 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    const instantList times = timeSelector::select0(runTime, args);
+    // The selected time (-time, -latestTime, ...), else the start time
+    // (controlDict), never 'constant', which holds no fields
+    instantList times = timeSelector::select0(runTime, args);
+    if (times.size() && times.first().name() == runTime.constant())
+    {
+        times = instantList(1, instant(runTime.startTime().value()));
+    }
     runTime.setTime(times.first(), 0);
 
     #include "createMesh.H"
