@@ -14,10 +14,22 @@ set xlabel "t [s]"
 set ylabel "v1 [m/s]"
 set key top right font ",9"
 set grid
-set format y "%.5g"
 do for [n=1:6] {
     set title sprintf("case %d: E3 = %s V/m, B3 = %s T", n, Ez(n), Bz(n))
     if (fileExists(series(n))) {
+        # A panel whose velocities are constant to round-off (case 1) gets
+        # a range of +-5 % around them, not ticks 1e-16 apart that all read
+        # the same
+        stats series(n) using 9 nooutput; lo = STATS_min
+        stats series(n) using 12 nooutput; hi = STATS_max
+        stats series(n) using 15 nooutput
+        lo = (STATS_min < lo ? STATS_min : lo); hi = (STATS_max > hi ? STATS_max : hi)
+        pad = 0.05*(abs(lo) > abs(hi) ? abs(lo) : abs(hi)) + 1e-12
+        if (hi - lo < 1e-6*pad) { set yrange [lo - pad : hi + pad] } else { set autoscale y }
+        # Enough digits that neighbouring ticks differ
+        span = (hi - lo < 1e-6*pad ? 2*pad : hi - lo)
+        digits = int(ceil(log10(20*pad/span))) + 2
+        set format y sprintf("%%.%dg", digits < 3 ? 3 : digits)
         plot series(n) using 1:9:12 with filledcurves lc rgb "#c6dbef" title "particles min-max", \
              series(n) using 1:6 with lines lw 1 lc rgb "#6baed6" title "particles mean, at t", \
              series(n) using 1:25 with lines lw 2 lc rgb "#08519c" title "particles mean over each step", \
