@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "externalField.H"
+#include "selectModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -35,20 +36,10 @@ Foam::autoPtr<Foam::externalField> Foam::externalField::New
 {
     const word fieldType(dict.get<word>("type"));
 
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(fieldType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "external field",
-            fieldType,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return cstrIter()(name, mesh, dict);
+    return selectModel
+    (
+        dictionaryConstructorTablePtr_, fieldType, dict, "external field"
+    )(name, mesh, dict);
 }
 
 

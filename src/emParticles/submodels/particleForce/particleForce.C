@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleForce.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -21,20 +22,10 @@ Foam::autoPtr<Foam::particleForce> Foam::particleForce::New
     const dictionary& dict
 )
 {
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "particle force",
-            name,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return cstrIter()(fields, fluid, dict);
+    return selectModel
+    (
+        dictionaryConstructorTablePtr_, name, dict, "particle force"
+    )(fields, fluid, dict);
 }
 
 

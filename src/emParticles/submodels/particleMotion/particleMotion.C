@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleMotion.H"
+#include "selectModel.H"
 #include "particleForce.H"
 
 namespace Foam
@@ -21,20 +22,10 @@ Foam::autoPtr<Foam::particleMotion> Foam::particleMotion::New
 )
 {
     const word name(cloudProperties.get<word>("motion"));
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            cloudProperties,
-            "motion",
-            name,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return cstrIter()(cloudProperties, cloud);
+    return selectModel
+    (
+        dictionaryConstructorTablePtr_, name, cloudProperties, "motion"
+    )(cloudProperties, cloud);
 }
 
 

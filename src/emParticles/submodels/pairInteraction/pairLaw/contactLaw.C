@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "contactLaw.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -16,20 +17,10 @@ namespace Foam
 Foam::autoPtr<Foam::contactLaw> Foam::contactLaw::New(const dictionary& dict)
 {
     const word model(dict.get<word>("model"));
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(model);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            "contact model",
-            model,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return cstrIter()(dict);
+    return selectModel
+    (
+        dictionaryConstructorTablePtr_, model, dict, "contact model"
+    )(dict);
 }
 
 

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "pairLaw.H"
+#include "selectModel.H"
 
 namespace Foam
 {
@@ -20,20 +21,10 @@ Foam::autoPtr<Foam::pairLaw> Foam::pairLaw::New
     const word& what
 )
 {
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            dict,
-            what,
-            name,
-            *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-
-    return cstrIter()(dict);
+    return selectModel
+    (
+        dictionaryConstructorTablePtr_, name, dict, what
+    )(dict);
 }
 
 
