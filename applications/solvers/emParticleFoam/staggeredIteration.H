@@ -59,6 +59,14 @@ struct staggeredIteration
             return;
         }
         const dictionary& dict = *dictPtr;
+        checkKeys
+        (
+            dict,
+            {
+                "tolerance", "Kd", "p", "wf", "wp", "maxDeltaT", "minDeltaT",
+                "maxGrowth", "minShrink", "maxRestartRatio"
+            }
+        );
         enabled = true;
         coeffs.tol = readInRange(dict, "tolerance", VSMALL, 1 - SMALL);
         coeffs.Kd = int(readInRange(dict, "Kd", 2, 1000));

@@ -82,21 +82,6 @@ using namespace Foam;
 namespace
 {
 
-//- Fail on an entry of dict not in valid
-void checkKeys(const dictionary& dict, const wordList& valid)
-{
-    for (const word& key : dict.toc())
-    {
-        if (!valid.found(key))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << key << "' in " << dict.name()
-                << ", valid entries are " << valid << exit(FatalIOError);
-        }
-    }
-}
-
-
 //- Read label 'key' and require value >= lower
 label readLabelAtLeast
 (

@@ -61,6 +61,16 @@ struct particleProperties
         c(c)
     {}
 
+    //- The keys read from a dictionary
+    static wordList keys()
+    {
+        return
+        {
+            "radius", "density", "charge", "chargeDensity",
+            "specificCharge", "gamma", "species"
+        };
+    }
+
     explicit particleProperties(const dictionary& dict)
     :
         R(readPositive(dict, "radius")),

@@ -9,6 +9,35 @@
 #include "cloudTimeState.H"
 #include "initialOverlaps.H"
 #include "parallelReinsertion.H"
+#include "checkedRead.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The cloud properties, every top-level key checked first: the cloud's
+//  own, the motion's, the fields' and the function objects' dictionaries
+//  (the keys inside each are checked by the class that reads it)
+const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
+{
+    Foam::wordList valid
+    ({
+        "motion", "integration", "coupling", "forces", "pairInteractions",
+        "electricField", "magneticField", "initialParticles",
+        "patchInteraction"
+    });
+    valid.append
+    (
+        Foam::cloudFunctionObject::dictionaryConstructorTablePtr_
+            ->sortedToc()
+    );
+    Foam::checkKeys(dict, valid);
+    return dict;
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -69,7 +98,11 @@ Foam::emParticleCloud::emParticleCloud
             IOobject::NO_WRITE
         )
     ),
-    patchInteraction_(mesh_, properties_.subDict("patchInteraction")),
+    patchInteraction_
+    (
+        mesh_,
+        checkedProperties(properties_).subDict("patchInteraction")
+    ),
     fields_(mesh_, properties_),
     exchange_(fluid, properties_),
     motion_(),

@@ -34,6 +34,13 @@ namespace Foam
         );
     }
 
+    //- The transportProperties, every key checked
+    static const dictionary& checkedTransport(const dictionary& dict)
+    {
+        checkKeys(dict, {"nu", "rho", "flow"});
+        return dict;
+    }
+
     static IOobject fieldIO
     (
         const fvMesh& mesh,
@@ -72,7 +79,9 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
     (
         flowTypeNames.getOrDefault
         (
-            "flow", transportProperties(mesh), flowType::solved
+            "flow",
+            checkedTransport(transportProperties(mesh)),
+            flowType::solved
         )
     ),
     piso_(mesh),

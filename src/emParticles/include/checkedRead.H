@@ -7,6 +7,9 @@ Description
     Reading physical quantities from a dictionary with a stated valid range.
     A missing key fails through dictionary::get (naming file and key); a value
     out of range fails here, naming the file, the key, the value and the range.
+    checkKeys refuses an entry a dictionary does not read (a misspelt key
+    would otherwise fall back to its default unnoticed): every dictionary of
+    the project is checked by the class that reads it.
 
 \*---------------------------------------------------------------------------*/
 
@@ -15,9 +18,29 @@ Description
 
 #include "dictionary.H"
 #include "scalar.H"
+#include "FlatOutput.H"
 
 namespace Foam
 {
+
+//- Stop on an entry of dict whose keyword is not one of valid, naming the
+//  file and dictionary (dict.name(), e.g. .../constant/emCloudProperties.
+//  integration), the entry and the valid keys. A top-level variable used
+//  for $-expansion is removed after use with OpenFOAM's '#remove'.
+inline void checkKeys(const dictionary& dict, const wordList& valid)
+{
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in " << dict.name()
+                << ", valid entries are " << flatOutput(valid)
+                << exit(FatalIOError);
+        }
+    }
+}
+
 
 //- Require lower <= value <= upper for the value of 'key'
 inline scalar checkInRange

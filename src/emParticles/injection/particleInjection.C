@@ -15,6 +15,14 @@ void Foam::injectInitialParticles
     const dictionary& dict
 )
 {
+    // Every key of a particle may be a default for all particles
+    wordList particleKeys(particleProperties::keys());
+    particleKeys.append(word("position"));
+    particleKeys.append(word("U"));
+    wordList keys(particleKeys);
+    keys.append("particles");
+    checkKeys(dict, keys);
+
     const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
 
     forAll(entries, i)
@@ -23,6 +31,7 @@ void Foam::injectInitialParticles
         pdict.remove("particles");
         pdict.merge(entries[i]);
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
+        checkKeys(pdict, particleKeys);
 
         const particleProperties props(pdict);
         const vector position = pdict.get<vector>("position");

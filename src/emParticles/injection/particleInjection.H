@@ -16,7 +16,8 @@ Usage
     initialParticles
     {
         // defaults for every particle; each entry may override any of them
-        // (keys: emParticle/particleProperties.H)
+        // (keys: emParticle/particleProperties.H, position, U); any other
+        // key is an error
         radius          1e-3;
         density         5000;
         chargeDensity   1;

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "parityRatioFunctionObject.H"
+#include "checkedRead.H"
 #include "dragParticleForce.H"
 #include "particleCells.H"
 #include "parityRatio.H"
@@ -27,11 +28,13 @@ namespace Foam
 Foam::parityRatioFunctionObject::parityRatioFunctionObject
 (
     const context& cloud,
-    const dictionary&
+    const dictionary& dict
 )
 :
     cloudFunctionObject(cloud)
-{}
+{
+    checkKeys(dict, {});     // no settings: it runs without a dictionary
+}
 
 
 void Foam::parityRatioFunctionObject::atStart()

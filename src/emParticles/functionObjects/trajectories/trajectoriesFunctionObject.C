@@ -32,7 +32,9 @@ Foam::trajectoriesFunctionObject::trajectoriesFunctionObject
     cloudFunctionObject(cloud),
     interval_(label(readInRange(dict, "interval", 1, labelMax))),
     file_()
-{}
+{
+    checkKeys(dict, {"interval"});
+}
 
 
 void Foam::trajectoriesFunctionObject::write()

@@ -16,10 +16,18 @@
 
 void Foam::pairInteraction::readLaws(const dictionary& dict)
 {
+    checkKeys
+    (
+        dict, {"contact", "friction", "nearField", "skin", "refreshInterval"}
+    );
     const dictionary& contact = dict.subDict("contact");
     if (contact.get<word>("model") != "none")
     {
         laws_.append(contactLaw::New(contact).ptr());
+    }
+    else
+    {
+        checkKeys(contact, {"model"});
     }
     for (const word name : {"friction", "nearField"})
     {

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "dipoleExternalField.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -33,6 +34,7 @@ Foam::dipoleExternalField::dipoleExternalField
         toEigen(dict.get<vector>("origin"))
     )
 {
+    checkKeys(dict, {"type", "moment", "origin"});
     if (mesh.bounds().contains(dict.get<vector>("origin")))
     {
         FatalIOErrorInFunction(dict)

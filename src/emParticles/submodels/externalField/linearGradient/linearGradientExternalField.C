@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "linearGradientExternalField.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -33,7 +34,9 @@ Foam::linearGradientExternalField::linearGradientExternalField
         toEigen(dict.get<vector>("origin")),
         toEigen(dict.get<tensor>("gradient"))
     )
-{}
+{
+    checkKeys(dict, {"type", "value", "origin", "gradient"});
+}
 
 
 // ************************************************************************* //

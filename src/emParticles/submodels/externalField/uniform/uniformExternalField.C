@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "uniformExternalField.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -29,7 +30,10 @@ Foam::uniformExternalField::uniformExternalField
     externalField(name, dict),
     valueFunction_(Function1<vector>::New("value", dict)),
     value_(valueFunction_->value(mesh.time().value()))
-{}
+{
+    // valueCoeffs: where a Function1 may keep its coefficients
+    checkKeys(dict, {"type", "value", "valueCoeffs"});
+}
 
 
 // ************************************************************************* //

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "volFieldExternalField.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvcGrad.H"
 
@@ -50,6 +51,8 @@ Foam::volFieldExternalField::volFieldExternalField
     ),
     scale_(1)
 {
+    // scaleCoeffs: where a Function1 may keep its coefficients
+    checkKeys(dict, {"type", "field", "scale", "scaleCoeffs"});
     setTime(mesh.time().value());
 }
 

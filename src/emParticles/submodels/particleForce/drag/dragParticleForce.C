@@ -24,8 +24,10 @@ emp::DragLaw Foam::dragParticleForce::readLaw(const dictionary& dict)
         const emp::DragLawType type = emp::dragLawType(name);
         if (type == emp::DragLawType::constant)
         {
+            checkKeys(dict, {"law", "Cd"});
             return emp::DragLaw(readInRange(dict, "Cd", 0, GREAT));
         }
+        checkKeys(dict, {"law"});
         return emp::DragLaw(type);
     }
     catch (const std::invalid_argument& err)

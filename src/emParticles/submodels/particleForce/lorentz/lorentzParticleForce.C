@@ -6,6 +6,7 @@
 
 #include "lorentzParticleForce.H"
 #include "eigenVector.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -19,12 +20,13 @@ Foam::lorentzParticleForce::lorentzParticleForce
 (
     externalFieldTable& fields,
     const incompressibleFluid&,
-    const dictionary&
+    const dictionary& dict
 )
 :
     E_(fields.get("electricField")),
     B_(fields.get("magneticField"))
 {
+    checkKeys(dict, {});
     if (!E_ && !B_)
     {
         FatalIOErrorInFunction(fields.properties())

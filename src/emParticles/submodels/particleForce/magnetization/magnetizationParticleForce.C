@@ -7,6 +7,7 @@
 #include "magnetizationParticleForce.H"
 #include "eigenVector.H"
 #include "magnetizationForce.H"
+#include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,11 +26,13 @@ Foam::magnetizationParticleForce::magnetizationParticleForce
 (
     externalFieldTable& fields,
     const incompressibleFluid&,
-    const dictionary&
+    const dictionary& dict
 )
 :
     B_(fields.require("magneticField", "magnetization"))
-{}
+{
+    checkKeys(dict, {});
+}
 
 
 void Foam::magnetizationParticleForce::add

@@ -21,6 +21,7 @@ namespace Foam
 Foam::phiSchemeMotion::integrationControls
 Foam::phiSchemeMotion::readControls(const dictionary& dict)
 {
+    checkKeys(dict, {"phi", "tolerance", "maxIterations", "subSteps"});
     return
     {
         readInRange(dict, "phi", 0, 1),

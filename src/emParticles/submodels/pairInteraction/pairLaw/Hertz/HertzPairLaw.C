@@ -18,7 +18,9 @@ namespace Foam
 Foam::HertzPairLaw::HertzPairLaw(const dictionary& dict)
 :
     coeffs_{readPositive(dict, "Estar")}
-{}
+{
+    checkKeys(dict, {"model", "Estar"});
+}
 
 
 void Foam::HertzPairLaw::describe(Ostream& os) const

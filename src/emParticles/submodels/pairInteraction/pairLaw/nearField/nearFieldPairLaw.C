@@ -42,7 +42,9 @@ Foam::nearFieldPairLaw::nearFieldPairLaw(const dictionary& dict)
         readInRange(dict, "beta2", 0, 100),
         readPositive(dict, "cutoff")
     }
-{}
+{
+    checkKeys(dict, {"basis", "a1", "beta1", "a2", "beta2", "cutoff"});
+}
 
 
 void Foam::nearFieldPairLaw::describe(Ostream& os) const

@@ -18,7 +18,9 @@ namespace Foam
 Foam::overlapPairLaw::overlapPairLaw(const dictionary& dict)
 :
     coeffs_{readPositive(dict, "Kp"), readPositive(dict, "pp")}
-{}
+{
+    checkKeys(dict, {"model", "Kp", "pp"});
+}
 
 
 void Foam::overlapPairLaw::describe(Ostream& os) const

@@ -18,7 +18,9 @@ namespace Foam
 Foam::springDashpotPairLaw::springDashpotPairLaw(const dictionary& dict)
 :
     coeffs_{readPositive(dict, "kn"), readInRange(dict, "e", SMALL, 1)}
-{}
+{
+    checkKeys(dict, {"model", "kn", "e"});
+}
 
 
 void Foam::springDashpotPairLaw::describe(Ostream& os) const
