@@ -16,6 +16,7 @@
 #include "calculatedFvPatchFields.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -51,11 +52,17 @@ void Foam::particlePatchInteraction::readPatch
     type_[patchi] = interactionTypeNames.get("type", dict);
     if (type_[patchi] == interactionType::rebound)
     {
+        checkKeys(dict, {"type", "e"});
         e_[patchi] = readInRange(dict, "e", 0, 1);
     }
     else if (type_[patchi] == interactionType::reinsert)
     {
+        checkKeys(dict, {"type", "neighbourPatch"});
         readReinsert(patchi, dict);
+    }
+    else
+    {
+        checkKeys(dict, {"type"});
     }
 }
 
@@ -64,6 +71,7 @@ Foam::vector Foam::particlePatchInteraction::planeNormal
 (
     const polyPatch& pp,
     const dictionary& dict,
+    const word& role,
     point& origin
 ) const
 {
@@ -73,31 +81,33 @@ Foam::vector Foam::particlePatchInteraction::planeNormal
     if (returnReduce(Sf.size(), sumOp<label>()) == 0)
     {
         FatalIOErrorInFunction(dict)
-            << "Patch " << pp.name() << " of " << dict.name()
+            << role << " '" << pp.name() << "' in " << dict.name()
             << " has no faces" << exit(FatalIOError);
     }
+
+    // The face normals are all one when the summed area vector is as
+    // long as the summed areas (checked before normalising: faces facing
+    // opposite ways, e.g. the four walls of a box, sum to zero)
     const vector Stot(gSum(Sf));
-    const vector n(Stot/mag(Stot));
+    const scalar area = gSum(mag(Sf));
+    bool planar = mag(Stot) >= (1 - 1e-6)*area;
+    const vector n(planar ? Stot/mag(Stot) : vector::zero);
     origin = gAverage(Cf);
     const scalar tol = 1e-6*mag(mesh_.bounds().span());
-    label bad = -1;
-    forAll(Sf, facei)
+    forAll(Cf, facei)
     {
-        if
-        (
-            ((Sf[facei]/mag(Sf[facei])) & n) < 1 - 1e-6
-         || mag((Cf[facei] - origin) & n) > tol
-        )
+        if (mag((Cf[facei] - origin) & n) > tol)
         {
-            bad = facei;
+            planar = false;
             break;
         }
     }
-    if (returnReduce(bad >= 0, orOp<bool>()))
+    if (!returnReduce(planar, andOp<bool>()))
     {
         FatalIOErrorInFunction(dict)
-            << "Patch " << pp.name() << " (" << dict.name() << ") is not"
-            << " planar: type reinsert needs a plane patch"
+            << role << " '" << pp.name() << "' in " << dict.name()
+            << " is not planar: type reinsert needs a plane patch and the"
+            << " parallel, opposite plane patch as its neighbourPatch"
             << exit(FatalIOError);
     }
     return n;
@@ -121,17 +131,45 @@ void Foam::particlePatchInteraction::readReinsert
             << flatOutput(pbm.names()) << exit(FatalIOError);
     }
     point origin, originNbr;
-    const vector n = planeNormal(pbm[patchi], dict, origin);
-    const vector nNbr = planeNormal(pbm[nbri], dict, originNbr);
+    const vector n = planeNormal(pbm[patchi], dict, "Patch", origin);
+    const vector nNbr =
+        planeNormal(pbm[nbri], dict, "neighbourPatch", originNbr);
     if ((n & nNbr) > -1 + 1e-6)
     {
         FatalIOErrorInFunction(dict)
-            << "Patches " << pbm[patchi].name() << " and " << nbrName
-            << " (" << dict.name() << ") are not parallel and opposite:"
-            << " normals " << n << " and " << nNbr << exit(FatalIOError);
+            << "neighbourPatch '" << nbrName << "' in " << dict.name()
+            << " is not parallel and opposite to patch "
+            << pbm[patchi].name() << ": normals " << n << " and " << nNbr
+            << exit(FatalIOError);
     }
+    const vector translation(((originNbr - origin) & n)*n);
+
+    // The patch moved across the domain must cover its neighbour: the same
+    // area and the same bounding box (else re-inserted particles would
+    // land outside the mesh)
+    const scalar area = gSum(mag(pbm[patchi].faceAreas()));
+    const scalar areaNbr = gSum(mag(pbm[nbri].faceAreas()));
+    const boundBox bb(pbm[patchi].localPoints(), true);
+    const boundBox bbNbr(pbm[nbri].localPoints(), true);
+    const scalar tol = 1e-6*mag(mesh_.bounds().span());
+    if
+    (
+        mag(area - areaNbr) > 1e-6*max(area, areaNbr)
+     || mag(bb.min() + translation - bbNbr.min()) > tol
+     || mag(bb.max() + translation - bbNbr.max()) > tol
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "neighbourPatch '" << nbrName << "' in " << dict.name()
+            << " is not the opposite of patch " << pbm[patchi].name()
+            << ": moved by " << translation << " onto its plane, "
+            << pbm[patchi].name() << " (area " << area << ", bounds " << bb
+            << ") does not cover " << nbrName << " (area " << areaNbr
+            << ", bounds " << bbNbr << ")" << exit(FatalIOError);
+    }
+    neighbour_[patchi] = nbri;
     normal_[patchi] = n;
-    translation_[patchi] = ((originNbr - origin) & n)*n;
+    translation_[patchi] = translation;
 }
 
 
@@ -203,6 +241,7 @@ Foam::particlePatchInteraction::particlePatchInteraction
     mesh_(mesh),
     type_(mesh.boundaryMesh().size(), interactionType::none),
     e_(mesh.boundaryMesh().size(), Zero),
+    neighbour_(mesh.boundaryMesh().size(), -1),
     translation_(mesh.boundaryMesh().size(), Zero),
     normal_(mesh.boundaryMesh().size(), Zero),
     nudge_(1e-9*mag(mesh.bounds().span())),
@@ -211,22 +250,34 @@ Foam::particlePatchInteraction::particlePatchInteraction
     depositedMass_(depositField("depositedMass", dimMass)),
     nEscaped_(0)
 {
-    wordList missing;
-    for (const polyPatch& pp : mesh.boundaryMesh())
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    wordList missing, named, byOpenFOAM;
+    wordHashSet used;
+    for (const polyPatch& pp : pbm)
     {
         if (handledByOpenFOAM(pp))
         {
+            byOpenFOAM.append(pp.name());
             continue;
         }
-        const dictionary* pdict = dict.findDict(pp.name());
-        if (pdict)
-        {
-            readPatch(pp.index(), *pdict);
-        }
-        else
+        named.append(pp.name());
+        const auto finder = dict.csearch(pp.name(), keyType::REGEX);
+        if (!finder.found())
         {
             missing.append(pp.name());
+            continue;
         }
+        used.insert(finder.ref().keyword());
+        if (!finder.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << finder.ref().keyword() << "' in "
+                << dict.name() << " (patch " << pp.name() << ") is not a"
+                << " dictionary: write { type <"
+                << flatOutput(interactionTypeNames.sortedToc()) << ">; }"
+                << exit(FatalIOError);
+        }
+        readPatch(pp.index(), finder.dict());
     }
 
     if (missing.size())
@@ -237,6 +288,43 @@ Foam::particlePatchInteraction::particlePatchInteraction
             << "    add an entry per patch (name or regular expression): "
             << "{ type <" << interactionTypeNames.sortedToc() << ">; }"
             << exit(FatalIOError);
+    }
+
+    // Every entry is the interaction of at least one patch
+    for (const entry& e : dict)
+    {
+        if (!used.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << e.keyword() << "' in " << dict.name()
+                << " is the interaction of no patch: the patches that need"
+                << " one are " << flatOutput(named) << " (each given by"
+                << " one entry, a name before a regular expression)";
+            if (byOpenFOAM.size())
+            {
+                FatalIOError
+                    << "; OpenFOAM handles " << flatOutput(byOpenFOAM)
+                    << " itself (coupled, symmetry, wedge, empty)";
+            }
+            FatalIOError << exit(FatalIOError);
+        }
+    }
+
+    // A re-insertion pair is given both ways
+    forAll(pbm, patchi)
+    {
+        const label nbri = neighbour_[patchi];
+        if (nbri >= 0 && neighbour_[nbri] != patchi)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch " << pbm[patchi].name() << " in " << dict.name()
+                << " has type reinsert with neighbourPatch "
+                << pbm[nbri].name() << ", but " << pbm[nbri].name()
+                << " is not re-inserted at " << pbm[patchi].name()
+                << ": give the pair both ways, " << pbm[nbri].name()
+                << " { type reinsert; neighbourPatch " << pbm[patchi].name()
+                << "; }" << exit(FatalIOError);
+        }
     }
 }
 

@@ -10,7 +10,9 @@ Description
     What a particle does when it reaches a non-coupled boundary patch.
     Coupled (cyclic, processor), symmetry, wedge and empty patches keep
     OpenFOAM's own behaviour; every other patch must be named (a patch name
-    or a regular expression), else the run stops before the first step.
+    or a regular expression), else the run stops before the first step;
+    so does an entry that is the interaction of no patch, and a key a
+    type does not read.
 
     Types:
       - rebound: reflect the normal velocity with restitution e in [0, 1]
@@ -19,7 +21,9 @@ Description
         leaves through this planar patch re-enters through the parallel,
         opposite patch 'neighbourPatch' at the translated position, with
         its exit velocity. The fluid sees ordinary patches there (e.g. a
-        fixed velocity). Give the pair both ways. In parallel the particle
+        fixed velocity). Give the pair both ways; the neighbour must be
+        the patch moved across the domain along its normal (same area and
+        extent), else the run stops before the first step. In parallel the particle
         is handed to the processor that holds its new position, which
         tracks it for the rest of the step (parallelReinsertion.H).
       - escape:  the particle leaves the domain and is removed.
@@ -99,6 +103,9 @@ private:
         //- Per patch: restitution coefficient (rebound only)
         scalarList e_;
 
+        //- Per patch: the neighbour patch (reinsert only, else -1)
+        labelList neighbour_;
+
         //- Per patch: the translation onto the neighbour patch and the
         //  outward unit normal (reinsert only)
         vectorField translation_;
@@ -131,11 +138,13 @@ private:
         void readPatch(const label patchi, const dictionary& dict);
 
         //- The outward unit normal of a planar patch and a point of it
-        //  (all processors); error otherwise
+        //  (all processors); error otherwise, naming the patch by its
+        //  role in dict ("Patch" or "neighbourPatch")
         vector planeNormal
         (
             const polyPatch& pp,
             const dictionary& dict,
+            const word& role,
             point& origin
         ) const;
 
