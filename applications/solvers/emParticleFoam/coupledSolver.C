@@ -23,6 +23,14 @@ void writeVector(Foam::OFstream& os, const Foam::vector& v)
     os  << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
 }
 
+//- The time, its controlDict's deltaT checked > 0 first: a zero step would
+//  divide by zero in the first step, and maxDeltaT defaults to it
+Foam::Time& checkedDeltaT(Foam::Time& runTime)
+{
+    Foam::readPositive(runTime.controlDict(), "deltaT");
+    return runTime;
+}
+
 } // End anonymous namespace
 
 
@@ -257,7 +265,7 @@ Foam::coupledSolver::coupledSolver
     emParticleCloud& cloud
 )
 :
-    runTime_(runTime),
+    runTime_(checkedDeltaT(runTime)),
     fluid_(fluid),
     cloud_(cloud),
     staggered_(fluid.mesh()),

@@ -17,7 +17,8 @@ Description
 
 Usage
     \verbatim
-    radius          1e-3;   // R [m], > 0
+    radius          1e-3;   // R [m], > 0, at most Rmax (the reader's bound:
+                            // the particle fits in the mesh's bounding box)
     density         5000;   // rho_p [kg/m^3], > 0
     chargeDensity   1;      // or charge, or specificCharge
     gamma           0;      // magnetization constant of Eq. (3.15)
@@ -71,9 +72,10 @@ struct particleProperties
         };
     }
 
-    explicit particleProperties(const dictionary& dict)
+    //- Read from dict, the radius in (0, Rmax]
+    particleProperties(const dictionary& dict, const scalar Rmax)
     :
-        R(readPositive(dict, "radius")),
+        R(readRadius(dict, Rmax)),
         rho(readPositive(dict, "density")),
         Q(readCharge(dict, 4.0/3.0*constant::mathematical::pi*pow3(R), rho)),
         gamma(dict.get<scalar>("gamma")),
@@ -85,6 +87,22 @@ struct particleProperties
                 << "Entry 'species' in " << dict.name() << " is " << c
                 << ", valid values are 1 and -1" << exit(FatalIOError);
         }
+    }
+
+    //- R in (0, Rmax], checked before the volume R^3 is formed (a huge R
+    //  would overflow)
+    static scalar readRadius(const dictionary& dict, const scalar Rmax)
+    {
+        const scalar R = readPositive(dict, "radius");
+        if (!(R <= Rmax))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'radius' in " << dict.name() << " is " << R
+                << ", valid range is (0, " << Rmax << "]: a particle must"
+                << " fit in the mesh's bounding box (its diameter at most"
+                << " the box's smallest side)" << exit(FatalIOError);
+        }
+        return R;
     }
 
     //- Q from exactly one of charge, chargeDensity, specificCharge

@@ -23,6 +23,9 @@ void Foam::injectInitialParticles
     keys.append("particles");
     checkKeys(dict, keys);
 
+    // A particle must fit in the mesh's bounding box
+    const scalar Rmax = 0.5*cmptMin(mesh.bounds().span());
+
     const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
 
     forAll(entries, i)
@@ -33,7 +36,7 @@ void Foam::injectInitialParticles
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
         checkKeys(pdict, particleKeys);
 
-        const particleProperties props(pdict);
+        const particleProperties props(pdict, Rmax);
         const vector position = pdict.get<vector>("position");
         const label celli = mesh.findCell(position);
 

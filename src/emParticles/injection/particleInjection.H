@@ -17,7 +17,8 @@ Usage
     {
         // defaults for every particle; each entry may override any of them
         // (keys: emParticle/particleProperties.H, position, U); any other
-        // key is an error
+        // key is an error. radius: at most half the smallest side of the
+        // mesh's bounding box
         radius          1e-3;
         density         5000;
         chargeDensity   1;
