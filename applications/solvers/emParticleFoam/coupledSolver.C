@@ -299,13 +299,19 @@ Foam::coupledSolver::coupledSolver
         Info<< "Sequential coupling: one fluid and one particle solve per"
             << " step, fixed deltaT (no 'staggered' in fvSolution)" << nl;
     }
+}
 
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::coupledSolver::start()
+{
     if (Pstream::master())
     {
         const fileName dir
         (
-            runTime.globalPath()/"postProcessing"/"emParticleFoam"
-           /runTime.timeName()
+            runTime_.globalPath()/"postProcessing"/"emParticleFoam"
+           /runTime_.timeName()
         );
         mkDir(dir);
         series_.reset(new OFstream(dir/"timeSeries.dat"));
@@ -315,10 +321,9 @@ Foam::coupledSolver::coupledSolver
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
             << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)" << nl;
     }
+    cloud_.start();
 }
 
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 {

@@ -109,6 +109,7 @@ private:
 
 public:
 
+    //- Read and check the solver's settings; writes nothing (start())
     coupledSolver
     (
         Time& runTime,
@@ -118,6 +119,11 @@ public:
 
 
     // Member Functions
+
+        //- The first output, once every input is checked (the cloud, the
+        //  fluid, and the constructor's staggered, logInterval, deltaT):
+        //  opens the time series, the cloud's first output (trajectories)
+        void start();
 
         //- Advance fluid and particles over the step just begun (after
         //  runTime++) until it is accepted

@@ -43,8 +43,13 @@ Case files
     0/U, 0/p                        fluid fields
     system/fvSolution               PISO {...}; staggered {...}
                                     (staggeredIteration.H: keys, defaults)
-    system/controlDict              as usual, plus
+    system/controlDict              as usual (deltaT > 0), plus
         logInterval  1;             // steps between log lines (>= 1)
+
+    Every input is checked (unknown keys in the project's dictionaries,
+    ranges, models, patches) before the first file is written: the cloud,
+    the fluid and coupledSolver's constructor check, solver.start() opens
+    the first output.
 
 \*---------------------------------------------------------------------------*/
 
@@ -71,6 +76,9 @@ int main(int argc, char *argv[])
     emParticleCloud cloud(fluid);
 
     coupledSolver solver(runTime, fluid, cloud);
+
+    // Every input is checked: the first file is written from here on
+    solver.start();
 
     Info<< "\nStarting time loop\n" << endl;
 

@@ -128,11 +128,17 @@ Foam::emParticleCloud::emParticleCloud
         )
     );
     describe();
-    functions_->atStart();
+    functions_->report();
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::emParticleCloud::start()
+{
+    functions_->atStart();
+}
+
 
 void Foam::emParticleCloud::beginStep()
 {

@@ -190,6 +190,12 @@ public:
             }
 
 
+        //- The first output (trajectories at the start time): called by
+        //  the solver once every input is checked, before the first step.
+        //  The constructor writes no file.
+        void start();
+
+
         // Advancing over the current time step t -> t + dt. evolve() is
         // beginStep(), solveParticles(), endStep(); the staggered
         // iteration calls solveParticles() once per fluid iterate.

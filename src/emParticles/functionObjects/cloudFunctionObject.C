@@ -37,6 +37,15 @@ Foam::cloudFunctionObjectList::cloudFunctionObjectList
 }
 
 
+void Foam::cloudFunctionObjectList::report()
+{
+    for (cloudFunctionObject& f : *this)
+    {
+        f.report();
+    }
+}
+
+
 void Foam::cloudFunctionObjectList::atStart()
 {
     for (cloudFunctionObject& f : *this)

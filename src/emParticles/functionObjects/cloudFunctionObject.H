@@ -8,8 +8,10 @@ Class
 
 Description
     Output and reports of a cloud that do not change it (OpenFOAM's
-    CloudFunctionObject): hooks the cloud calls at the start of the run and
-    after every step's move. Each is selected by a dictionary of its own
+    CloudFunctionObject): hooks the cloud calls as it is constructed (a
+    report to the log, no file), at the start of the time loop once the
+    solver has checked every input (the first output) and after every
+    step's move. Each is selected by a dictionary of its own
     name in the cloud properties (e.g. 'trajectories { interval 10; }');
     the parity report (parityRatio) runs without one.
 
@@ -82,7 +84,13 @@ public:
 
     // Member Functions
 
-        //- At the start of the run, the cloud complete
+        //- As the cloud is constructed, the particles complete: a report
+        //  to the log only (the solver may still refuse an input)
+        virtual void report()
+        {}
+
+        //- At the start of the time loop, every input checked
+        //  (emParticleCloud::start): the first output
         virtual void atStart()
         {}
 
@@ -108,6 +116,8 @@ public:
     (
         const cloudFunctionObject::context& cloud
     );
+
+    void report();
 
     void atStart();
 

@@ -37,7 +37,7 @@ Foam::parityRatioFunctionObject::parityRatioFunctionObject
 }
 
 
-void Foam::parityRatioFunctionObject::atStart()
+void Foam::parityRatioFunctionObject::report()
 {
     if (!cloud_.motion.force("drag"))
     {

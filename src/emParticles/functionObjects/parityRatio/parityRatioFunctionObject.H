@@ -9,7 +9,7 @@ Class
 Description
     The parity ratio L of electromagnetic to drag forces, Eq. (3.4), and
     its bound, Eq. (3.5) (kernels/parityRatio.H, doc/physics.md Sec. 2),
-    printed at the start of the run: the range over the particles, at the
+    printed as the cloud is constructed: the range over the particles, at the
     particle velocity v_p = v_f/2 with v_f the mean fluid velocity over the
     particle and the drag law of the cloud's drag force. L > 1: the
     electromagnetic forces dominate drag. Undefined without a drag force
@@ -40,7 +40,7 @@ public:
     parityRatioFunctionObject(const context& cloud, const dictionary& dict);
 
     //- Print the report
-    virtual void atStart();
+    virtual void report();
 };
 
 } // End namespace Foam

@@ -9,7 +9,9 @@ Class
 Description
     Per-particle time series: postProcessing/<cloudName>/<startTime>/
     trajectories.dat receives one row per particle every 'interval' time
-    steps (and at the start): t, id, position, velocity. Meant for a few
+    steps (and at the start of the time loop, once every input is checked:
+    nothing is written for a run that is refused): t, id, position,
+    velocity. Meant for a few
     particles (tutorials, debugging); each row costs a gather to the master.
 
 Usage
