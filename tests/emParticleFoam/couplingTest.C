@@ -194,8 +194,9 @@ TEST(coupling, terminalVelocityInStillFluid)
                 {"constant/emCloudProperties", {"dictionary",
                     "motion dynamic;\n"
                     "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
-                    "forces { lorentz {} drag { law " + lc.law + "; Cd 0.5; } }\n"
-                    "electricField { type uniform; value constant (1 0 0); }\n"
+                    "forces { lorentz {} drag { law " + lc.law
+                  + (lc.law == "constant" ? "; Cd 0.5; } }\n" : "; } }\n")
+                  + "electricField { type uniform; value constant (1 0 0); }\n"
                     "initialParticles { radius 0.01; density 5000;"
                     " specificCharge " + std::to_string(lc.s) + "; gamma 0;"
                     " species 1;\n"
