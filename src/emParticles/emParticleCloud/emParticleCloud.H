@@ -38,7 +38,8 @@ Description
 
 Usage
     constant/emCloudProperties, with the keys of each submodel in its
-    header:
+    header (a key no class reads is an error, at the top level and in
+    every sub-dictionary):
     \verbatim
     motion          dynamic;        // particleMotion.H, phiSchemeMotion.H
     integration     { phi 0.5; tolerance 1e-12; maxIterations 50; }
