@@ -33,6 +33,14 @@ void writeVector(Foam::OFstream& os, const Foam::vector& v)
     os  << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
 }
 
+//- The time, its controlDict's deltaT checked > 0 first: a zero step would
+//  divide by zero in the first step, and maxDeltaT defaults to it
+Foam::Time& checkedDeltaT(Foam::Time& runTime)
+{
+    Foam::readPositive(runTime.controlDict(), "deltaT");
+    return runTime;
+}
+
 } // End anonymous namespace
 
 
@@ -267,7 +275,7 @@ Foam::coupledSolver::coupledSolver
     emParticleCloud& cloud
 )
 :
-    runTime_(runTime),
+    runTime_(checkedDeltaT(runTime)),
     fluid_(fluid),
     cloud_(cloud),
     staggered_(fluid.mesh()),
@@ -311,13 +319,19 @@ Foam::coupledSolver::coupledSolver
         Info<< "Sequential coupling: one fluid and one particle solve per"
             << " step, fixed deltaT (no 'staggered' in fvSolution)" << nl;
     }
+}
 
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::coupledSolver::start()
+{
     if (Pstream::master())
     {
         const fileName dir
         (
-            runTime.globalPath()/"postProcessing"/"emParticleFoam"
-           /runTime.timeName()
+            runTime_.globalPath()/"postProcessing"/"emParticleFoam"
+           /runTime_.timeName()
         );
         mkDir(dir);
         series_.reset(new OFstream(dir/"timeSeries.dat"));
@@ -327,10 +341,9 @@ Foam::coupledSolver::coupledSolver
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
             << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)" << nl;
     }
+    cloud_.start();
 }
 
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 {

@@ -38,7 +38,8 @@ Description
 
 Usage
     constant/emCloudProperties, with the keys of each submodel in its
-    header:
+    header (a key no class reads is an error, at the top level and in
+    every sub-dictionary):
     \verbatim
     motion          dynamic;        // particleMotion.H, phiSchemeMotion.H
     integration     { phi 0.5; tolerance 1e-12; maxIterations 50; }
@@ -188,6 +189,12 @@ public:
             {
                 return exchange_.twoWay();
             }
+
+
+        //- The first output (trajectories at the start time): called by
+        //  the solver once every input is checked, before the first step.
+        //  The constructor writes no file.
+        void start();
 
 
         // Advancing over the current time step t -> t + dt. evolve() is

@@ -15,6 +15,17 @@ void Foam::injectInitialParticles
     const dictionary& dict
 )
 {
+    // Every key of a particle may be a default for all particles
+    wordList particleKeys(particleProperties::keys());
+    particleKeys.append(word("position"));
+    particleKeys.append(word("U"));
+    wordList keys(particleKeys);
+    keys.append("particles");
+    checkKeys(dict, keys);
+
+    // A particle must fit in the mesh's bounding box
+    const scalar Rmax = 0.5*cmptMin(mesh.bounds().span());
+
     const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
 
     forAll(entries, i)
@@ -23,8 +34,9 @@ void Foam::injectInitialParticles
         pdict.remove("particles");
         pdict.merge(entries[i]);
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
+        checkKeys(pdict, particleKeys);
 
-        const particleProperties props(pdict);
+        const particleProperties props(pdict, Rmax);
         const vector position = pdict.get<vector>("position");
         const label celli = mesh.findCell(position);
 
