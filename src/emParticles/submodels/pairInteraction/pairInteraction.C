@@ -45,6 +45,17 @@ void Foam::pairInteraction::exchange
 )
 {
     const label n = label(s.size());
+    if (!Pstream::parRun())
+    {
+        x_.resize(n);
+        v_.resize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            x_[i] = s[i].r;
+            v_[i] = s[i].v;
+        }
+        return;
+    }
     List<vector> x(n), v(n);
     for (label i = 0; i < n; ++i)
     {
@@ -53,23 +64,12 @@ void Foam::pairInteraction::exchange
     }
     const List<vector> xAll(allGather(x, offset_));
     const List<vector> vAll(allGather(v, offset_));
-    const scalarList RAll(allGather(localR_, offset_));
-    const scalarList mAll(allGather(localM_, offset_));
-    const scalarList wAll(allGather(localW_, offset_));
-
-    const label N = xAll.size();
-    x_.resize(N);
-    v_.resize(N);
-    R_.resize(N);
-    m_.resize(N);
-    w_.resize(N);
-    for (label i = 0; i < N; ++i)
+    x_.resize(xAll.size());
+    v_.resize(vAll.size());
+    forAll(xAll, i)
     {
         x_[i] = toEigen(xAll[i]);
         v_[i] = toEigen(vAll[i]);
-        R_[i] = RAll[i];
-        m_[i] = mAll[i];
-        w_[i] = wAll[i];
     }
 }
 
@@ -165,20 +165,25 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
-    localR_.clear();
-    localM_.clear();
-    localW_.clear();
+    // Radius, mass and pair weight: fixed over the step, gathered once
+    DynamicList<scalar> R, m, w;
     for (const emParticle& p : particles)
     {
-        scalar w = 1;
+        scalar wp = 1;
         for (const pairLaw& law : laws_)
         {
-            w *= law.weight(p.R(), p.mass(), p.Q(), p.c());
+            wp *= law.weight(p.R(), p.mass(), p.Q(), p.c());
         }
-        localR_.append(p.R());
-        localM_.append(p.mass());
-        localW_.append(w);
+        R.append(p.R());
+        m.append(p.mass());
+        w.append(wp);
     }
+    const scalarList RAll(allGather(R, offset_));
+    const scalarList mAll(allGather(m, offset_));
+    const scalarList wAll(allGather(w, offset_));
+    R_.assign(RAll.begin(), RAll.end());
+    m_.assign(mAll.begin(), mAll.end());
+    w_.assign(wAll.begin(), wAll.end());
     rebuild_ = rebuild_ || Pstream::parRun();
 }
 

@@ -109,10 +109,8 @@ class pairInteraction
 
         const Vector<bool> periodic_;
 
-        //- Radius, mass and pair weight of this processor's particles
-        DynamicList<scalar> localR_, localM_, localW_;
-
-        //- All particles of all processors, this processor's from offset_
+        //- All particles of all processors, this processor's from offset_;
+        //  radius, mass and pair weight gathered once per step
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
         label offset_;
@@ -129,7 +127,7 @@ class pairInteraction
 
         void readLaws(const dictionary& dict);
 
-        //- Every processor's particles at the states s, into x_, v_, ...
+        //- Every processor's particles at the states s, into x_ and v_
         void exchange(const std::vector<emp::ParticleState>& s);
 
 
