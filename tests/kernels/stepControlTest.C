@@ -186,4 +186,50 @@ TEST(stepControl, guardsDegenerateErrors)
 }
 
 
+// The particles' own iteration (withParticles, doc/numerics.md Sec. 5.3):
+// an unconverged particle iteration restarts at once, even when the fluid
+// would accept or iterate on, shrinking dt by at least restartMax; a
+// converged one limits the fluid's accepted or restarted step to its own
+// ratio, and leaves an 'iterate' alone.
+TEST(stepControl, particlesRejectAndLimit)
+{
+    const emp::StepControlCoeffs c = coeffs();
+    const emp::StepVerdict accept{emp::StepDecision::accept, 0.5, 1.5, 0.015};
+    const emp::StepVerdict more{emp::StepDecision::iterate, 2, 2, 0.01};
+
+    // Not converged, asking for 0.5: restart at 0.5 dt
+    emp::StepVerdict v = emp::withParticles(c, accept, 0.5, false, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::restart);
+    EXPECT_DOUBLE_EQ(v.dt, 0.005);
+    v = emp::withParticles(c, more, 0.5, false, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::restart);
+    EXPECT_DOUBLE_EQ(v.dt, 0.005);
+
+    // Not converged but asking for more (a poor estimate): at least
+    // restartMax; a ratio that is not finite: shrinkMin
+    v = emp::withParticles(c, accept, 3, false, 0.01);
+    EXPECT_DOUBLE_EQ(v.dt, c.restartMax*0.01);
+    v = emp::withParticles(c, accept, NAN, false, 0.01);
+    EXPECT_DOUBLE_EQ(v.dt, c.shrinkMin*0.01);
+
+    // Converged: the smaller ratio wins, clipped to [shrinkMin, growthMax]
+    v = emp::withParticles(c, accept, 0.7, true, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::accept);
+    EXPECT_DOUBLE_EQ(v.dt, 0.007);
+    v = emp::withParticles(c, accept, 1e300, true, 0.01);
+    EXPECT_DOUBLE_EQ(v.dt, 0.015);
+    v = emp::withParticles(c, accept, 1e-6, true, 0.01);
+    EXPECT_DOUBLE_EQ(v.dt, c.shrinkMin*0.01);
+    v = emp::withParticles(c, more, 0.1, true, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::iterate);
+    EXPECT_EQ(v.dt, 0.01);
+
+    // Below the floor: fail
+    emp::StepControlCoeffs floor = c;
+    floor.dtMin = 0.009;
+    v = emp::withParticles(floor, accept, 0.5, false, 0.01);
+    EXPECT_EQ(v.decision, emp::StepDecision::fail);
+}
+
+
 // ************************************************************************* //

@@ -7,6 +7,7 @@
 #include "coupledSolver.H"
 #include "checkedRead.H"
 #include "OSspecific.H"
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -60,16 +61,15 @@ Foam::scalar Foam::coupledSolver::iterate()
     }
 
     // 2. the particles, with the fluid of iterate K
-    emParticleCloud::iterationChange pc;
     {
         const scopedTimer timer(particleTime_);
-        pc = cloud_.solveParticles();
+        particles_ = cloud_.solveParticles();
     }
 
     // 3. the iteration error w_K
     return
         staggered_.wf*relativeChange(fc.first, fc.second)
-      + staggered_.wp*relativeChange(pc.change, pc.magnitude);
+      + staggered_.wp*relativeChange(particles_.change, particles_.magnitude);
 }
 
 
@@ -84,20 +84,32 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
     for (report.K = 1; ; ++report.K)
     {
         const scalar w = iterate();
-        if (!staggered_.enabled)
+        const scalar dt = runTime_.deltaTValue();
+
+        // The fluid-particle iteration's verdict, Eq. (7.14); sequential
+        // coupling: one iterate, accepted
+        emp::StepVerdict verdict
         {
-            // Sequential coupling: one iterate at the fixed deltaT
-            return {emp::StepDecision::accept, 0, 1, runTime_.deltaTValue()};
-        }
-        report.w = w;
-        if (report.K == 1)
+            emp::StepDecision::accept, 0, staggered_.coeffs.growthMax, dt
+        };
+        if (staggered_.enabled)
         {
-            w0 = report.w;
+            report.w = w;
+            if (report.K == 1)
+            {
+                w0 = report.w;
+            }
+            verdict = emp::stepVerdict
+            (
+                staggered_.coeffs, w0, report.w, int(report.K), dt
+            );
         }
-        const emp::StepVerdict verdict = emp::stepVerdict
+
+        // ... and the particles' own iteration's
+        verdict = emp::withParticles
         (
-            staggered_.coeffs, w0, report.w, int(report.K),
-            runTime_.deltaTValue()
+            staggered_.coeffs, verdict, particles_.stepRatio,
+            particles_.notConverged == 0, dt
         );
         if (verdict.decision != emp::StepDecision::iterate)
         {
@@ -109,6 +121,20 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
 
 void Foam::coupledSolver::fail(const stepReport& report) const
 {
+    if (particles_.notConverged)
+    {
+        FatalErrorInFunction
+            << "The particle iteration did not converge in maxIterations ("
+            << particles_.notConverged << " particle sub-steps) at t = "
+            << runTime_.value() - runTime_.deltaTValue()
+            << " and the step it asks for, " << report.verdict.dt
+            << ", is below the floor " << staggered_.coeffs.dtMin
+            << " (minDeltaT; without 'staggered' 1e-6 deltaT). Check the"
+            << " forces' stiffness (omega h " << particles_.omegaH
+            << ", h/tau_p " << particles_.hOverTau << "), or raise"
+            << " maxIterations or subSteps in the cloud's integration"
+            << " dictionary" << exit(FatalError);
+    }
     FatalErrorInFunction
         << "The staggered iteration did not reach TOL "
         << staggered_.coeffs.tol << " in K_d = " << staggered_.coeffs.Kd
@@ -300,14 +326,23 @@ Foam::coupledSolver::coupledSolver
     fluidTime_(0),
     particleTime_(0),
     pairTime_(0),
+    outputTime_(0),
     nSteps_(0),
     nFluidSolves_(0),
-    sumK_(0)
+    sumK_(0),
+    particles_(),
+    stats_(),
+    warnedOmegaH_(false),
+    warnedKd_(false),
+    warnedReject_(false)
 {
     readState();
-    if (staggered_.enabled)
+    if (staggered_.enabled || nextDeltaT_ < staggered_.coeffs.dtMax)
     {
         runTime_.setDeltaT(landed(nextDeltaT_), false);
+    }
+    if (staggered_.enabled)
+    {
         Info<< "Staggered iteration: TOL " << staggered_.coeffs.tol
             << ", K_d " << staggered_.coeffs.Kd << ", p "
             << staggered_.coeffs.p << ", wf " << staggered_.wf << ", wp "
@@ -360,6 +395,21 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
         {
             fail(report);
         }
+        if (particles_.notConverged)
+        {
+            ++stats_.particleRejects;
+            if (!warnedReject_)
+            {
+                warnedReject_ = true;
+                Info<< "Warning: the particle iteration did not converge in"
+                    << " maxIterations at t = "
+                    << runTime_.value() - runTime_.deltaTValue() << " ("
+                    << particles_.notConverged << " particle sub-steps):"
+                    << " the step is rejected and retried with dt "
+                    << report.verdict.dt << " (this warning once; the"
+                    << " summary counts them)" << nl;
+            }
+        }
         restart(report.verdict);
         ++report.restarts;
     }
@@ -372,12 +422,53 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
     pairTime_ += cloud_.pairTime();
     ++nSteps_;
     sumK_ += report.K;
+    addToStatistics(report);
     return report;
+}
+
+
+void Foam::coupledSolver::addToStatistics(const stepReport& report)
+{
+    runStatistics& s = stats_;
+    s.maxK = max(s.maxK, report.K);
+    s.restarts += report.restarts;
+    s.dtMin = min(s.dtMin, report.dt);
+    s.dtMax = max(s.dtMax, report.dt);
+    s.omegaH = max(s.omegaH, particles_.omegaH);
+    s.hOverTau = max(s.hOverTau, particles_.hOverTau);
+    s.particleIterations = max(s.particleIterations, particles_.iterations);
+    const scalar t = runTime_.value();
+    if (staggered_.enabled && report.K >= staggered_.coeffs.Kd)
+    {
+        ++s.acceptedAtKd;
+        if (!warnedKd_)
+        {
+            warnedKd_ = true;
+            Info<< "Warning: the step to t = " << t << " was accepted at the"
+                << " iteration limit K_d = " << staggered_.coeffs.Kd
+                << " (w_K " << report.w << "): the step control is at its"
+                << " edge; a smaller maxDeltaT or a larger K_d gives margin"
+                << " (this warning once; the summary counts them)" << nl;
+        }
+    }
+    if (particles_.omegaH > 1 && !warnedOmegaH_)
+    {
+        warnedOmegaH_ = true;
+        const scalar wh = particles_.omegaH;
+        Info<< "Warning: omega h = " << wh << " > 1 at t = " << t
+            << ": the phi-scheme (phi 0.5) turns a gyration by "
+            << 2*std::atan(0.5*wh) << " rad per sub-step instead of " << wh
+            << " (a phase error of "
+            << label(100*(1 - 2*std::atan(0.5*wh)/wh)) << "%); raise subSteps"
+            << " for omega h < 0.3 (phase error < 1%) if the gyration"
+            << " matters (doc/numerics.md Sec. 2)" << nl;
+    }
 }
 
 
 void Foam::coupledSolver::record(const stepReport& report)
 {
+    const scopedTimer timer(outputTime_);
     const bool due = runTime_.writeTime() || !runTime_.run();
     if (due || nSteps_ % seriesInterval_ == 0)
     {
@@ -392,34 +483,96 @@ void Foam::coupledSolver::record(const stepReport& report)
 
 void Foam::coupledSolver::setNextDeltaT(const stepReport& report)
 {
-    if (!staggered_.enabled)
-    {
-        return;
-    }
     nextDeltaT_ = report.verdict.dt;
+    if
+    (
+        !staggered_.enabled
+     && nextDeltaT_ >= staggered_.coeffs.dtMax
+     && runTime_.deltaTValue() == staggered_.coeffs.dtMax
+    )
+    {
+        return;     // sequential coupling at its fixed deltaT, as given
+    }
     runTime_.setDeltaT(landed(nextDeltaT_), false);
 }
 
 
 void Foam::coupledSolver::write()
 {
+    const scopedTimer timer(outputTime_);
     runTime_.write();
     if (runTime_.writeTime())
     {
         writeState();
+        writeSummary();
     }
+}
+
+
+void Foam::coupledSolver::writeSummary() const
+{
+    if (!series_.valid())
+    {
+        return;
+    }
+    const runStatistics& s = stats_;
+    const double wall = wallSeconds(started_);
+    const double particles = particleTime_ - pairTime_;
+    const double other =
+        max(0.0, wall - fluidTime_ - particleTime_ - outputTime_);
+    OFstream os(series_().name().path()/"runSummary");
+    os.precision(9);
+    os  << "// emParticleFoam run summary: t = " << tStart_ << " to "
+        << runTime_.value() << " (rewritten at every write time and at the"
+        << " end; read it with foamDictionary)" << nl
+        << "startTime           " << tStart_ << ';' << nl
+        << "time                " << runTime_.value() << ';' << nl
+        << "steps               " << nSteps_ << ';' << nl
+        << "meanK               " << sumK_/max(nSteps_, 1) << ';' << nl
+        << "maxK                " << s.maxK << ';' << nl
+        << "acceptedAtKd        " << s.acceptedAtKd << ';' << nl
+        << "restarts            " << s.restarts << ';' << nl
+        << "particleRejects     " << s.particleRejects << ';' << nl
+        << "dtMin               " << (nSteps_ ? s.dtMin : 0) << ';' << nl
+        << "dtMax               " << s.dtMax << ';' << nl
+        << "maxOmegaH           " << s.omegaH << ';' << nl
+        << "maxHOverTau         " << s.hOverTau << ';' << nl
+        << "maxParticleIterations " << s.particleIterations << ';' << nl
+        << "fluidSolves         " << nFluidSolves_ << ';' << nl
+        << "wallTime" << nl << '{' << nl
+        << "    total           " << wall << ';' << nl
+        << "    fluid           " << fluidTime_ << ';' << nl
+        << "    particles       " << particles << ';' << nl
+        << "    pairs           " << pairTime_ << ';' << nl
+        << "    output          " << outputTime_ << ';' << nl
+        << "    other           " << other << ';' << nl
+        << '}' << nl;
 }
 
 
 void Foam::coupledSolver::summary() const
 {
+    const runStatistics& s = stats_;
+    const double wall = wallSeconds(started_);
     Info<< nl << nSteps_ << " steps, mean K " << sumK_/max(nSteps_, 1)
-        << ", wall " << seconds(wallSeconds(started_)).c_str() << " s (fluid "
+        << ", max K " << s.maxK << ", " << s.restarts << " restarts ("
+        << s.particleRejects << " by the particle iteration), dt in ["
+        << (nSteps_ ? s.dtMin : 0) << ", " << s.dtMax << "]" << nl
+        << "particles: iterations <= " << s.particleIterations
+        << ", omega h <= " << s.omegaH << ", h/tau_p <= " << s.hOverTau
+        << nl
+        << "wall " << seconds(wall).c_str() << " s (fluid "
         << seconds(fluidTime_).c_str()
         << " s in " << nFluidSolves_ << " solves, particles "
         << seconds(particleTime_ - pairTime_).c_str() << " s, pairs "
-        << seconds(pairTime_).c_str() << " s)"
-        << nl;
+        << seconds(pairTime_).c_str() << " s, output "
+        << seconds(outputTime_).c_str() << " s)" << nl;
+    if (s.acceptedAtKd)
+    {
+        Info<< "Warning: " << s.acceptedAtKd << " steps were accepted at the"
+            << " iteration limit K_d" << nl;
+    }
+    writeSummary();
 }
 
 

@@ -72,9 +72,30 @@ private:
     //  the end time; written with each time (uniform/emParticleFoam)
     scalar nextDeltaT_;
     const wallClock::time_point started_;
-    double fluidTime_, particleTime_, pairTime_;
+    double fluidTime_, particleTime_, pairTime_, outputTime_;
     label nSteps_, nFluidSolves_;
     scalar sumK_;
+
+    //- The last particle solve: its iteration, stiffness and step ratio
+    emParticleCloud::iterationChange particles_;
+
+    //- What the run did, for the summary (runSummary beside timeSeries.dat)
+    struct runStatistics
+    {
+        label maxK = 0;
+        label restarts = 0;
+        label particleRejects = 0;
+        label acceptedAtKd = 0;
+        scalar dtMin = GREAT;
+        scalar dtMax = 0;
+        scalar omegaH = 0;
+        scalar hOverTau = 0;
+        label particleIterations = 0;
+    };
+    runStatistics stats_;
+
+    //- Each likely-inaccurate condition is warned about once
+    mutable bool warnedOmegaH_, warnedKd_, warnedReject_;
 
 
     // Private Member Functions
@@ -106,6 +127,14 @@ private:
         void writeState() const;
 
         void writeSeries(const stepReport& report);
+
+        //- The accepted step into the run statistics, and the warnings it
+        //  calls for
+        void addToStatistics(const stepReport& report);
+
+        //- runSummary beside timeSeries.dat (master): the summary as an
+        //  OpenFOAM dictionary, rewritten at every write time and the end
+        void writeSummary() const;
 
         void log(const stepReport& report) const;
 
@@ -144,7 +173,8 @@ public:
         //  every logInterval steps (and both at write times and the end)
         void record(const stepReport& report);
 
-        //- The closing summary: steps, mean K, wall time by phase
+        //- The closing summary: steps, K, restarts, dt range, particle
+        //  iteration and stiffness, wall time by phase (log and runSummary)
         void summary() const;
 };
 

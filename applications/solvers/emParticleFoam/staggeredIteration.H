@@ -7,7 +7,10 @@ Description
     Settings of the staggered fluid-particle iteration (doc/numerics.md
     Sec. 4, 5), read from the 'staggered' dictionary of system/fvSolution.
     Without the dictionary each step is one fluid solve then one particle
-    solve with the fixed deltaT of controlDict (sequential coupling).
+    solve with the fixed deltaT of controlDict (sequential coupling), which
+    only the particles' own iteration can shorten (a particle iteration that
+    does not converge rejects the step; doc/numerics.md Sec. 5.3), down to
+    1e-6 deltaT.
 
 Usage
     \verbatim
@@ -52,10 +55,18 @@ struct staggeredIteration
         wf(1),
         wp(1)
     {
+        // controlDict's deltaT, not the time's: a restart's time carries
+        // the step the run had reached (uniform/time)
+        const scalar deltaT =
+            mesh.time().controlDict().get<scalar>("deltaT");
+        coeffs.dtMax = deltaT;
+        coeffs.dtMin = 1e-6*deltaT;
         const dictionary* dictPtr =
             mesh.solutionDict().findDict("staggered");
         if (!dictPtr)
         {
+            // Sequential coupling: the fixed deltaT, shortened only when
+            // the particles' iteration asks for it
             return;
         }
         const dictionary& dict = *dictPtr;
@@ -75,7 +86,7 @@ struct staggeredIteration
         wp = readInRange(dict, "wp", 0, GREAT, 1);
         coeffs.dtMax = readInRange
         (
-            dict, "maxDeltaT", VSMALL, GREAT, mesh.time().deltaTValue()
+            dict, "maxDeltaT", VSMALL, GREAT, deltaT
         );
         coeffs.dtMin = readInRange(dict, "minDeltaT", 0, coeffs.dtMax, 1e-9);
         coeffs.growthMax = readInRange(dict, "maxGrowth", 1, 100, 2);

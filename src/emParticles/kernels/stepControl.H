@@ -164,6 +164,49 @@ inline StepVerdict stepVerdict
     return v;
 }
 
+//- The verdict on a step once the particles' own iteration is heard
+//  (doc/numerics.md Sec. 5.3): particleRatio is the dt ratio their
+//  iteration asks for (Eq. 7.14 on the slowest particle), converged
+//  whether every particle converged. A particle iteration that did not
+//  converge rejects the step at once (iterating the fluid again cannot
+//  help it); otherwise the next or restarted step is the smaller of the
+//  two ratios. Without the staggered iteration pass the fluid verdict as
+//  an accept at dt with Lambda = growthMax.
+inline StepVerdict withParticles
+(
+    const StepControlCoeffs& c,
+    StepVerdict v,
+    const double particleRatio,
+    const bool converged,
+    const double dt
+)
+{
+    const double ratio =
+        std::isfinite(particleRatio)
+      ? std::min(c.growthMax, std::max(c.shrinkMin, particleRatio))
+      : c.shrinkMin;
+    if (!converged)
+    {
+        v.decision = StepDecision::restart;
+        v.Lambda = std::min(ratio, c.restartMax);
+    }
+    else if (v.decision == StepDecision::iterate)
+    {
+        return v;
+    }
+    else
+    {
+        v.Lambda = std::min(v.Lambda, ratio);
+    }
+    v.dt = std::min(v.Lambda*dt, c.dtMax);
+    if (v.decision != StepDecision::accept)
+    {
+        v.decision =
+            v.dt < c.dtMin ? StepDecision::fail : StepDecision::restart;
+    }
+    return v;
+}
+
 } // End namespace emp
 
 #endif

@@ -63,10 +63,30 @@ public:
 
     //- Sums over the particles for the staggered iteration's error
     //  (doc/numerics.md Sec. 4): sum |v^K - v^(K-1)| and sum |v^K|
+    //- What one particle solve reports to the step control and the run
+    //  summary (reduced over processors)
     struct iterationChange
     {
-        scalar change;
-        scalar magnitude;
+        //- Sum over the particles of |v - v_previous iterate|, and of |v|
+        scalar change = 0;
+        scalar magnitude = 0;
+
+        //- The dt ratio the particles' own iteration asks for, Eq. (7.14)
+        //  applied to the slowest-converging particle (doc/numerics.md
+        //  Sec. 5.3); GREAT when no particle restricts dt
+        scalar stepRatio = GREAT;
+
+        //- Particles whose iteration did not converge: the step must be
+        //  rejected
+        label notConverged = 0;
+
+        //- The largest number of iterations a particle needed
+        label iterations = 0;
+
+        //- The largest omega h = |Q B| h/m and h/tau_p = beta h/m over the
+        //  particles and sub-steps of the solve
+        scalar omegaH = 0;
+        scalar hOverTau = 0;
     };
 
 
@@ -120,7 +140,7 @@ public:
         //  iterate; the change from the previous sub-solve
         virtual iterationChange solve()
         {
-            return {0, 0};
+            return iterationChange();
         }
 
         //- Set U and Ustep of every particle for tracking

@@ -8,6 +8,8 @@
 #include "eigenVector.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
+#include <cmath>
+#include <limits>
 
 namespace Foam
 {
@@ -21,14 +23,26 @@ namespace Foam
 Foam::phiSchemeMotion::integrationControls
 Foam::phiSchemeMotion::readControls(const dictionary& dict)
 {
-    checkKeys(dict, {"phi", "tolerance", "maxIterations", "subSteps"});
-    return
-    {
-        readInRange(dict, "phi", 0, 1),
-        readInRange(dict, "tolerance", SMALL*SMALL, 0.1),
-        label(readInRange(dict, "maxIterations", 1, labelMax)),
-        label(readInRange(dict, "subSteps", 1, 1e6, 1))
-    };
+    checkKeys
+    (
+        dict,
+        {"phi", "tolerance", "maxIterations", "desiredIterations", "subSteps"}
+    );
+    integrationControls c;
+    c.phi = readInRange(dict, "phi", 0, 1);
+    c.tolerance = readInRange(dict, "tolerance", SMALL*SMALL, 0.1);
+    // One iterate cannot show that the iteration converged
+    c.maxIterations = label(readInRange(dict, "maxIterations", 2, labelMax));
+    c.desiredIterations = label
+    (
+        readInRange
+        (
+            dict, "desiredIterations", 2, c.maxIterations,
+            min(10, c.maxIterations)
+        )
+    );
+    c.subSteps = label(readInRange(dict, "subSteps", 1, 1e6, 1));
+    return c;
 }
 
 
@@ -66,8 +80,13 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
     const bool withPairs = pairs_.valid();
 
     // Fixed-point iteration over the nonlinear forces: per particle without
-    // pair forces, over the whole cloud with them
+    // pair forces, over the whole cloud with them. Per particle: its
+    // relative change at the first iterate (the step's own increment) and
+    // at the last, for the step control, and its iteration count
     std::vector<bool> converged(std::size_t(n), false);
+    firstChange_.assign(std::size_t(n), 0);
+    lastChange_.assign(std::size_t(n), 0);
+    iterations_.assign(std::size_t(n), 0);
     label nUnconverged = n;
     label iter = 0;
     bool iterate = true;
@@ -91,9 +110,17 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
                 s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h,
                 controls_.phi
             );
+            const scalar scale = max(trial.v.norm(), s_[i].v.norm());
+            const scalar change = (trial.v - next_[i].v).norm();
             converged[i] =
-                (trial.v - next_[i].v).norm()
-             <= controls_.tolerance*max(trial.v.norm(), s_[i].v.norm());
+                change <= max(controls_.tolerance, roundOff(i, h))*scale;
+            const scalar relative = change/max(scale, VSMALL);
+            if (iter == 1)
+            {
+                firstChange_[i] = relative;
+            }
+            lastChange_[i] = relative;
+            iterations_[i] = iter;
             next_[i] = trial;
             if (!converged[i])
             {
@@ -109,8 +136,52 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
           ? iter < 2 || returnReduce(nUnconverged, sumOp<label>()) > 0
           : nUnconverged > 0;
     }
-    maxIterationsUsed_ = max(maxIterationsUsed_, iter);
-    nNotConverged_ = max(nNotConverged_, nUnconverged);
+    report_.notConverged += nUnconverged;
+    addToReport(h);
+}
+
+
+Foam::scalar Foam::phiSchemeMotion::roundOff(const label i, const scalar h)
+const
+{
+    // The update's own round-off, relative to |v|: a few eps, times
+    // 1 + omega h along B (particleUpdate.H), so that a tolerance near
+    // machine precision is not asked of an iteration that cannot reach it
+    const scalar omegaH =
+        mag(F1_[i].Q)*F1_[i].B.norm()*h/particles_[i]->mass();
+    return 16*std::numeric_limits<scalar>::epsilon()*(1 + omegaH);
+}
+
+
+void Foam::phiSchemeMotion::addToReport(const scalar h)
+{
+    // Eq. (7.14) on the particles' own iteration, in logs: for a particle
+    // whose relative change fell from e_1 to e_k in k iterates, the dt
+    // ratio that would reach the tolerance in desiredIterations iterates
+    // if the contraction scales with h^2 (doc/numerics.md Sec. 5.3).
+    // Only a particle that needed more than two iterates can ask for a
+    // smaller step, so a scene whose particles converge in two pays one
+    // comparison per particle
+    const scalar tol = controls_.tolerance;
+    const scalar Kd = controls_.desiredIterations;
+    const scalar p = 2;
+    forAll(particles_, i)
+    {
+        const label k = iterations_[i];
+        report_.iterations = max(report_.iterations, k);
+        const scalar m = particles_[i]->mass();
+        report_.omegaH =
+            max(report_.omegaH, mag(F1_[i].Q)*F1_[i].B.norm()*h/m);
+        report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
+        const scalar e1 = firstChange_[i];
+        const scalar ek = lastChange_[i];
+        if (k > 2 && e1 > tol && ek > 0)
+        {
+            const scalar logRatio =
+                std::log(tol/e1)/(p*Kd) - std::log(ek/e1)/(p*k);
+            report_.stepRatio = min(report_.stepRatio, std::exp(logRatio));
+        }
+    }
 }
 
 
@@ -156,8 +227,7 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.particles
         )
     ),
-    maxIterationsUsed_(0),
-    nNotConverged_(0)
+    report_()
 {}
 
 
@@ -227,8 +297,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     F1_.resize(n);
     coupled1_.resize(n);
     stepCoupled_.assign(n, Eigen::Vector3d::Zero());
-    maxIterationsUsed_ = 0;
-    nNotConverged_ = 0;
+    report_ = iterationChange();
 
     for (label sub = 0; sub < nSub; ++sub)
     {
@@ -238,11 +307,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
-    iterationChange change{0, 0};
     for (label i = 0; i < n; ++i)
     {
-        change.change += (s_[i].v - end_[i].v).norm();
-        change.magnitude += s_[i].v.norm();
+        report_.change += (s_[i].v - end_[i].v).norm();
+        report_.magnitude += s_[i].v.norm();
     }
     end_ = s_;
 
@@ -251,9 +319,14 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         cloud_.exchange.setReverseForce(stepCoupled_);
     }
 
-    reduce(change.change, sumOp<scalar>());
-    reduce(change.magnitude, sumOp<scalar>());
-    return change;
+    reduce(report_.change, sumOp<scalar>());
+    reduce(report_.magnitude, sumOp<scalar>());
+    reduce(report_.stepRatio, minOp<scalar>());
+    reduce(report_.notConverged, sumOp<label>());
+    reduce(report_.iterations, maxOp<label>());
+    reduce(report_.omegaH, maxOp<scalar>());
+    reduce(report_.hOverTau, maxOp<scalar>());
+    return report_;
 }
 
 
@@ -308,13 +381,9 @@ void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
 
 void Foam::phiSchemeMotion::info(Ostream& os) const
 {
-    os  << ", iterations <= "
-        << returnReduce(maxIterationsUsed_, maxOp<label>());
-    const label nBad = returnReduce(nNotConverged_, sumOp<label>());
-    if (nBad)
-    {
-        os  << ", " << nBad << " NOT CONVERGED";
-    }
+    // report_ is already reduced: this prints what the accepted solve did
+    os  << ", iterations <= " << report_.iterations << ", omega h <= "
+        << report_.omegaH << ", h/tau_p <= " << report_.hOverTau;
 }
 
 

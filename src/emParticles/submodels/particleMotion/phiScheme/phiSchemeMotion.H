@@ -23,6 +23,12 @@ Description
     always evaluated before a sub-step is accepted (else a contact that
     begins within a sub-step would act only from the next one).
 
+    A particle iteration that does not converge in maxIterations rejects
+    the step, and the slowest particle's contraction limits the next one
+    (Eq. 7.14 on the particles' iteration, doc/numerics.md Sec. 5.3): what
+    each solve reports (iterationChange) goes to the solver's step control
+    and run summary.
+
     Particle sub-steps: with subSteps n the particles take n steps of
     h = dt/n per fluid step, the fluid velocity they see interpolated
     linearly in time between the fluid's old and new fields; the fluid
@@ -42,7 +48,11 @@ Usage
     {
         phi             0.5;        // [0, 1]: 0 explicit, 0.5 trapezoidal
         tolerance       1e-12;      // relative velocity change, (0, 0.1]
-        maxIterations   50;         // per (sub)step, >= 1
+        maxIterations   50;         // per (sub)step, >= 2; not converged:
+                                    // the step is rejected
+        desiredIterations 10;       // the step control's target for the
+                                    // slowest particle, [2, maxIterations]
+                                    // (default min(10, maxIterations))
         subSteps        1;          // particle steps per fluid step, >= 1
     }
 
@@ -79,6 +89,7 @@ public:
         scalar phi;
         scalar tolerance;
         label maxIterations;
+        label desiredIterations;
         label subSteps;
     };
 
@@ -127,11 +138,13 @@ private:
             //- Mean fluid velocity over each particle at t + dt
             List<vector> Uf1_;
 
-        //- Largest number of iterations a particle needed in the last solve
-        label maxIterationsUsed_;
+        //- Per particle in the current sub-step: relative change of the
+        //  first and of the last iterate, and the iterations it took
+        std::vector<scalar> firstChange_, lastChange_;
+        std::vector<label> iterations_;
 
-        //- Particles whose iteration did not converge in the last solve
-        label nNotConverged_;
+        //- What the last solve did, for the step control and the summary
+        iterationChange report_;
 
 
     // Private Member Functions
@@ -154,6 +167,13 @@ private:
 
         //- Iterate sub-step 'sub' to convergence (or maxIterations)
         void iterateSubStep(const label sub, const scalar h);
+
+        //- The relative round-off floor of particle i's update at step h
+        scalar roundOff(const label i, const scalar h) const;
+
+        //- The sub-step's iteration counts, step ratio and stiffness
+        //  into report_
+        void addToReport(const scalar h);
 
         //- Close the sub-step: its coupled force into the step mean, the
         //  force at its end as F(t) of the next

@@ -1,0 +1,323 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Hard cases of the step control, through the real solver: a stiff
+    contact that the particle iteration cannot converge at the fluid's step
+    must reject the step and shrink dt, in a prescribed flow (where w_K
+    says nothing) with and without the staggered iteration, and dt must
+    grow back once the contact is over; the run summary (runSummary) and
+    the warnings of a likely inaccurate run. doc/numerics.md Sec. 5.3.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+using namespace emptest;
+
+namespace
+{
+
+typedef std::pair<std::string, std::string> foamFile;
+
+//- Columns of timeSeries.dat (0-based)
+const int colDt = 1, colUmin = 8, colUmax = 11, colP = 21;
+
+//- The "key value;" entries of postProcessing/emParticleFoam/0/runSummary
+//  (sub-dictionary entries as "dict.key")
+std::map<std::string, double> runSummary(const Foam::fileName& dir)
+{
+    std::map<std::string, double> entries;
+    std::istringstream text
+    (
+        fileText(dir/"postProcessing/emParticleFoam/0/runSummary")
+    );
+    const std::regex entry("^\\s*(\\w+)\\s+([-+0-9.eE]+);");
+    std::string line, prefix;
+    std::smatch m;
+    std::string previous;
+    while (std::getline(text, line))
+    {
+        if (line == "{")
+        {
+            prefix = previous + ".";
+        }
+        else if (line == "}")
+        {
+            prefix.clear();
+        }
+        else if (std::regex_search(line, m, entry))
+        {
+            entries[prefix + m[1].str()] = std::stod(m[2].str());
+        }
+        previous = line;
+    }
+    return entries;
+}
+
+//- How often 'what' occurs in the file
+int count(const Foam::fileName& path, const std::string& what)
+{
+    const std::string text = fileText(path);
+    int n = 0;
+    for (auto at = text.find(what); at != std::string::npos;
+         at = text.find(what, at + 1))
+    {
+        ++n;
+    }
+    return n;
+}
+
+foamFile controlDict(const std::string& endTime, const std::string& deltaT)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom startTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
+        "writeControl adjustableRunTime; writeInterval " + endTime + ";\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n"
+    };
+}
+
+foamFile fvSolutionFile(const std::string& staggered)
+{
+    return
+    {
+        "dictionary",
+        "solvers { p { solver PCG; preconditioner DIC; tolerance 1e-12;"
+        " relTol 0; } pFinal { $p; } }\n"
+        "PISO { momentumPredictor no; nCorrectors 2;"
+        " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
+      + staggered
+    };
+}
+
+const foamFile stillFluid
+{
+    "dictionary", "nu 1e-6; rho 1000; flow prescribed;\n"
+};
+
+const foamFile zeroU
+{
+    "volVectorField",
+    "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+    "boundaryField { left { type cyclic; } right { type cyclic; }"
+    " walls { type slip; } }"
+};
+
+
+//- What the head-on collision gave
+struct collision
+{
+    int status;
+    bool finite;
+    double e;               // (v_b - v_a)_after/(v_a - v_b)_before
+    double momentum;        // largest |P|: zero by symmetry
+    double dtMin;           // smallest accepted step before t = 0.4
+    double dtAfter;         // the largest step after the smallest
+    std::map<std::string, double> summary;
+};
+
+
+//- Two particles (radius 1 mm, 5000 kg/m^3) head on at +-0.05 m/s, 1 mm
+//  apart, with the overlap law's Kp 1e4: at the fluid's dt 0.05 and 5
+//  sub-steps the particles would cross the whole contact in two sub-steps
+//  (relative speed 0.1 m/s, h 0.01 s), far beyond what the per-particle
+//  fixed point can converge on
+collision headOn
+(
+    const std::string& name,
+    const std::string& staggered,
+    const int subSteps = 5
+)
+{
+    testCase tc
+    (
+        name,
+        {
+            {"system/controlDict", controlDict("0.5", "0.05")},
+            {"system/fvSolution", fvSolutionFile(staggered)},
+            {"constant/transportProperties", stillFluid},
+            {"0/U", zeroU},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (0.9985 0.5 0.5); U (0.05 0 0); }\n"
+                    "{ position (1.0015 0.5 0.5); U (-0.05 0 0); }"
+                )
+              + "integration { phi 0.5; tolerance 1e-10; maxIterations 50;"
+                " subSteps " + std::to_string(subSteps) + "; }\n"
+                "forces {}\n"
+                "pairInteractions { contact { model overlap; Kp 1e4;"
+                " pp 2; } }\n"}}
+        }
+    );
+    collision c{runInCase(tc.dir(), "emParticleFoam"), true, 0, 0, 1, 0, {}};
+    const auto rows = timeSeries(tc.dir());
+    std::size_t smallest = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        for (const double x : rows[r])
+        {
+            c.finite = c.finite && std::isfinite(x);
+        }
+        c.momentum = std::max(c.momentum, std::abs(rows[r][colP]));
+        // (the last steps land on endTime in two halves)
+        if (rows[r][0] < 0.4 && rows[r][colDt] < c.dtMin)
+        {
+            c.dtMin = rows[r][colDt];
+            smallest = r;
+        }
+    }
+    for (std::size_t r = smallest; r < rows.size(); ++r)
+    {
+        c.dtAfter = std::max(c.dtAfter, rows[r][colDt]);
+    }
+    if (!rows.empty())
+    {
+        c.e = (rows.back()[colUmax] - rows.back()[colUmin])/0.1;
+    }
+    c.summary = runSummary(tc.dir());
+    return c;
+}
+
+
+void expectStableCollision(const collision& c)
+{
+    ASSERT_EQ(c.status, 0);
+    EXPECT_TRUE(c.finite);
+
+    // The overlap law is elastic: the restitution is 1 to the method's
+    // error, never the gain of an unconverged step (29 before the particle
+    // iteration could reject a step). The contact is over within the two
+    // steps whose iteration first hears it, about ten sub-steps in all:
+    // measured 0.955 (the trapezoidal rule's error at that resolution;
+    // 50 sub-steps give 1 - 4e-7, below)
+    EXPECT_LE(c.e, 1 + 1e-3);
+    EXPECT_GE(c.e, 0.9);
+
+    // Symmetric: the total momentum stays zero to round-off
+    EXPECT_LE(c.momentum, 1e-15);
+
+    // The particles rejected steps and shrank dt, which grew back to the
+    // full 0.05 once the contact was over
+    EXPECT_GE(c.summary.at("particleRejects"), 1);
+    EXPECT_LT(c.dtMin, 0.05/4);
+    EXPECT_DOUBLE_EQ(c.dtAfter, 0.05);
+    EXPECT_EQ(c.summary.at("dtMax"), 0.05);
+    EXPECT_NEAR(c.summary.at("dtMin"), c.dtMin, 1e-8*c.dtMin);
+}
+
+} // End anonymous namespace
+
+
+// In a prescribed flow w_K is zero from the second iterate on: only the
+// particles' own iteration can tell the step control that dt is too large
+TEST(stepControlHardCase, stiffContactStaggeredPrescribedFlow)
+{
+    const collision c = headOn
+    (
+        "stiffContactStaggered",
+        "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.05;"
+        " minDeltaT 1e-7; }\n"
+    );
+    expectStableCollision(c);
+}
+
+
+// Without the staggered iteration the fixed deltaT is shortened only for
+// the steps the particles cannot converge, and restored after
+TEST(stepControlHardCase, stiffContactSequential)
+{
+    const collision c = headOn("stiffContactSequential", "");
+    expectStableCollision(c);
+}
+
+
+// The rve's particle sub-steps (50 per fluid step): the iteration
+// converges at every step (at most 11 iterates, measured), the step control
+// halves dt once for the contact, and the restitution is the converged
+// trapezoidal rule's, 1 - 4e-7
+TEST(stepControlHardCase, stiffContactResolved)
+{
+    const collision c = headOn
+    (
+        "stiffContactResolved",
+        "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.05;"
+        " minDeltaT 1e-7; }\n",
+        50
+    );
+    ASSERT_EQ(c.status, 0);
+    EXPECT_TRUE(c.finite);
+    EXPECT_NEAR(c.e, 1, 1e-6);
+    EXPECT_LE(c.e, 1 + 1e-9);
+    EXPECT_EQ(c.summary.at("particleRejects"), 0);
+    EXPECT_LT(c.dtMin, 0.05);
+    EXPECT_DOUBLE_EQ(c.dtAfter, 0.05);
+}
+
+
+// The run summary and the warning of a run that is likely inaccurate: a
+// charged particle in B = 100 T with Q/m = 1 C/kg at h = 0.05 turns by
+// omega h = 5 per step, far beyond what the phi-scheme resolves
+TEST(stepControlHardCase, summaryAndOmegaHWarning)
+{
+    testCase tc
+    (
+        "omegaHWarning",
+        {
+            {"system/controlDict", controlDict("1", "0.05")},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"constant/transportProperties", stillFluid},
+            {"0/U", zeroU},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
+                    "walls { type rebound; e 1; }",
+                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
+                    " species 1;"
+                )
+              + "integration { phi 0.5; tolerance 1e-12; maxIterations 20; }\n"
+                "forces { lorentz {} }\n"
+                "magneticField { type uniform; value constant (0 0 100); }\n"}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0);
+    const Foam::fileName log = tc.dir()/"log.test";
+    EXPECT_EQ(count(log, "Warning: omega h = 5"), 1) << fileText(log);
+
+    const auto s = runSummary(tc.dir());
+    EXPECT_EQ(s.at("steps"), 20);
+    EXPECT_EQ(s.at("startTime"), 0);
+    EXPECT_EQ(s.at("time"), 1);
+    EXPECT_NEAR(s.at("maxOmegaH"), 5, 5e-8);
+    EXPECT_EQ(s.at("restarts"), 0);
+    EXPECT_EQ(s.at("particleRejects"), 0);
+    EXPECT_EQ(s.at("dtMin"), 0.05);
+    EXPECT_EQ(s.at("dtMax"), 0.05);
+    EXPECT_GE(s.at("maxParticleIterations"), 2);
+    EXPECT_LE(s.at("maxParticleIterations"), 20);
+
+    // The wall-time shares add up to the total
+    const double parts =
+        s.at("wallTime.fluid") + s.at("wallTime.particles")
+      + s.at("wallTime.pairs") + s.at("wallTime.output")
+      + s.at("wallTime.other");
+    EXPECT_NEAR(parts, s.at("wallTime.total"), 1e-6 + 1e-6*parts);
+}
+
+
+// ************************************************************************* //
