@@ -320,4 +320,48 @@ TEST(stepControlHardCase, summaryAndOmegaHWarning)
 }
 
 
+// The a-posteriori error estimate (step doubling on sampled particles,
+// doc/numerics.md Sec. 5.4) against the closed form: in uniform B the
+// phi = 0.5 step turns v by 2 atan(omega h/2) instead of omega h, so one
+// step's velocity error is |v| 2 sin(delta/2), delta = omega h -
+// 2 atan(omega h/2) = 8.33e-5 at omega h = 0.1. Richardson's estimate is
+// right to O(h) relative: 1 % here
+TEST(stepControlHardCase, errorEstimateMatchesGyrationClosedForm)
+{
+    testCase tc
+    (
+        "errorEstimate",
+        {
+            {"system/controlDict", controlDict("2", "0.1")},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"constant/transportProperties", stillFluid},
+            {"0/U", zeroU},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
+                    "walls { type rebound; e 1; }",
+                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
+                    " species 1;"
+                )
+              + "integration { phi 0.5; tolerance 1e-14; maxIterations 20;"
+                " errorInterval 5; }\n"
+                "forces { lorentz {} }\n"
+                "magneticField { type uniform; value constant (0 0 1); }\n"}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0);
+    const auto s = runSummary(tc.dir());
+    EXPECT_EQ(s.at("errorEstimates"), 4);
+    const double delta = 0.1 - 2*std::atan(0.05);
+    const double dv = 0.01*2*std::sin(delta/2);
+    EXPECT_NEAR(s.at("maxVelocityError"), dv, 0.01*dv);
+
+    // The position lags on the gyration circle (radius |v|/omega =
+    // 0.01 m) by the same angle: R delta = dv/omega, omega = 1 rad/s
+    EXPECT_NEAR(s.at("maxPositionError"), dv/1.0, 0.02*dv);
+}
+
+
 // ************************************************************************* //

@@ -437,6 +437,13 @@ void Foam::coupledSolver::addToStatistics(const stepReport& report)
     s.omegaH = max(s.omegaH, particles_.omegaH);
     s.hOverTau = max(s.hOverTau, particles_.hOverTau);
     s.particleIterations = max(s.particleIterations, particles_.iterations);
+    const particleMotion::errorEstimate e = cloud_.motion().stepError();
+    if (e.samples)
+    {
+        ++s.errorEstimates;
+        s.positionError = max(s.positionError, e.position);
+        s.velocityError = max(s.velocityError, e.velocity);
+    }
     const scalar t = runTime_.value();
     if (staggered_.enabled && report.K >= staggered_.coeffs.Kd)
     {
@@ -539,6 +546,9 @@ void Foam::coupledSolver::writeSummary() const
         << "maxHOverTau         " << s.hOverTau << ';' << nl
         << "maxParticleIterations " << s.particleIterations << ';' << nl
         << "fluidSolves         " << nFluidSolves_ << ';' << nl
+        << "errorEstimates      " << s.errorEstimates << ';' << nl
+        << "maxPositionError    " << s.positionError << ';' << nl
+        << "maxVelocityError    " << s.velocityError << ';' << nl
         << "wallTime" << nl << '{' << nl
         << "    total           " << wall << ';' << nl
         << "    fluid           " << fluidTime_ << ';' << nl
@@ -560,7 +570,14 @@ void Foam::coupledSolver::summary() const
         << (nSteps_ ? s.dtMin : 0) << ", " << s.dtMax << "]" << nl
         << "particles: iterations <= " << s.particleIterations
         << ", omega h <= " << s.omegaH << ", h/tau_p <= " << s.hOverTau
-        << nl
+        << nl;
+    if (s.errorEstimates)
+    {
+        Info<< "error per step (step doubling, " << s.errorEstimates
+            << " sampled steps): position <= " << s.positionError
+            << " m, velocity <= " << s.velocityError << " m/s" << nl;
+    }
+    Info
         << "wall " << seconds(wall).c_str() << " s (fluid "
         << seconds(fluidTime_).c_str()
         << " s in " << nFluidSolves_ << " solves, particles "

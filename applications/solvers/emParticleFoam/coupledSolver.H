@@ -91,6 +91,9 @@ private:
         scalar omegaH = 0;
         scalar hOverTau = 0;
         label particleIterations = 0;
+        label errorEstimates = 0;
+        scalar positionError = 0;
+        scalar velocityError = 0;
     };
     runStatistics stats_;
 

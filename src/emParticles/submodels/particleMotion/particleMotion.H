@@ -90,6 +90,18 @@ public:
     };
 
 
+    //- The a-posteriori error estimate of the last accepted step
+    //  (step doubling on sampled particles, doc/numerics.md Sec. 5.4):
+    //  largest over the sampled particles, reduced; samples = 0 when the
+    //  step was not sampled
+    struct errorEstimate
+    {
+        scalar position = 0;
+        scalar velocity = 0;
+        label samples = 0;
+    };
+
+
 protected:
 
     context cloud_;
@@ -153,6 +165,12 @@ public:
         }
 
         //- Wall time of pair forces since the last call [s]
+        //- The error estimate of the last accepted step
+        virtual errorEstimate stepError() const
+        {
+            return errorEstimate();
+        }
+
         virtual scalar takePairTime()
         {
             return 0;

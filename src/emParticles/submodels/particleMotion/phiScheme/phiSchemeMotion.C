@@ -26,7 +26,10 @@ Foam::phiSchemeMotion::readControls(const dictionary& dict)
     checkKeys
     (
         dict,
-        {"phi", "tolerance", "maxIterations", "desiredIterations", "subSteps"}
+        {
+            "phi", "tolerance", "maxIterations", "desiredIterations",
+            "subSteps", "errorInterval", "errorSamples"
+        }
     );
     integrationControls c;
     c.phi = readInRange(dict, "phi", 0, 1);
@@ -42,6 +45,8 @@ Foam::phiSchemeMotion::readControls(const dictionary& dict)
         )
     );
     c.subSteps = label(readInRange(dict, "subSteps", 1, 1e6, 1));
+    c.errorInterval = label(readInRange(dict, "errorInterval", 0, 1e9, 10));
+    c.errorSamples = label(readInRange(dict, "errorSamples", 1, 1e9, 8));
     return c;
 }
 
@@ -185,6 +190,73 @@ void Foam::phiSchemeMotion::addToReport(const scalar h)
 }
 
 
+emp::ParticleState
+Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
+{
+    const Time& time = cloud_.fluid.mesh().time();
+    const scalar dt = time.deltaTValue();
+    const scalar t0 = time.value() - dt;
+    const scalar h = dt/n;
+    const scalar m = particles_[i]->mass();
+    emp::ParticleState s = start_[i];
+    Eigen::Vector3d F0 = F0_[i];
+    emp::LinearizedForce F1, coupled;
+    for (label sub = 0; sub < n; ++sub)
+    {
+        const scalar theta = scalar(sub + 1)/n;
+        setTime(t0 + (sub + 1)*h);
+        const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
+        emp::ParticleState next = s;
+        for (label iter = 0; iter < controls_.maxIterations; ++iter)
+        {
+            linearize(i, next, Uf, F1, coupled);
+            const emp::ParticleState trial =
+                emp::particleUpdate(s, F0, F1, m, h, controls_.phi);
+            const scalar change = (trial.v - next.v).norm();
+            next = trial;
+            if (change <= controls_.tolerance*next.v.norm())
+            {
+                break;
+            }
+        }
+        F0 = emp::linearizedForce(F1, next.v);
+        s = next;
+    }
+    return s;
+}
+
+
+void Foam::phiSchemeMotion::estimateError()
+{
+    // Richardson: the step's error is (coarse - fine) 2^p/(2^p - 1) for a
+    // method of order p (2 for phi = 0.5, else 1). Both runs freeze the
+    // particle's pair force, so the estimate is the integration error of
+    // its own forces (doc/numerics.md Sec. 5.4)
+    stepError_ = errorEstimate();
+    const label nSub = controls_.subSteps;
+    const scalar p = mag(controls_.phi - 0.5) < SMALL ? 2 : 1;
+    const scalar factor = std::pow(2.0, p)/(std::pow(2.0, p) - 1);
+    const label n = min(controls_.errorSamples, particles_.size());
+    for (label i = 0; i < n; ++i)
+    {
+        const emp::ParticleState coarse = integrateAlone(i, nSub);
+        const emp::ParticleState fine = integrateAlone(i, 2*nSub);
+        stepError_.position =
+            max(stepError_.position, factor*(coarse.r - fine.r).norm());
+        stepError_.velocity =
+            max(stepError_.velocity, factor*(coarse.v - fine.v).norm());
+    }
+    stepError_.samples = returnReduce(n, sumOp<label>());
+    reduce(stepError_.position, maxOp<scalar>());
+    reduce(stepError_.velocity, maxOp<scalar>());
+
+    // The fields back at the step's end, exactly as solve() left them
+    const Time& time = cloud_.fluid.mesh().time();
+    const scalar dt = time.deltaTValue();
+    setTime(time.value() - dt + nSub*(dt/nSub));
+}
+
+
 void Foam::phiSchemeMotion::closeSubStep()
 {
     const scalar phi = controls_.phi;
@@ -227,7 +299,9 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.particles
         )
     ),
-    report_()
+    report_(),
+    nAccepted_(0),
+    stepError_()
 {}
 
 
@@ -332,6 +406,18 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 
 void Foam::phiSchemeMotion::setTrackingVelocities()
 {
+    // The step is accepted: estimate its error every errorInterval steps
+    ++nAccepted_;
+    stepError_ = errorEstimate();
+    if
+    (
+        controls_.errorInterval > 0
+     && nAccepted_ % controls_.errorInterval == 0
+    )
+    {
+        estimateError();
+    }
+
     const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
     label i = 0;
     for (emParticle& p : cloud_.particles)

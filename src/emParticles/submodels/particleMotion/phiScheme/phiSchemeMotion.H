@@ -54,6 +54,8 @@ Usage
                                     // slowest particle, [2, maxIterations]
                                     // (default min(10, maxIterations))
         subSteps        1;          // particle steps per fluid step, >= 1
+        errorInterval   10;         // steps between error estimates, 0 off
+        errorSamples    8;          // particles per processor it samples
     }
 
     forces { drag { law Chow; } lorentz {} }    // particleForceList.H
@@ -91,6 +93,11 @@ public:
         label maxIterations;
         label desiredIterations;
         label subSteps;
+
+        //- Step doubling every errorInterval steps (0: off) on the first
+        //  errorSamples particles of each processor
+        label errorInterval;
+        label errorSamples;
     };
 
 
@@ -146,6 +153,10 @@ private:
         //- What the last solve did, for the step control and the summary
         iterationChange report_;
 
+        //- Accepted steps so far, and the last step's error estimate
+        label nAccepted_;
+        errorEstimate stepError_;
+
 
     // Private Member Functions
 
@@ -175,6 +186,13 @@ private:
         //  into report_
         void addToReport(const scalar h);
 
+        //- Particle i alone over the step in n sub-steps, its pair force
+        //  frozen at the last evaluation (the error estimate's runs)
+        emp::ParticleState integrateAlone(const label i, const label n);
+
+        //- Step doubling on the sampled particles into stepError_
+        void estimateError();
+
         //- Close the sub-step: its coupled force into the step mean, the
         //  force at its end as F(t) of the next
         void closeSubStep();
@@ -203,6 +221,11 @@ public:
         virtual const particleForce* force(const word& name) const
         {
             return forces_.find(name);
+        }
+
+        virtual errorEstimate stepError() const
+        {
+            return stepError_;
         }
 
         virtual scalar takePairTime()
