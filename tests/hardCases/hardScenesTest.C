@@ -1,0 +1,260 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    Hard scenes, one table row each, replayed through the real solver by
+    one harness (as LAMMPS's force-style tests replay their data files).
+    Every row checks what any scene must keep: exit status 0, no NaN or
+    Inf in the time series, the particle count, and a bound on every
+    particle velocity component that follows from energy (stated per row);
+    rows with a closed form also check the final speed against it.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <cmath>
+#include <sstream>
+
+using namespace emptest;
+
+namespace
+{
+
+//- Columns of timeSeries.dat (0-based)
+const int colUmean = 5, colUmin = 8, colUmax = 11, colN = 17;
+
+struct scene
+{
+    std::string name;
+    std::string endTime, deltaT;
+
+    //- fvSolution's staggered dictionary (empty: sequential coupling)
+    std::string staggered;
+
+    //- Particle list, their defaults, and the rest of emCloudProperties
+    std::string particles, defaults, cloud;
+
+    //- Particles expected throughout
+    double count;
+
+    //- Bound on |U_i| of every particle at every step, from energy
+    double speedBound;
+
+    //- Closed form of the final speed of particle 0 (a single-particle
+    //  scene), and its tolerance; negative: none
+    double finalSpeed, finalTol;
+};
+
+std::string str(const double x)
+{
+    std::ostringstream os;
+    os.precision(17);
+    os << x;
+    return os.str();
+}
+
+const std::string charged =
+    "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;";
+
+//- A particle of Q/m = 1 C/kg at v = 0.01 m/s across B = omegaDt/dt
+//  along z, dt = 0.1 s, 10 steps, phi 0.5, with or without Stokes drag in
+//  still water (tau_p = 1.11 s)
+scene gyration(const double omegaDt, const bool drag)
+{
+    const double dt = 0.1;
+    const std::string B = str(omegaDt/dt);
+    std::ostringstream name;
+    name << (drag ? "gyrationStokes_" : "gyration_") << omegaDt;
+    std::string tag = name.str();
+    for (char& c : tag)
+    {
+        if (c == '.' || c == '+')
+        {
+            c = 'p';
+        }
+    }
+    return
+    {
+        tag, "1", "0.1", "",
+        "{ position (1 0.5 0.5); U (0.01 0 0); }", charged,
+        "integration { phi 0.5; tolerance 1e-13; maxIterations 20; }\n"
+        "forces { lorentz {} " + std::string(drag ? "drag { law Stokes; }" : "")
+      + " }\nmagneticField { type uniform; value constant (0 0 " + B + "); }\n",
+        1,
+        // The Cayley rotation keeps |v| (to round-off eps omega dt, the
+        // kernel's stated limit); drag only removes energy
+        0.01*(1 + 1e-12*(1 + omegaDt)),
+        drag ? -1 : 0.01, drag ? 0 : 1e-12*(1 + omegaDt)
+    };
+}
+
+const std::vector<scene>& scenes()
+{
+    static const std::vector<scene> table = []
+    {
+        std::vector<scene> t;
+        for (const double omegaDt : {0.1, 10.0, 1e4})
+        {
+            t.push_back(gyration(omegaDt, false));
+            t.push_back(gyration(omegaDt, true));
+        }
+
+        // Two particles started touching (surfaces 0 apart), approaching
+        // at 0.1 m/s, the overlap law's Kp raised by 1e6 over the rve's,
+        // 50 sub-steps: elastic, so no speed above the initial 0.05
+        t.push_back
+        ({
+            "startedTouching", "0.2", "0.05",
+            "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.05;"
+            " minDeltaT 1e-7; }\n",
+            "{ position (0.999 0.5 0.5); U (0.05 0 0); }\n"
+            "{ position (1.001 0.5 0.5); U (-0.05 0 0); }",
+            "radius 1e-3; density 5000; charge 0; gamma 0; species 1;",
+            "integration { phi 0.5; tolerance 1e-10; maxIterations 50;"
+            " subSteps 50; }\nforces {}\n"
+            "pairInteractions { contact { model overlap; Kp 1e4; pp 2; } }\n",
+            2, 0.05*(1 + 1e-3), -1, 0
+        });
+
+        // Re-entry through the cyclic x pair three times per fluid step:
+        // 6 m/s in the 2 m long box, dt 1, no force: the velocity is kept
+        // exactly and the particle never lost
+        t.push_back
+        ({
+            "periodicCrossing", "5", "1", "",
+            "{ position (1 0.5 0.5); U (6 0 0); }",
+            "radius 1e-3; density 5000; charge 0; gamma 0; species 1;",
+            "integration { phi 0.5; tolerance 1e-12; maxIterations 20; }\n"
+            "forces {}\n",
+            1, 6, 6, 0
+        });
+
+        // A 3 x 3 x 3 pack of touching-close spheres (radius 0.05 at
+        // spacing 0.1004) moving with alternating velocities into each
+        // other: stiff contact, friction and Stokes drag in still fluid.
+        // Nothing adds energy, so no particle can exceed the speed that
+        // would hold the whole initial kinetic energy (equal masses:
+        // sqrt(27) 0.05)
+        {
+            std::ostringstream ps;
+            int k = 0;
+            for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+            for (int l = 0; l < 3; ++l, ++k)
+            {
+                const double s = (k % 2) ? -0.05 : 0.05;
+                ps  << "{ position (" << 0.8 + 0.1004*i << ' '
+                    << 0.4 + 0.1004*j << ' ' << 0.4 + 0.1004*l << "); U ("
+                    << s << ' ' << -s << ' ' << s << "); }\n";
+            }
+            t.push_back
+            ({
+                "densePack", "0.5", "0.05",
+                "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.05;"
+                " minDeltaT 1e-7; }\n",
+                ps.str(),
+                "radius 0.05; density 1000; charge 0; gamma 0; species 1;",
+                "integration { phi 0.5; tolerance 1e-10; maxIterations 50;"
+                " subSteps 20; }\nforces { drag { law Stokes; } }\n"
+                "pairInteractions { contact { model overlap; Kp 1e4; pp 2; }"
+                " friction { Kf 0.01; muS 0.3; muD 0.2; } }\n",
+                27, std::sqrt(27.0)*0.05*std::sqrt(3.0), -1, 0
+            });
+        }
+        return t;
+    }();
+    return table;
+}
+
+} // End anonymous namespace
+
+
+class hardScene : public testing::TestWithParam<scene> {};
+
+TEST_P(hardScene, staysBounded)
+{
+    const scene& s = GetParam();
+    testCase tc
+    (
+        s.name,
+        {
+            {"system/controlDict", {"dictionary",
+                "application emParticleFoam; startFrom startTime;"
+                " startTime 0;\nstopAt endTime; endTime " + s.endTime
+              + "; deltaT " + s.deltaT + ";\nwriteControl adjustableRunTime;"
+                " writeInterval " + s.endTime + ";\nwriteFormat ascii;"
+                " writePrecision 17; timeFormat general;\ntimePrecision 10;"
+                " runTimeModifiable false;\n"}},
+            {"system/fvSolution", {"dictionary",
+                "solvers { p { solver PCG; preconditioner DIC;"
+                " tolerance 1e-12; relTol 0; } pFinal { $p; } }\n"
+                "PISO { momentumPredictor no; nCorrectors 2;"
+                " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
+              + s.staggered}},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-6; rho 1000; flow prescribed;\n"}},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\n"
+                "internalField uniform (0 0 0);\nboundaryField {"
+                " left { type cyclic; } right { type cyclic; }"
+                " walls { type slip; } }"}},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic", s.particles, "walls { type rebound; e 1; }",
+                    s.defaults
+                )
+              + s.cloud}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    const auto rows = timeSeries(tc.dir());
+    ASSERT_FALSE(rows.empty());
+    double largest = 0;
+    for (const auto& row : rows)
+    {
+        for (const double x : row)
+        {
+            ASSERT_TRUE(std::isfinite(x)) << "t = " << row[0];
+        }
+        EXPECT_EQ(row[colN], s.count) << "t = " << row[0];
+        for (int c = 0; c < 3; ++c)
+        {
+            largest = std::max
+            (
+                largest,
+                std::max(std::abs(row[colUmin + c]), std::abs(row[colUmax + c]))
+            );
+        }
+    }
+    EXPECT_LE(largest, s.speedBound);
+    if (s.finalSpeed >= 0)
+    {
+        const auto& last = rows.back();
+        const double speed = std::sqrt
+        (
+            last[colUmean]*last[colUmean]
+          + last[colUmean + 1]*last[colUmean + 1]
+          + last[colUmean + 2]*last[colUmean + 2]
+        );
+        EXPECT_NEAR(speed, s.finalSpeed, s.finalTol*s.finalSpeed);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P
+(
+    table,
+    hardScene,
+    testing::ValuesIn(scenes()),
+    [](const testing::TestParamInfo<scene>& info)
+    {
+        return info.param.name;
+    }
+);
+
+
+// ************************************************************************* //
