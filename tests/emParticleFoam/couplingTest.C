@@ -96,73 +96,92 @@ const int fluidMomentum = 18, particleMomentum = 21;
 // rest; over 0.5 s they hand over a tenth of it (more than 10 N s). The
 // staggered iteration runs with TOL 1e-8. Tolerance: 1e-9 of the initial
 // momentum (the pressure solver's 1e-12 and the iteration's TOL bound the
-// departure; measured: a few 1e-13).
+// departure; measured: a few 1e-13). Both steps: the phi-scheme (its
+// phi-weighted end forces) and the exponential step (the exact integral
+// of the drag along its trajectory).
 TEST(coupling, twoWayConservesMomentumInPeriodicBox)
 {
-    testCase tc
-    (
-        "momentum",
-        {
-            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-            {"system/controlDict", controlDict("0.5", "0.01")},
-            {"system/fvSolution", fvSolutionFile
-            (
-                "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.02; }\n"
-            )},
-            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
-                "(0 0 0)")},
-            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000;"}},
-            {"constant/emCloudProperties", {"dictionary",
-                "motion dynamic; coupling twoWay;\n"
-                "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
-                "forces { drag { law Chow; } }\n"
-                "initialParticles { density 5000; charge 0; gamma 0;"
-                " species 1;\n"
-                " particles (\n"
-                "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2); radius 0.25; }\n"
-                "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2); radius 0.05; }\n"
-                "  { position (1.7 0.8 0.3); U (0.2 0 0.1); radius 0.03; }\n"
-                " ); }\n"
-                "patchInteraction {}\n"}}
-        }
-    );
-    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
-        << fileText(tc.dir()/"log.test");
-
-    const auto rows = timeSeries(tc.dir());
-    ASSERT_GT(rows.size(), 10u);
-    const double m1 = 5000*4.0/3.0*pi*std::pow(0.25, 3);
-    const double m2 = 5000*4.0/3.0*pi*std::pow(0.05, 3);
-    const double m3 = 5000*4.0/3.0*pi*std::pow(0.03, 3);
-    const double P0[3] =
+    const std::pair<const char*, const char*> schemes[] =
     {
-        m1*0.4 - m2*0.1 + m3*0.2,
-        m1*0.1 + m2*0.3,
-        -m1*0.2 + m2*0.2 + m3*0.1
+        {"phi", "phi 0.5;"}, {"exponential", "scheme exponential;"}
     };
-    const double P0mag =
-        std::sqrt(P0[0]*P0[0] + P0[1]*P0[1] + P0[2]*P0[2]);
-
-    double worst = 0;
-    for (const auto& row : rows)
+    for (const auto& choice : schemes)
     {
-        for (int d = 0; d < 3; ++d)
+        const char* scheme = choice.first;
+        const char* integration = choice.second;
+        testCase tc
+        (
+            "momentum" + std::string(scheme),
+            {
+                {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+                {"system/controlDict", controlDict("0.5", "0.01")},
+                {"system/fvSolution", fvSolutionFile
+                (
+                    "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.02; }\n"
+                )},
+                {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+                    "(0 0 0)")},
+                {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]",
+                    "0")},
+                {"constant/transportProperties", {"dictionary",
+                    "nu 1e-2; rho 1000;"}},
+                {"constant/emCloudProperties", {"dictionary",
+                    "motion dynamic; coupling twoWay;\n"
+                    "integration { " + std::string(integration)
+                  + " tolerance 1e-13; maxIterations 50; }\n"
+                    "forces { drag { law Chow; } }\n"
+                    "initialParticles { density 5000; charge 0; gamma 0;"
+                    " species 1;\n"
+                    " particles (\n"
+                    "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2);"
+                    " radius 0.25; }\n"
+                    "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2);"
+                    " radius 0.05; }\n"
+                    "  { position (1.7 0.8 0.3); U (0.2 0 0.1);"
+                    " radius 0.03; }\n"
+                    " ); }\n"
+                    "patchInteraction {}\n"}}
+            }
+        );
+        ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+            << fileText(tc.dir()/"log.test");
+
+        const auto rows = timeSeries(tc.dir());
+        ASSERT_GT(rows.size(), 10u);
+        const double m1 = 5000*4.0/3.0*pi*std::pow(0.25, 3);
+        const double m2 = 5000*4.0/3.0*pi*std::pow(0.05, 3);
+        const double m3 = 5000*4.0/3.0*pi*std::pow(0.03, 3);
+        const double P0[3] =
         {
-            const double P = row[fluidMomentum + d] + row[particleMomentum + d];
-            worst = std::max(worst, std::abs(P - P0[d]));
+            m1*0.4 - m2*0.1 + m3*0.2,
+            m1*0.1 + m2*0.3,
+            -m1*0.2 + m2*0.2 + m3*0.1
+        };
+        const double P0mag =
+            std::sqrt(P0[0]*P0[0] + P0[1]*P0[1] + P0[2]*P0[2]);
+
+        double worst = 0;
+        for (const auto& row : rows)
+        {
+            for (int d = 0; d < 3; ++d)
+            {
+                const double P =
+                    row[fluidMomentum + d] + row[particleMomentum + d];
+                worst = std::max(worst, std::abs(P - P0[d]));
+            }
         }
+        EXPECT_LT(worst, 1e-9*P0mag)
+            << scheme << ": worst departure " << worst;
+
+        std::cout << "    " << scheme << ": worst departure " << worst/P0mag
+            << " of the initial momentum over " << rows.size() << " steps\n";
+
+        // The exchange is not vacuous: the fluid took up a tenth of the x1
+        // momentum (the large particle relaxes over m/(6 pi mu R) ~ 7 s)
+        const auto& last = rows.back();
+        EXPECT_GT(std::abs(last[fluidMomentum]), 0.1*std::abs(P0[0]))
+            << scheme;
     }
-    EXPECT_LT(worst, 1e-9*P0mag) << "worst departure " << worst;
-
-    std::cout << "    momentum: worst departure " << worst/P0mag
-        << " of the initial momentum over " << rows.size() << " steps\n";
-
-    // The exchange is not vacuous: the fluid took up a tenth of the x1
-    // momentum (the large particle relaxes over m/(6 pi mu R) ~ 7 s)
-    const auto& last = rows.back();
-    EXPECT_GT(std::abs(last[fluidMomentum]), 0.1*std::abs(P0[0]));
 }
 
 

@@ -19,6 +19,7 @@ Description
 #include "externalField.H"
 #include "particleCells.H"
 #include "fixedValueFvPatchFields.H"
+#include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 
 using namespace emptest;
@@ -235,6 +236,94 @@ TEST(particlePhysics, stokesRelaxationToFlowVelocity)
     const double tau = m/(6*pi*0.01*1e-3);
     EXPECT_NEAR(p.U().x(), 0.2*(1 - std::exp(-0.3/tau)), 0.2e-5);
     EXPECT_NEAR(p.U().y(), 0, 1e-15);
+}
+
+
+// A charged Stokes particle under E in a uniform oblique B, in a uniform
+// flow u (doc/physics.md Sec. 1, 4): m dv/dt = Q (E + v x B) + beta (u - v)
+// is linear with fixed coefficients, so its exact solution is the matrix
+// exponential of the system y' = M y, y = (v, r, 1), taken from Eigen.
+// q/m = 1 C/kg, |B| = 70.7 T (omega = 70.7 rad/s), beta/m = 18 /s
+// (R = 1 mm, rho_p = 5000, mu = 0.02), dt = 0.1 s: omega dt = 7.1 and
+// dt/tau_p = 1.8, 10 steps of 2 sub-steps each. The exponential step is
+// exact for this ODE: position to 1e-12 m, velocity to 1e-12 m/s (the
+// motion is of order 0.1 m/s and 0.05 m; round-off and tracking only).
+// The phi-scheme (phi 0.5) on the same case is off by more than 1e-4 m/s,
+// so the test can tell the two apart.
+TEST(particlePhysics, exponentialStepIsExactForChargedStokesParticle)
+{
+    const double q = 1, R = 1e-3, rhoP = 5000, mu = 1000*2e-5;
+    const double m = rhoP*4.0/3.0*pi*R*R*R;
+    const double beta = 6*pi*mu*R;
+    const Eigen::Vector3d B(30, 40, 50), E(0.5, 0, 0.3), u(0.05, 0, 0);
+    const Eigen::Vector3d r0(1, 0.5, 0.5), v0(0.1, -0.05, 0.02);
+    const double t = 1;
+
+    // Exact: y(t) = expm(t M) y(0)
+    Eigen::Matrix<double, 7, 7> M;
+    M.setZero();
+    const Eigen::Vector3d w(q*B);
+    M.block<3, 3>(0, 0) <<
+        -beta/m, w.z(), -w.y(),
+        -w.z(), -beta/m, w.x(),
+        w.y(), -w.x(), -beta/m;
+    M.block<3, 1>(0, 6) = q*E + beta/m*u;
+    M.block<3, 3>(3, 0).setIdentity();
+    Eigen::Matrix<double, 7, 1> y0;
+    y0 << v0, r0, 1;
+    const Eigen::Matrix<double, 7, 1> y = (t*M).exp()*y0;
+
+    for (const std::string scheme : {"exponential", "phi"})
+    {
+        testCase tc
+        (
+            "exactExponential" + scheme,
+            {
+                {"system/controlDict", controlDict("1", "0.1")},
+                {"constant/transportProperties", prescribedFlow("2e-5")},
+                {"0/U", uniformU("(0.05 0 0)")},
+                {"constant/emCloudProperties", {"dictionary",
+                    cloudProperties
+                    (
+                        "dynamic",
+                        "{ position (1 0.5 0.5); U (0.1 -0.05 0.02); }",
+                        "walls { type rebound; e 1; }",
+                        "radius 1e-3; density 5000; specificCharge 1;"
+                        " gamma 0; species 1;"
+                    )
+                  + "integration { scheme " + scheme
+                  + (scheme == "phi" ? "; phi 0.5" : "")
+                  + "; tolerance 1e-14; maxIterations 50; subSteps 2; }\n"
+                    "forces { lorentz {} drag { law Stokes; } }\n"
+                    "electricField { type uniform; value constant"
+                    " (0.5 0 0.3); }\n"
+                    "magneticField { type uniform; value constant"
+                    " (30 40 50); }\n"}}
+            }
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        run(c, cloud);
+
+        const Foam::emParticle& p = only(cloud);
+        double errR = 0, errV = 0;
+        for (int d = 0; d < 3; ++d)
+        {
+            errR = std::max(errR, std::abs(p.position()[d] - y(3 + d)));
+            errV = std::max(errV, std::abs(p.U()[d] - y(d)));
+        }
+        std::cout << "    " << scheme << ": error of r " << errR
+            << " m, of v " << errV << " m/s\n";
+        if (scheme == "exponential")
+        {
+            EXPECT_LT(errR, 1e-12);
+            EXPECT_LT(errV, 1e-12);
+        }
+        else
+        {
+            EXPECT_GT(errV, 1e-4);
+        }
+    }
 }
 
 

@@ -19,6 +19,7 @@ Description
 #include "dictionary.H"
 #include "scalar.H"
 #include "FlatOutput.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -104,6 +105,34 @@ inline scalar readPositive(const dictionary& dict, const word& key)
             << " is " << value << ", it must be > 0" << exit(FatalIOError);
     }
     return value;
+}
+
+
+//- Read the name 'key' of one of the choices of names, deflt if absent;
+//  a name that is not one of them stops, naming the file, the key, the
+//  name given and the valid names
+template<class EnumType>
+inline EnumType readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& names,
+    const EnumType deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+    const word name(dict.get<word>(key));
+    if (!names.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name() << " is '" << name
+            << "', valid names are " << flatOutput(names.names())
+            << exit(FatalIOError);
+    }
+    return names.get(name);
 }
 
 } // End namespace Foam

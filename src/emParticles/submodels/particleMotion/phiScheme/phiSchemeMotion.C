@@ -16,15 +16,34 @@ namespace Foam
 }
 
 
+const Foam::Enum<emp::StepScheme::type>
+Foam::phiSchemeMotion::schemeNames
+({
+    { emp::StepScheme::type::phi, "phi" },
+    { emp::StepScheme::type::exponential, "exponential" },
+});
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 Foam::phiSchemeMotion::integrationControls
 Foam::phiSchemeMotion::readControls(const dictionary& dict)
 {
-    checkKeys(dict, {"phi", "tolerance", "maxIterations", "subSteps"});
+    // The exponential step has no weight phi to read (its ends are weighted
+    // by the exact integral); nominally 0.5, the trapezoidal rule it tends to
+    const emp::StepScheme::type scheme =
+        readChoice(dict, "scheme", schemeNames, emp::StepScheme::type::phi);
+    const bool exponential = scheme == emp::StepScheme::type::exponential;
+    checkKeys
+    (
+        dict,
+        exponential
+      ? wordList{"scheme", "tolerance", "maxIterations", "subSteps"}
+      : wordList{"scheme", "phi", "tolerance", "maxIterations", "subSteps"}
+    );
     return
     {
-        readInRange(dict, "phi", 0, 1),
+        {scheme, exponential ? 0.5 : readInRange(dict, "phi", 0, 1)},
         readInRange(dict, "tolerance", SMALL*SMALL, 0.1),
         label(readInRange(dict, "maxIterations", 1, labelMax)),
         label(readInRange(dict, "subSteps", 1, 1e6, 1))
@@ -86,10 +105,9 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             }
             const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
             linearize(i, next_[i], Uf, F1_[i], coupled1_[i]);
-            const emp::ParticleState trial = emp::particleUpdate
+            const emp::ParticleState trial = controls_.scheme.step
             (
-                s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h,
-                controls_.phi
+                s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
             );
             converged[i] =
                 (trial.v - next_[i].v).norm()
@@ -114,17 +132,18 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
 }
 
 
-void Foam::phiSchemeMotion::closeSubStep()
+void Foam::phiSchemeMotion::closeSubStep(const scalar h)
 {
-    const scalar phi = controls_.phi;
     const label nSub = controls_.subSteps;
     forAll(particles_, i)
     {
-        const Eigen::Vector3d coupled1 =
-            emp::linearizedForce(coupled1_[i], next_[i].v);
-        stepCoupled_[i] += (phi*coupled1 + (1 - phi)*coupled0sub_[i])/nSub;
-        F0sub_[i] = emp::linearizedForce(F1_[i], next_[i].v);
-        coupled0sub_[i] = coupled1;
+        stepCoupled_[i] += controls_.scheme.meanForce
+        (
+            s_[i], next_[i], F0sub_[i], F1_[i], coupled0sub_[i],
+            coupled1_[i], particles_[i]->mass(), h
+        )/nSub;
+        F0sub_[i] = F1_[i];
+        coupled0sub_[i] = coupled1_[i];
         s_[i] = next_[i];
     }
 }
@@ -196,10 +215,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        emp::LinearizedForce F, Fcoupled;
-        linearize(i, start_[i], Uf0_[i], F, Fcoupled);
-        F0_[i] = emp::linearizedForce(F, start_[i].v);
-        coupled0_[i] = emp::linearizedForce(Fcoupled, start_[i].v);
+        linearize(i, start_[i], Uf0_[i], F0_[i], coupled0_[i]);
     }
 }
 
@@ -234,7 +250,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     {
         setTime(t0 + (sub + 1)*h);
         iterateSubStep(sub, h);
-        closeSubStep();
+        closeSubStep(h);
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -272,8 +288,16 @@ void Foam::phiSchemeMotion::setTrackingVelocities()
 
 void Foam::phiSchemeMotion::describe(Ostream& os) const
 {
-    os  << "motion dynamic, phi-scheme phi = " << controls_.phi
-        << ", tolerance " << controls_.tolerance << ", at most "
+    os  << "motion dynamic, ";
+    if (controls_.scheme.scheme == emp::StepScheme::type::exponential)
+    {
+        os  << "exponential step (v x B and drag exact)";
+    }
+    else
+    {
+        os  << "phi-scheme phi = " << controls_.scheme.phi;
+    }
+    os  << ", tolerance " << controls_.tolerance << ", at most "
         << controls_.maxIterations << " iterations";
     if (controls_.subSteps > 1)
     {

@@ -17,7 +17,15 @@ Description
 
     per particle a fixed-point iteration over the nonlinear forces with the
     linear part (Q v x B, drag's beta v) solved exactly, so any omega h is
-    stable. Without pair forces each particle iterates on its own; with
+    stable; or, with scheme exponential, the exponential step of
+    kernels/exponentialUpdate.H (doc/numerics.md Sec. 7), which integrates
+    that linear part exactly in time and the rest as a force linear in
+    time over the step: exact for v x B and linear drag in fixed fields,
+    so gyration and stiff drag decay by exp(-beta h/m) per step however
+    large omega h and beta h/m, and second order otherwise. The
+    phi-scheme with phi 0.5 (the default, the paper's) does not damp at
+    large steps: the slip of a particle with h/tau_p = 18 flips sign each
+    step (factor -0.8). Without pair forces each particle iterates on its own; with
     them the whole cloud iterates, a pair evaluation per iterate, at least
     two per sub-step so that the pair forces at the new positions are
     always evaluated before a sub-step is accepted (else a contact that
@@ -26,8 +34,10 @@ Description
     Particle sub-steps: with subSteps n the particles take n steps of
     h = dt/n per fluid step, the fluid velocity they see interpolated
     linearly in time between the fluid's old and new fields; the fluid
-    receives the coupled forces averaged over the sub-steps, so the
-    momentum it gains is exactly what the particles lose.
+    receives the coupled forces averaged over the sub-steps (with the
+    scheme's own weights, or for the exponential step their exact integral
+    along the step), so the momentum it gains is exactly what the particles
+    lose.
 
     Mesh fields (fluid velocity, volField external fields) are taken at the
     cell the particle starts the step in; analytic fields at the iterate's
@@ -40,7 +50,9 @@ Usage
 
     integration
     {
-        phi             0.5;        // [0, 1]: 0 explicit, 0.5 trapezoidal
+        scheme          phi;        // phi (default) or exponential
+        phi             0.5;        // [0, 1]: 0 explicit, 0.5 trapezoidal;
+                                    // scheme phi only (exponential: none)
         tolerance       1e-12;      // relative velocity change, (0, 0.1]
         maxIterations   50;         // per (sub)step, >= 1
         subSteps        1;          // particle steps per fluid step, >= 1
@@ -61,7 +73,8 @@ SourceFiles
 #include "particleMotion.H"
 #include "particleForceList.H"
 #include "pairInteraction.H"
-#include "particleUpdate.H"
+#include "stepScheme.H"
+#include "Enum.H"
 #include <vector>
 
 namespace Foam
@@ -76,7 +89,8 @@ public:
     //- Settings of the per-particle iteration
     struct integrationControls
     {
-        scalar phi;
+        //- The per-particle step: phi-scheme (with its phi) or exponential
+        emp::StepScheme scheme;
         scalar tolerance;
         label maxIterations;
         label subSteps;
@@ -86,6 +100,8 @@ public:
 private:
 
     // Private Data
+
+        static const Enum<emp::StepScheme::type> schemeNames;
 
         const integrationControls controls_;
 
@@ -103,8 +119,8 @@ private:
             //- State at t, and the accepted iterate at t + dt
             std::vector<emp::ParticleState> start_, end_;
 
-            //- Total and coupled force at t
-            std::vector<Eigen::Vector3d> F0_, coupled0_;
+            //- Total and coupled force at t, linearized
+            std::vector<emp::LinearizedForce> F0_, coupled0_;
 
             //- Mean fluid velocity over each particle at t
             List<vector> Uf0_;
@@ -115,8 +131,8 @@ private:
             //- State at the sub-step's start and its current iterate
             std::vector<emp::ParticleState> s_, next_;
 
-            //- Total and coupled force at the sub-step's start
-            std::vector<Eigen::Vector3d> F0sub_, coupled0sub_;
+            //- Total and coupled force at the sub-step's start, linearized
+            std::vector<emp::LinearizedForce> F0sub_, coupled0sub_;
 
             //- Linearized total and coupled force of the current iterate
             std::vector<emp::LinearizedForce> F1_, coupled1_;
@@ -155,9 +171,9 @@ private:
         //- Iterate sub-step 'sub' to convergence (or maxIterations)
         void iterateSubStep(const label sub, const scalar h);
 
-        //- Close the sub-step: its coupled force into the step mean, the
-        //  force at its end as F(t) of the next
-        void closeSubStep();
+        //- Close the sub-step of size h: its coupled force into the step
+        //  mean, the force at its end as F(t) of the next
+        void closeSubStep(const scalar h);
 
 
 public:
