@@ -185,6 +185,86 @@ TEST(coupling, twoWayConservesMomentumInPeriodicBox)
 }
 
 
+// Two-way coupling of stiff light particles with the exponential step:
+// rho_p/rho_f = 0.01 (rho_p = 10, R = 0.05 m and 0.03 m, mu = 10 Pa s,
+// Stokes drag) with dt/tau_p = 18 and 50 at dt = 0.01 s, in the periodic
+// box of fluid at rest. Physics: each particle gives the fluid its slip
+// momentum within a fraction of a step and then moves with the fluid, no
+// ringing. Checked: fluid plus particle momentum stays at its initial
+// value to 1e-9 of it (as twoWayConservesMomentumInPeriodicBox), and
+// after the first step the particles keep less than 1e-3 of their x1
+// momentum (their slip falls by exp(-18) = 1.5e-8; they then move with
+// the fluid of their cell, 8 kg against m_p = 5.2e-3 kg, which took up the
+// rest), and it never changes sign (the phi-scheme would reverse it, by
+// the factor -0.8 a step).
+TEST(coupling, twoWayStiffLightParticlesConserveMomentum)
+{
+    testCase tc
+    (
+        "momentumStiff",
+        {
+            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+            {"system/controlDict", controlDict("0.1", "0.01")},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.01; }\n"
+            )},
+            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+                "(0 0 0)")},
+            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]",
+                "0")},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-2; rho 1000;"}},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { scheme exponential; tolerance 1e-13;"
+                " maxIterations 50; }\n"
+                "forces { drag { law Stokes; } }\n"
+                "initialParticles { density 10; charge 0; gamma 0;"
+                " species 1;\n"
+                " particles (\n"
+                "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2);"
+                " radius 0.05; }\n"
+                "  { position (1.3 0.2 0.7); U (0.3 0.3 0.2);"
+                " radius 0.03; }\n"
+                " ); }\n"
+                "patchInteraction {}\n"}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+
+    const auto rows = timeSeries(tc.dir());
+    ASSERT_GE(rows.size(), 10u);
+    const double m1 = 10*4.0/3.0*pi*std::pow(0.05, 3);
+    const double m2 = 10*4.0/3.0*pi*std::pow(0.03, 3);
+    const double tau2 = m2/(6*pi*10*0.03);
+    ASSERT_NEAR(0.01/tau2, 50, 0.5);
+    const double P0[3] =
+        {m1*0.4 + m2*0.3, m1*0.1 + m2*0.3, -m1*0.2 + m2*0.2};
+    const double P0mag =
+        std::sqrt(P0[0]*P0[0] + P0[1]*P0[1] + P0[2]*P0[2]);
+
+    double worst = 0;
+    for (const auto& row : rows)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            const double P =
+                row[fluidMomentum + d] + row[particleMomentum + d];
+            worst = std::max(worst, std::abs(P - P0[d]));
+        }
+        EXPECT_GE(row[particleMomentum], 0) << "t = " << row[0];
+    }
+    EXPECT_LT(worst, 1e-9*P0mag) << "worst departure " << worst;
+    std::cout << "    worst departure " << worst/P0mag
+        << " of the initial momentum over " << rows.size() << " steps,"
+        << " particle momentum after the first step "
+        << rows[0][particleMomentum]/P0[0] << " of the initial (x1)\n";
+    EXPECT_LT(std::abs(rows[0][particleMomentum]), 1e-3*P0[0]);
+}
+
+
 // A particle released in still fluid under a constant force F = m s E
 // reaches the drag law's terminal velocity: Stokes, v_t = F/(6 pi mu R);
 // constant C_D, v_t = sqrt(2 F/(rho_f C_D pi R^2)). Fluid frozen at rest
