@@ -60,14 +60,21 @@ const std::string charged =
     "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;";
 
 //- A particle of Q/m = 1 C/kg at v = 0.01 m/s across B = omegaDt/dt
-//  along z, dt = 0.1 s, 10 steps, phi 0.5, with or without Stokes drag in
-//  still water (tau_p = 1.11 s)
-scene gyration(const double omegaDt, const bool drag)
+//  along z, dt = 0.1 s, 10 steps, the phi-scheme (phi 0.5) or the
+//  exponential step, with or without Stokes drag in still water
+//  (tau_p = 1.11 s)
+scene gyration
+(
+    const double omegaDt,
+    const bool drag,
+    const std::string& scheme = "phi"
+)
 {
     const double dt = 0.1;
     const std::string B = str(omegaDt/dt);
     std::ostringstream name;
-    name << (drag ? "gyrationStokes_" : "gyration_") << omegaDt;
+    name << (drag ? "gyrationStokes_" : "gyration_") << scheme << '_'
+        << omegaDt;
     std::string tag = name.str();
     for (char& c : tag)
     {
@@ -80,14 +87,20 @@ scene gyration(const double omegaDt, const bool drag)
     {
         tag, "1", "0.1", "",
         "{ position (1 0.5 0.5); U (0.01 0 0); }", charged,
-        "integration { phi 0.5; tolerance 1e-13; maxIterations 20; }\n"
+        "integration { "
+      + std::string(scheme == "phi" ? "phi 0.5;" : "scheme exponential;")
+      + " tolerance 1e-13; maxIterations 20; }\n"
         "forces { lorentz {} " + std::string(drag ? "drag { law Stokes; }" : "")
       + " }\nmagneticField { type uniform; value constant (0 0 " + B + "); }\n",
         1,
         // The Cayley rotation keeps |v| (to round-off eps omega dt, the
         // kernel's stated limit); drag only removes energy
         0.01*(1 + 1e-12*(1 + omegaDt)),
-        drag ? -1 : 0.01, drag ? 0 : 1e-12*(1 + omegaDt)
+        // Closed form: |v| is kept without drag; with Stokes drag the
+        // exponential step is exact, |v| = v0 exp(-t/tau_p), tau_p =
+        // 2 R^2 rho_p/(9 mu) = 10/9 s (the phi-scheme only bounds it)
+        drag && scheme == "phi" ? -1 : 0.01*(drag ? std::exp(-0.9) : 1),
+        1e-12*(1 + omegaDt)
     };
 }
 
@@ -100,6 +113,8 @@ const std::vector<scene>& scenes()
         {
             t.push_back(gyration(omegaDt, false));
             t.push_back(gyration(omegaDt, true));
+            t.push_back(gyration(omegaDt, false, "exponential"));
+            t.push_back(gyration(omegaDt, true, "exponential"));
         }
 
         // Two particles started touching (surfaces 0 apart), approaching

@@ -458,7 +458,7 @@ void Foam::coupledSolver::addToStatistics(const stepReport& report)
                 << " (this warning once; the summary counts them)" << nl;
         }
     }
-    if (particles_.omegaH > 1 && !warnedOmegaH_)
+    if (particles_.omegaH > 1 && !particles_.exactGyration && !warnedOmegaH_)
     {
         warnedOmegaH_ = true;
         const scalar wh = particles_.omegaH;

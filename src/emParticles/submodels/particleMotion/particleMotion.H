@@ -87,6 +87,9 @@ public:
         //  particles and sub-steps of the solve
         scalar omegaH = 0;
         scalar hOverTau = 0;
+
+        //- The step turns v x B exactly (no phase error at any omega h)
+        bool exactGyration = false;
     };
 
 

@@ -18,21 +18,36 @@ namespace Foam
 }
 
 
+const Foam::Enum<emp::StepScheme::type>
+Foam::phiSchemeMotion::schemeNames
+({
+    { emp::StepScheme::type::phi, "phi" },
+    { emp::StepScheme::type::exponential, "exponential" },
+});
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 Foam::phiSchemeMotion::integrationControls
 Foam::phiSchemeMotion::readControls(const dictionary& dict)
 {
-    checkKeys
-    (
-        dict,
-        {
-            "phi", "tolerance", "maxIterations", "desiredIterations",
-            "subSteps", "errorInterval", "errorSamples"
-        }
-    );
+    // The exponential step has no weight phi to read (its ends are weighted
+    // by the exact integral); nominally 0.5, the trapezoidal rule it tends to
+    const emp::StepScheme::type scheme =
+        readChoice(dict, "scheme", schemeNames, emp::StepScheme::type::phi);
+    const bool exponential = scheme == emp::StepScheme::type::exponential;
+    wordList keys
+    {
+        "scheme", "tolerance", "maxIterations", "desiredIterations",
+        "subSteps", "errorInterval", "errorSamples"
+    };
+    if (!exponential)
+    {
+        keys.append("phi");
+    }
+    checkKeys(dict, keys);
     integrationControls c;
-    c.phi = readInRange(dict, "phi", 0, 1);
+    c.scheme = {scheme, exponential ? 0.5 : readInRange(dict, "phi", 0, 1)};
     c.tolerance = readInRange(dict, "tolerance", SMALL*SMALL, 0.1);
     // One iterate cannot show that the iteration converged
     c.maxIterations = label(readInRange(dict, "maxIterations", 2, labelMax));
@@ -110,10 +125,9 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             }
             const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
             linearize(i, next_[i], Uf, F1_[i], coupled1_[i]);
-            const emp::ParticleState trial = emp::particleUpdate
+            const emp::ParticleState trial = controls_.scheme.step
             (
-                s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h,
-                controls_.phi
+                s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
             );
             const scalar scale = max(trial.v.norm(), s_[i].v.norm());
             const scalar change = (trial.v - next_[i].v).norm();
@@ -199,7 +213,7 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
     const scalar h = dt/n;
     const scalar m = particles_[i]->mass();
     emp::ParticleState s = start_[i];
-    Eigen::Vector3d F0 = F0_[i];
+    emp::LinearizedForce F0 = F0_[i];
     emp::LinearizedForce F1, coupled;
     for (label sub = 0; sub < n; ++sub)
     {
@@ -211,7 +225,7 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
         {
             linearize(i, next, Uf, F1, coupled);
             const emp::ParticleState trial =
-                emp::particleUpdate(s, F0, F1, m, h, controls_.phi);
+                controls_.scheme.step(s, F0, F1, m, h);
             const scalar change = (trial.v - next.v).norm();
             next = trial;
             if (change <= controls_.tolerance*next.v.norm())
@@ -219,7 +233,7 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
                 break;
             }
         }
-        F0 = emp::linearizedForce(F1, next.v);
+        F0 = F1;
         s = next;
     }
     return s;
@@ -234,7 +248,10 @@ void Foam::phiSchemeMotion::estimateError()
     // its own forces (doc/numerics.md Sec. 5.4)
     stepError_ = errorEstimate();
     const label nSub = controls_.subSteps;
-    const scalar p = mag(controls_.phi - 0.5) < SMALL ? 2 : 1;
+    const bool secondOrder =
+        controls_.scheme.scheme == emp::StepScheme::type::exponential
+     || mag(controls_.scheme.phi - 0.5) < SMALL;
+    const scalar p = secondOrder ? 2 : 1;
     const scalar factor = std::pow(2.0, p)/(std::pow(2.0, p) - 1);
     const label n = min(controls_.errorSamples, particles_.size());
     for (label i = 0; i < n; ++i)
@@ -257,17 +274,18 @@ void Foam::phiSchemeMotion::estimateError()
 }
 
 
-void Foam::phiSchemeMotion::closeSubStep()
+void Foam::phiSchemeMotion::closeSubStep(const scalar h)
 {
-    const scalar phi = controls_.phi;
     const label nSub = controls_.subSteps;
     forAll(particles_, i)
     {
-        const Eigen::Vector3d coupled1 =
-            emp::linearizedForce(coupled1_[i], next_[i].v);
-        stepCoupled_[i] += (phi*coupled1 + (1 - phi)*coupled0sub_[i])/nSub;
-        F0sub_[i] = emp::linearizedForce(F1_[i], next_[i].v);
-        coupled0sub_[i] = coupled1;
+        stepCoupled_[i] += controls_.scheme.meanForce
+        (
+            s_[i], next_[i], F0sub_[i], F1_[i], coupled0sub_[i],
+            coupled1_[i], particles_[i]->mass(), h
+        )/nSub;
+        F0sub_[i] = F1_[i];
+        coupled0sub_[i] = coupled1_[i];
         s_[i] = next_[i];
     }
 }
@@ -340,10 +358,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        emp::LinearizedForce F, Fcoupled;
-        linearize(i, start_[i], Uf0_[i], F, Fcoupled);
-        F0_[i] = emp::linearizedForce(F, start_[i].v);
-        coupled0_[i] = emp::linearizedForce(Fcoupled, start_[i].v);
+        linearize(i, start_[i], Uf0_[i], F0_[i], coupled0_[i]);
     }
 }
 
@@ -372,12 +387,14 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     coupled1_.resize(n);
     stepCoupled_.assign(n, Eigen::Vector3d::Zero());
     report_ = iterationChange();
+    report_.exactGyration =
+        controls_.scheme.scheme == emp::StepScheme::type::exponential;
 
     for (label sub = 0; sub < nSub; ++sub)
     {
         setTime(t0 + (sub + 1)*h);
         iterateSubStep(sub, h);
-        closeSubStep();
+        closeSubStep(h);
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -431,8 +448,16 @@ void Foam::phiSchemeMotion::setTrackingVelocities()
 
 void Foam::phiSchemeMotion::describe(Ostream& os) const
 {
-    os  << "motion dynamic, phi-scheme phi = " << controls_.phi
-        << ", tolerance " << controls_.tolerance << ", at most "
+    os  << "motion dynamic, ";
+    if (controls_.scheme.scheme == emp::StepScheme::type::exponential)
+    {
+        os  << "exponential step (v x B and drag exact)";
+    }
+    else
+    {
+        os  << "phi-scheme phi = " << controls_.scheme.phi;
+    }
+    os  << ", tolerance " << controls_.tolerance << ", at most "
         << controls_.maxIterations << " iterations";
     if (controls_.subSteps > 1)
     {
