@@ -162,7 +162,8 @@ Eigen::Vector3d lawSum
             w[i] *= law.weight(p.R[i], p.m[i], p.Q[i], p.c[i]);
         }
     }
-    return Foam::pairLawSum{p.v, p.R, p.m, w, laws}(0, 1, p.rij);
+    const std::vector<long> id{0, 1};
+    return Foam::pairLawSum{p.v, p.R, p.m, w, id, laws}(0, 1, p.rij);
 }
 
 

@@ -97,6 +97,10 @@ struct PairInput
 
     //- Near-field weight s_i s_j
     double wij;
+
+    //- The particles' persistent ids (laws with a contact history key it
+    //  by them)
+    long idi, idj;
 };
 
 

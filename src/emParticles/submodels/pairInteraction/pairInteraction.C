@@ -29,12 +29,32 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
     {
         checkKeys(contact, {"model"});
     }
-    for (const word name : {"friction", "nearField"})
+    if (const dictionary* friction = dict.findDict("friction"))
     {
-        if (const dictionary* lawDict = dict.findDict(name))
+        // The paper's Eq. (5.6) unless 'model' names the spring
+        const word model =
+            friction->getOrDefault<word>("model", "stickSlip");
+        const wordList models({"stickSlip", "tangentialSpring"});
+        if (!models.found(model))
         {
-            laws_.append(pairLaw::New(name, *lawDict, "pair law"));
+            FatalIOErrorInFunction(*friction)
+                << "Unknown friction model '" << model << "' in "
+                << friction->name() << ", valid models are "
+                << flatOutput(models) << exit(FatalIOError);
         }
+        laws_.append
+        (
+            pairLaw::New
+            (
+                model == "stickSlip" ? word("friction") : model,
+                *friction,
+                "pair law"
+            )
+        );
+    }
+    if (const dictionary* nearField = dict.findDict("nearField"))
+    {
+        laws_.append(pairLaw::New("nearField", *nearField, "pair law"));
     }
 }
 
@@ -81,7 +101,8 @@ Foam::pairInteraction::pairInteraction
     const fvMesh& mesh,
     const dictionary& dict,
     const Vector<bool>& periodic,
-    const scalar Rmax
+    const scalar Rmax,
+    const word& cloudName
 )
 :
     laws_(),
@@ -89,9 +110,25 @@ Foam::pairInteraction::pairInteraction
     periodic_(periodic),
     offset_(0),
     rebuild_(true),
-    time_(0)
+    time_(0),
+    historyIO_()
 {
     readLaws(dict);
+
+    bool withHistory = false;
+    for (const pairLaw& law : laws_)
+    {
+        withHistory = withHistory || law.hasHistory();
+    }
+    if (withHistory)
+    {
+        if (contactHistoryIO::read(mesh, cloudName, laws_))
+        {
+            Info<< "Pair interactions: read the contact history of time "
+                << mesh.time().timeName() << endl;
+        }
+        historyIO_.reset(new contactHistoryIO(mesh, cloudName, laws_));
+    }
 
     const boundBox& bb = mesh.bounds();
     if (mag(gSum(mesh.V()) - bb.volume()) > 1e-9*bb.volume())
@@ -157,7 +194,10 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
         Rmax = max(Rmax, p.R());
     }
     reduce(Rmax, maxOp<scalar>());
-    return autoPtr<pairInteraction>::New(mesh, *dict, periodic, Rmax);
+    return autoPtr<pairInteraction>::New
+    (
+        mesh, *dict, periodic, Rmax, particles.name()
+    );
 }
 
 
@@ -167,6 +207,7 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
     // Radius, mass and pair weight: fixed over the step, gathered once
     DynamicList<scalar> R, m, w;
+    DynamicList<label> id;
     for (const emParticle& p : particles)
     {
         scalar wp = 1;
@@ -177,6 +218,7 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         R.append(p.R());
         m.append(p.mass());
         w.append(wp);
+        id.append(p.id());
     }
     const scalarList RAll(allGather(R, offset_));
     const scalarList mAll(allGather(m, offset_));
@@ -184,6 +226,8 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
     R_.assign(RAll.begin(), RAll.end());
     m_.assign(mAll.begin(), mAll.end());
     w_.assign(wAll.begin(), wAll.end());
+    const labelList idAll(allGather(id, offset_));
+    id_.assign(idAll.begin(), idAll.end());
     rebuild_ = rebuild_ || Pstream::parRun();
 }
 
@@ -191,7 +235,8 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 void Foam::pairInteraction::evaluate
 (
     const std::vector<emp::ParticleState>& s,
-    const scalar h
+    const scalar h,
+    const bool atStepStart
 )
 {
     const scopedTimer timer(time_);
@@ -201,6 +246,7 @@ void Foam::pairInteraction::evaluate
     for (pairLaw& law : laws_)
     {
         law.setSubStep(h);
+        law.beginEvaluation(atStepStart);
     }
     if (rebuild_)
     {
@@ -211,7 +257,34 @@ void Foam::pairInteraction::evaluate
     {
         search_->update(x_);
     }
-    search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, laws_}, F_);
+    search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, id_, laws_}, F_);
+}
+
+
+void Foam::pairInteraction::restoreStepStart()
+{
+    for (pairLaw& law : laws_)
+    {
+        law.restoreStepStart();
+    }
+}
+
+
+void Foam::pairInteraction::acceptSubStep()
+{
+    for (pairLaw& law : laws_)
+    {
+        law.acceptSubStep();
+    }
+}
+
+
+void Foam::pairInteraction::endStep()
+{
+    for (pairLaw& law : laws_)
+    {
+        law.endStep();
+    }
 }
 
 
@@ -230,6 +303,11 @@ void Foam::pairInteraction::describe(Ostream& os) const
     {
         os  << nl << "        ";
         law.describe(os);
+        if (law.hasHistory())
+        {
+            os  << ", ";
+            law.describeHistory(os);
+        }
     }
     os  << nl << "        neighbour search range " << search_->range()
         << " skin " << search_->skin() << ", periodic (" << periodic_.x()

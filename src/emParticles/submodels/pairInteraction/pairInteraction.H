@@ -23,6 +23,13 @@ Description
     across processor boundaries are found exactly once, as in serial; this
     costs an all-to-all exchange per evaluation.
 
+    Laws with a contact history (tangentialSpring): the motion tells the
+    pair interaction when an evaluation is at a step's start state, when a
+    solve starts over from it (restoreStepStart), when a sub-step is
+    accepted and when the step is (endStep); see pairLaw.H. The history is
+    written with every write time and read back on a restart
+    (contactHistoryIO.H).
+
 Usage
     In constant/<cloud>Properties:
     \verbatim
@@ -32,7 +39,11 @@ Usage
                  // { model Hertz; Estar 1e7; }         // HertzPairLaw.H
                  // { model springDashpot; kn 1e4; e 0.9; }
                  // { model none; }
-        friction    { Kf 0.01; muS 0.3; muD 0.2; }      // optional
+        friction    { Kf 0.01; muS 0.3; muD 0.2; }      // optional,
+                                    // Eq. (5.6), frictionPairLaw.H
+                 // { model tangentialSpring; kt 1e3; etat 0;
+                 //   muS 0.3; muD 0.2; }               // tangentialSpring-
+                                                        // PairLaw.H
         nearField   { basis mass; a1 1e-3; beta1 2;     // optional
                       a2 1e-9; beta2 4; cutoff 5e-3; }
         skin            0.2;    // Verlet skin / largest radius, [0, 10]
@@ -56,6 +67,7 @@ SourceFiles
 #include "DynamicList.H"
 #include "neighbourSearch.H"
 #include "particleUpdate.H"
+#include "contactHistoryIO.H"
 #include <vector>
 
 namespace Foam
@@ -69,6 +81,7 @@ struct pairLawSum
     const std::vector<double>& R;
     const std::vector<double>& m;
     const std::vector<double>& w;
+    const std::vector<long>& id;
     const PtrList<pairLaw>& laws;
 
     Eigen::Vector3d operator()
@@ -82,7 +95,7 @@ struct pairLawSum
         const emp::PairInput pair
         {
             rij, d, emp::unitNormal(rij, d), v[j] - v[i],
-            R[i], R[j], m[i], m[j], w[i]*w[j]
+            R[i], R[j], m[i], m[j], w[i]*w[j], id[i], id[j]
         };
         emp::PairResult sum{Eigen::Vector3d::Zero(), 0};
         for (const pairLaw& law : laws)
@@ -113,6 +126,7 @@ class pairInteraction
         //  radius, mass and pair weight gathered once per step
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
+        std::vector<long> id_;
         label offset_;
 
         //- Rebuild the lists at the next evaluation (the particles may have
@@ -121,6 +135,10 @@ class pairInteraction
 
         //- Wall time of the evaluations since the last takeTime() [s]
         double time_;
+
+        //- Writes the laws' contact history with every write time (only
+        //  when a law has one)
+        autoPtr<contactHistoryIO> historyIO_;
 
 
     // Private Member Functions
@@ -134,13 +152,16 @@ class pairInteraction
 public:
 
     //- Construct from the pairInteractions dictionary for a box mesh with
-    //  the given periodic directions and particles of radius at most Rmax
+    //  the given periodic directions and particles of radius at most Rmax;
+    //  a contact history is read from the cloud's folder of the current
+    //  time if there is one
     pairInteraction
     (
         const fvMesh& mesh,
         const dictionary& dict,
         const Vector<bool>& periodic,
-        const scalar Rmax
+        const scalar Rmax,
+        const word& cloudName
     );
 
     //- The pair interaction the cloud properties name, or nullptr
@@ -159,8 +180,24 @@ public:
         void beginStep(const Cloud<emParticle>& particles);
 
         //- Pair forces at the states s (this processor's particles, in
-        //  cloud order) over a particle sub-step h
-        void evaluate(const std::vector<emp::ParticleState>& s, const scalar h);
+        //  cloud order) over a particle sub-step h: an iterate of a
+        //  sub-step, or the step's start state (atStepStart)
+        void evaluate
+        (
+            const std::vector<emp::ParticleState>& s,
+            const scalar h,
+            const bool atStepStart = false
+        );
+
+        //- A solve starts over from the step's start state (contact
+        //  history: the committed one)
+        void restoreStepStart();
+
+        //- The sub-step whose last evaluation was the accepted state
+        void acceptSubStep();
+
+        //- The step is accepted (contact history: commit)
+        void endStep();
 
         //- Pair force on this processor's particle i, of the last evaluation
         const Eigen::Vector3d& force(const label i) const

@@ -115,6 +115,50 @@ public:
         virtual void setSubStep(const scalar h)
         {}
 
+
+        // Contact history (laws whose force depends on the contact's past:
+        // tangentialSpring). A law keeps the history committed at the
+        // step's start, the working history of the sub-steps accepted in
+        // the current solve, and the trial history of the last evaluation
+
+            //- Does this law keep a history across steps?
+            virtual bool hasHistory() const
+            {
+                return false;
+            }
+
+            //- Before an evaluation: at the start state of a step (the
+            //  force of the committed history itself) or at an iterate of
+            //  a sub-step (the working history advanced by the sub-step)
+            virtual void beginEvaluation(const bool atStepStart)
+            {}
+
+            //- A solve starts over from the step's start state: the
+            //  working history becomes the committed one
+            virtual void restoreStepStart()
+            {}
+
+            //- The sub-step is accepted: the trial history of the last
+            //  evaluation becomes the working history
+            virtual void acceptSubStep()
+            {}
+
+            //- The step is accepted: commit the working history
+            virtual void endStep()
+            {}
+
+            //- Write the committed history as dictionary entries
+            virtual void writeHistory(Ostream& os) const
+            {}
+
+            //- Read the committed history written by writeHistory()
+            virtual void readHistory(const dictionary& dict)
+            {}
+
+            //- One line for the log about the history (nothing if none)
+            virtual void describeHistory(Ostream& os) const
+            {}
+
         //- One line for the log
         virtual void describe(Ostream& os) const = 0;
 };

@@ -127,6 +127,10 @@ void Foam::phiSchemeMotion::closeSubStep()
         coupled0sub_[i] = coupled1;
         s_[i] = next_[i];
     }
+    if (pairs_.valid())
+    {
+        pairs_->acceptSubStep();
+    }
 }
 
 
@@ -191,7 +195,7 @@ void Foam::phiSchemeMotion::beginStep()
     if (pairs_.valid())
     {
         pairs_->beginStep(cloud_.particles);
-        pairs_->evaluate(start_, dt/controls_.subSteps);
+        pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
     for (i = 0; i < n; ++i)
     {
@@ -222,6 +226,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 
     s_ = start_;
     next_ = start_;
+    if (pairs_.valid())
+    {
+        pairs_->restoreStepStart();
+    }
     F0sub_ = F0_;
     coupled0sub_ = coupled0_;
     F1_.resize(n);
@@ -266,6 +274,10 @@ void Foam::phiSchemeMotion::setTrackingVelocities()
         p.U() = toFoam(end_[i].v);
         p.Ustep() = toFoam(end_[i].r - start_[i].r)/dt;
         ++i;
+    }
+    if (pairs_.valid())
+    {
+        pairs_->endStep();
     }
 }
 

@@ -19,7 +19,7 @@ Foam::frictionPairLaw::frictionPairLaw(const dictionary& dict)
 :
     coeffs_{readPositive(dict, "Kf"), readInRange(dict, "muS", 0, 10), 0, 0}
 {
-    checkKeys(dict, {"Kf", "muS", "muD"});
+    checkKeys(dict, {"model", "Kf", "muS", "muD"});
     coeffs_.muD = readInRange(dict, "muD", 0, coeffs_.muS);
 }
 

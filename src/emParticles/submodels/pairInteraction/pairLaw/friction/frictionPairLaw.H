@@ -11,12 +11,16 @@ Description
     stick force K_f dt v_t while it is below mu_s fn, else the sliding force
     mu_d fn v_t/|v_t| (kernels/frictionForce.H, doc/physics.md Sec. 5). It
     acts only while the contact law's normal force fn is positive, so it
-    follows the contact law in the list; dt is the particle sub-step.
+    follows the contact law in the list; dt is the particle sub-step, so
+    the energy it dissipates depends on the sub-step: the tangential
+    spring (tangentialSpringPairLaw.H) is the form that does not.
+    The default friction model ('model stickSlip' or no model key).
 
 Usage
     In pairInteractions of constant/<cloud>Properties:
     \verbatim
     friction { Kf 0.01; muS 0.3; muD 0.2; }  // Kf > 0, 0 <= muD <= muS <= 10
+    friction { model stickSlip; Kf 0.01; muS 0.3; muD 0.2; }    // the same
     \endverbatim
 
 SourceFiles
