@@ -97,6 +97,119 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 }
 
 
+// The tangential spring's contact history in parallel: an oblique
+// collision across the processor boundary (x1 = 1) and one across the
+// cyclic pair (x1 = 0 / 2, on the two processors), both in contact at
+// the write times 0.03 and 0.06 (contact from 0.01 s to about 0.075 s). Every
+// processor evaluates every pair and keeps the whole history: each
+// processor's written history equals the serial one to 1e-12 of its
+// largest value, and the time series match to 1e-12 as above.
+TEST(parallel, tangentialSpringHistoryEqualsSerial)
+{
+    const std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom startTime; startTime 0;\n"
+            "stopAt endTime; endTime 0.12; deltaT 1e-3;\n"
+            "writeControl runTime; writeInterval 0.03; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 10;\n"
+            "runTimeModifiable false; logInterval 500;\n"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type slip; } }"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position (0.949 0.5 0.5); U (0.1 0.15 0); }\n"
+                "{ position (1.051 0.5 0.5); U (-0.1 -0.15 0.02); }\n"
+                "{ position (0.051 0.3 0.3); U (-0.1 0 0.15); }\n"
+                "{ position (1.949 0.3 0.3); U (0.1 0.02 -0.15); }",
+                "walls { type rebound; e 1; }",
+                "radius 0.05; density 1000; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100;"
+            " subSteps 2; }\n"
+            "forces {}\n"
+            "pairInteractions { contact { model springDashpot; kn 500;"
+            " e 0.8; } friction { model tangentialSpring; kt 300;"
+            " etat 0.5; muS 0.4; muD 0.3; } }\n"}}
+    };
+    testCase serial("parallelSpringSerial", files);
+    testCase parallel("parallelSpringRanks", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runParallel(parallel.dir(), 2), 0)
+        << fileText(parallel.dir()/"log.test");
+
+    const auto a = timeSeries(serial.dir());
+    const auto b = timeSeries(parallel.dir());
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        for (const int c : {8, 9, 10, 11, 12, 13, 21, 22, 23})
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+        }
+    }
+    std::cout << "    serial vs 2 ranks: largest difference " << worst
+        << " over " << a.size() << " steps\n";
+    EXPECT_LT(worst, 1e-12);
+
+    const Foam::fileName history("uniform/lagrangian/emCloud/contactHistory");
+    for (const std::string t : {"0.03", "0.06"})
+    {
+        const std::string s = fileText(serial.dir()/t/history);
+        ASSERT_NE(s.find("ids             2("), std::string::npos)
+            << "not both contacts at " << t << ": " << s;
+        const std::size_t from = s.find("tangentialSpring");
+        for (const std::string proc : {"processor0", "processor1"})
+        {
+            const std::string p = fileText(parallel.dir()/proc/t/history);
+            ASSERT_NE(p.find("tangentialSpring"), std::string::npos) << p;
+            // Same pairs in the same order, the numbers to 1e-12
+            std::istringstream sa(s.substr(from)), sb(p.substr(p.find("tangentialSpring")));
+            std::string ta, tb;
+            double scale = 1e-300, diff = 0;
+            int nNumbers = 0;
+            while (sa >> ta && sb >> tb)
+            {
+                for (std::string* x : {&ta, &tb})
+                {
+                    for (char& c : *x)
+                    {
+                        if (c == '(' || c == ')' || c == ';')
+                        {
+                            c = ' ';
+                        }
+                    }
+                }
+                std::istringstream na(ta), nb(tb);
+                double va, vb;
+                while (na >> va && nb >> vb)
+                {
+                    scale = std::max(scale, std::abs(va));
+                    diff = std::max(diff, std::abs(va - vb));
+                    ++nNumbers;
+                }
+            }
+            std::cout << "    " << proc << '/' << t << " contact history: "
+                << nNumbers << " numbers, largest difference " << diff/scale
+                << " of the largest\n";
+            EXPECT_GT(nNumbers, 10);
+            EXPECT_LT(diff/scale, 1e-12) << proc << '/' << t;
+        }
+    }
+}
+
+
 // Re-insertion across processors: particles gyrating in B = (0 0 2) T
 // leave through plain x1 and x2 patches and re-enter at the opposite face,
 // often on the other processor of a 2 x 2 decomposition. Their

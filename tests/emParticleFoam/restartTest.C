@@ -325,6 +325,146 @@ TEST(restart, parallelRestartEqualsContinuousRun)
 }
 
 
+//- The restart case with the tangential spring for friction
+caseFiles springFiles(const std::string& endTime)
+{
+    caseFiles f(files(endTime, walls));
+    std::string& cloud = f["constant/emCloudProperties"].second;
+    const std::string paper = "friction { Kf 10; muS 0.3; muD 0.2; }";
+    cloud.replace
+    (
+        cloud.find(paper), paper.size(),
+        "friction { model tangentialSpring; kt 20; etat 1; muS 0.3;"
+        " muD 0.2; }"
+    );
+    // Two more particles, of opposite charges, touching along y: the field
+    // presses them together, a contact lasting through the write times
+    cloud.insert
+    (
+        cloud.find("particles (\n") + 12,
+        "  { position (0.99 0.4 0.5); U (-0.1 0 0); charge 5; }\n"
+        "  { position (0.99 0.5601 0.5); U (0.1 0 0); charge -5; }\n"
+    );
+    return f;
+}
+
+
+//- The number of contacts of a contactHistory file (-1 if none)
+int nContacts(const Foam::fileName& path)
+{
+    const std::string text = fileText(path);
+    const std::size_t at = text.find("ids");
+    if (at == std::string::npos)
+    {
+        return -1;
+    }
+    std::istringstream is(text.substr(at + 3));
+    int n = -1;
+    is >> n;
+    return n;
+}
+
+
+// The contact history is state: the case above with the tangential
+// spring (k_t 20 N/m) for friction, and a pair pressed together by the
+// field (opposite charges), stopped at 0.2 with contacts in its
+// history and restarted, equals the continuous run as above (1e-12 of the
+// largest value, every step's t, dt, K, w to 1e-10), in serial and on 2
+// ranks, and so does the history written at 0.6 (measured: 0 for all).
+// The control: restarted without the history file (the pair's contact,
+// sticking at 0.2 with |xi| = 3.5e-3 m, starts unloaded) the velocities
+// at 0.6 differ by more than 1e-5 of the largest number of the file
+// (measured 7.1e-5; 5e-4 m/s in the pair's velocities).
+TEST(restart, tangentialSpringHistoryRestartsExactly)
+{
+    for (const int nProcs : {1, 2})
+    {
+        const std::string tag = std::to_string(nProcs);
+        testCase a("restartSpringContinuous" + tag, springFiles("0.6"));
+        testCase b("restartSpringRestarted" + tag, springFiles("0.2"));
+        const std::string solver =
+            nProcs == 1
+          ? "emParticleFoam"
+          : "mpirun --allow-run-as-root --oversubscribe -np 2"
+            " emParticleFoam -parallel";
+        if (nProcs == 1)
+        {
+            ASSERT_EQ(runInCase(a.dir(), solver), 0)
+                << fileText(a.dir()/"log.test");
+            ASSERT_EQ(runInCase(b.dir(), solver), 0)
+                << fileText(b.dir()/"log.test");
+        }
+        else
+        {
+            ASSERT_EQ(runParallel(a.dir(), 2), 0)
+                << fileText(a.dir()/"log.test");
+            ASSERT_EQ(runParallel(b.dir(), 2), 0)
+                << fileText(b.dir()/"log.test");
+        }
+        const Foam::fileName sub(nProcs == 1 ? "" : "processor0");
+        const Foam::fileName history
+        (
+            "uniform/lagrangian/emCloud/contactHistory"
+        );
+        const int n = nContacts(b.dir()/sub/"0.2"/history);
+        std::cout << "    " << nProcs << " rank(s): " << n
+            << " contacts in the history at 0.2\n";
+        ASSERT_GT(n, 0) << "no contact at the restart time: a weak test";
+
+        setEndTime(b.dir(), "0.6");
+        ASSERT_EQ(runInCase(b.dir(), solver), 0)
+            << fileText(b.dir()/"log.test");
+        EXPECT_NE
+        (
+            fileText(b.dir()/"log.test").find("read the contact history"),
+            std::string::npos
+        );
+        for (const std::string proc : nProcs == 1
+            ? std::vector<std::string>{""}
+            : std::vector<std::string>{"processor0", "processor1"})
+        {
+            expectSameRun(a.dir(), b.dir(), proc, "0.6");
+            const Foam::fileName ha(a.dir()/proc/"0.6"/history);
+            const Foam::fileName hb(b.dir()/proc/"0.6"/history);
+            if (nContacts(ha) > 0)
+            {
+                const double d = fileDifference(ha, hb);
+                std::cout << "    " << proc << " contact history at 0.6:"
+                    << " largest difference " << d << "\n";
+                EXPECT_LT(d, 1e-12);
+            }
+        }
+        expectSameSeries(series(a.dir(), "0"), series(b.dir(), "0.2"), 0.2);
+    }
+
+    // The control: the same restart without the history file differs
+    testCase c("restartSpringNoHistory", springFiles("0.2"));
+    ASSERT_EQ(runInCase(c.dir(), "emParticleFoam"), 0)
+        << fileText(c.dir()/"log.test");
+    ASSERT_EQ
+    (
+        runInCase
+        (
+            c.dir(), "rm 0.2/uniform/lagrangian/emCloud/contactHistory"
+        ),
+        0
+    );
+    setEndTime(c.dir(), "0.6");
+    ASSERT_EQ(runInCase(c.dir(), "emParticleFoam"), 0)
+        << fileText(c.dir()/"log.test");
+    testCase a("restartSpringReference", springFiles("0.6"));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    const double d = fileDifference
+    (
+        a.dir()/"0.6/lagrangian/emCloud/U", c.dir()/"0.6/lagrangian/emCloud/U"
+    );
+    std::cout << "    without the history file: particle velocities at 0.6"
+        << " differ by " << d << " of the largest\n";
+    EXPECT_GT(d, 1e-5);
+}
+
+
 // Every particle (ballistic, 3 m/s across the walls) leaves through an
 // escape patch before the write time 0.2;
 // the restart from 0.2 reads an empty cloud, and does not inject the

@@ -6,6 +6,7 @@
 
 #include "cloudTimeState.H"
 #include "IOdictionary.H"
+#include "localIOdictionary.H"
 #include "OSspecific.H"
 #include "Time.H"
 
@@ -101,7 +102,9 @@ void Foam::checkCloudCount(const Cloud<emParticle>& cloud)
     {
         return;     // an initial cloud (emPlaceParticles): nothing to check
     }
-    const IOdictionary state(io);
+    // Each processor's own count: an IOdictionary is global, read by the
+    // master only, and would give every processor the master's count
+    const localIOdictionary state(io);
     const label n = state.get<label>("nParticles");
     if (returnReduce(n != cloud.size(), orOp<bool>()))
     {
