@@ -292,6 +292,82 @@ TEST(coupling, restartRestoresTheStepExactly)
 }
 
 
+// The same with the tangential spring's contact history: two more
+// particles start 1e-5 m apart and approach, so every attempt of the
+// first step has them in contact; a history not restored at a restart (or
+// one committed per attempt) would carry the rejected attempt's
+// displacement into the accepted one. A (restarting) and B (starting with
+// A's accepted dt) agree to 1e-12 in every row.
+TEST(coupling, restartRestoresTheContactHistory)
+{
+    const auto files = [](const std::string& deltaT)
+    {
+        return std::map<std::string, std::pair<std::string, std::string>>
+        {
+            {"system/controlDict", controlDict("0.6", deltaT)},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-5; Kd 3; maxDeltaT 0.2;"
+                " minDeltaT 1e-6; }\n"
+            )},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { phi 0.5; tolerance 1e-13; maxIterations 50;"
+                " subSteps 20; }\n"
+                "forces { drag { law Chow; } }\n"
+                "pairInteractions { contact { model springDashpot; kn 500;"
+                " e 0.8; } friction { model tangentialSpring; kt 300;"
+                " muS 0.4; muD 0.3; } }\n"
+                "initialParticles { density 3000; charge 0; gamma 0;"
+                " species 1;\n"
+                " particles (\n"
+                "  { position (0.7 0.5 0.5); U (0.3 0.1 0); radius 0.15; }\n"
+                "  { position (1.5 0.4 0.6); U (-0.2 0 0.1); radius 0.04; }\n"
+                "  { position (1.2 0.5 0.2); U (0.1 0.1 0); radius 0.05; }\n"
+                "  { position (1.30001 0.5 0.2); U (-0.1 -0.1 0);"
+                " radius 0.05; }\n"
+                " ); }\n"
+                "patchInteraction { walls { type rebound; e 1; } }\n"}}
+        };
+    };
+
+    testCase a("restartSpringA", files("0.2"));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    const auto rowsA = timeSeries(a.dir());
+    ASSERT_GT(rowsA.size(), 2u);
+    ASSERT_GE(rowsA[0][4], 1) << "run A did not restart its first step";
+
+    std::ostringstream dt;
+    dt.precision(17);
+    dt << rowsA[0][1];
+    testCase b("restartSpringB", files(dt.str()));
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    const auto rowsB = timeSeries(b.dir());
+    EXPECT_EQ(rowsB[0][4], 0);
+
+    ASSERT_EQ(rowsA.size(), rowsB.size());
+    double worst = 0;
+    for (std::size_t r = 0; r < rowsA.size(); ++r)
+    {
+        for (std::size_t c = 0; c < rowsA[r].size(); ++c)
+        {
+            if (c == 4)
+            {
+                continue;
+            }
+            const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
+            worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
+        }
+    }
+    std::cout << "    restarts in A's first step: " << rowsA[0][4]
+        << ", first dt " << rowsA[0][1] << ", largest relative difference"
+        << " A - B " << worst << " over " << rowsA.size() << " steps\n";
+    EXPECT_LT(worst, 1e-12);
+}
+
+
 // A tolerance the iteration cannot reach shrinks dt by restarts until the
 // floor: the run stops with an error naming minDeltaT, before any time
 // folder is written.

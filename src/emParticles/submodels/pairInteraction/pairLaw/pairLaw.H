@@ -20,7 +20,9 @@ Description
 
     Runtime selectable by name: the contact laws by the 'model' key of the
     'contact' dictionary from a table of their own (contactLaw.H), the
-    others by their dictionary's keyword.
+    friction laws by the optional 'model' key of the 'friction'
+    dictionary (stickSlip, the default, is the law registered as
+    'friction'; tangentialSpring), the near field by its keyword.
 
     Adding a law: a kernel header with the formula, one file pair here
     deriving from pairLaw, and addToRunTimeSelectionTable in its .C;
