@@ -11,6 +11,7 @@
 #include "checkedRead.H"
 #include "volMesh.H"
 #include "scopedTimer.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -228,6 +229,21 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
     w_.assign(wAll.begin(), wAll.end());
     const labelList idAll(allGather(id, offset_));
     id_.assign(idAll.begin(), idAll.end());
+    if (historyIO_.valid())
+    {
+        // The contact history is keyed by the ids: they must be unique
+        std::vector<long> sorted(id_);
+        std::sort(sorted.begin(), sorted.end());
+        const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+        if (twice != sorted.end())
+        {
+            FatalErrorInFunction
+                << "Two particles of cloud " << particles.name()
+                << " have the id " << *twice << ": the contact history of"
+                << " the friction law is kept by particle id, which must be"
+                << " unique" << exit(FatalError);
+        }
+    }
     rebuild_ = rebuild_ || Pstream::parRun();
 }
 
