@@ -465,6 +465,29 @@ TEST(restart, tangentialSpringHistoryRestartsExactly)
 }
 
 
+// The contact history is keyed by particle id: a time whose particles
+// share an id (here the id field edited so that two read 0) is refused
+// with a message naming the id, not run with mixed-up contacts.
+TEST(restart, tangentialSpringRefusesDuplicateIds)
+{
+    testCase tc("restartSpringDuplicateIds", springFiles("0.2"));
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    ASSERT_EQ
+    (
+        runInCase(tc.dir(), "sed -i 's/^10(0 1 /10(0 0 /' 0.2/lagrangian/emCloud/id"),
+        0
+    );
+    ASSERT_NE(fileText(tc.dir()/"0.2/lagrangian/emCloud/id").find("10(0 0 "),
+        std::string::npos) << "the edit did not apply: a weak test";
+    setEndTime(tc.dir(), "0.4");
+    EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0);
+    const std::string log = fileText(tc.dir()/"log.test");
+    EXPECT_NE(log.find("have the id 0"), std::string::npos) << log;
+    EXPECT_FALSE(Foam::isDir(tc.dir()/"0.4"));
+}
+
+
 // Every particle (ballistic, 3 m/s across the walls) leaves through an
 // escape patch before the write time 0.2;
 // the restart from 0.2 reads an empty cloud, and does not inject the
