@@ -288,6 +288,10 @@ void Foam::phiSchemeMotion::closeSubStep(const scalar h)
         coupled0sub_[i] = coupled1_[i];
         s_[i] = next_[i];
     }
+    if (pairs_.valid())
+    {
+        pairs_->acceptSubStep();
+    }
 }
 
 
@@ -353,7 +357,7 @@ void Foam::phiSchemeMotion::beginStep()
     if (pairs_.valid())
     {
         pairs_->beginStep(cloud_.particles);
-        pairs_->evaluate(start_, dt/controls_.subSteps);
+        pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
     for (i = 0; i < n; ++i)
     {
@@ -381,6 +385,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 
     s_ = start_;
     next_ = start_;
+    if (pairs_.valid())
+    {
+        pairs_->restoreStepStart();
+    }
     F0sub_ = F0_;
     coupled0sub_ = coupled0_;
     F1_.resize(n);
@@ -442,6 +450,10 @@ void Foam::phiSchemeMotion::setTrackingVelocities()
         p.U() = toFoam(end_[i].v);
         p.Ustep() = toFoam(end_[i].r - start_[i].r)/dt;
         ++i;
+    }
+    if (pairs_.valid())
+    {
+        pairs_->endStep();
     }
 }
 
