@@ -25,7 +25,7 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     ({
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
-        "patchInteraction"
+        "patchInteraction", "writeForces"
     });
     valid.append
     (
@@ -184,6 +184,7 @@ bool Foam::emParticleCloud::writeObject
 ) const
 {
     const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
+    motion_->writeFields(*this);
     writeCloudState(*this);
     return ok;
 }

@@ -19,6 +19,7 @@ Description
 #include "dictionary.H"
 #include "scalar.H"
 #include "FlatOutput.H"
+#include "ITstream.H"
 
 namespace Foam
 {
@@ -104,6 +105,36 @@ inline scalar readPositive(const dictionary& dict, const word& key)
             << " is " << value << ", it must be > 0" << exit(FatalIOError);
     }
     return value;
+}
+
+
+//- Read the yes/no 'key' (yes, no, on, off, true, false), deflt when
+//  absent; any other value stops, naming the file, the key and the values
+inline bool readYesNo(const dictionary& dict, const word& key, const bool deflt)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (!e)
+    {
+        return deflt;
+    }
+    const wordList yes({"yes", "on", "true"}), no({"no", "off", "false"});
+    const ITstream& is = e->stream();
+    if (is.size() == 1 && is[0].isWord())
+    {
+        if (yes.found(is[0].wordToken()))
+        {
+            return true;
+        }
+        if (no.found(is[0].wordToken()))
+        {
+            return false;
+        }
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry '" << key << "' in " << dict.name() << " is '"
+        << is.toString() << "', valid values are yes or no"
+        << " (on/off, true/false)" << exit(FatalIOError);
+    return deflt;
 }
 
 } // End namespace Foam

@@ -24,6 +24,7 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
     if (contact.get<word>("model") != "none")
     {
         laws_.append(contactLaw::New(contact).ptr());
+        lawNames_.append("contact");
     }
     else
     {
@@ -34,6 +35,7 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
         if (const dictionary* lawDict = dict.findDict(name))
         {
             laws_.append(pairLaw::New(name, *lawDict, "pair law"));
+            lawNames_.append(name);
         }
     }
 }
@@ -85,9 +87,12 @@ Foam::pairInteraction::pairInteraction
 )
 :
     laws_(),
+    lawNames_(),
     search_(),
     periodic_(periodic),
     offset_(0),
+    recordLaws_(false),
+    lawF_(),
     rebuild_(true),
     time_(0)
 {
@@ -211,7 +216,17 @@ void Foam::pairInteraction::evaluate
     {
         search_->update(x_);
     }
-    search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, laws_}, F_);
+    const pairLawSum all{v_, R_, m_, w_, laws_};
+    search_->accumulatePairForces(x_, all, F_);
+    if (recordLaws_)
+    {
+        lawF_.resize(laws_.size());
+        forAll(laws_, k)
+        {
+            lawF_[k].assign(x_.size(), Eigen::Vector3d::Zero());
+            search_->accumulatePairForces(x_, pairLawPart{all, k}, lawF_[k]);
+        }
+    }
 }
 
 

@@ -94,6 +94,38 @@ struct pairLawSum
 };
 
 
+//- One law's part of pairLawSum: the laws before it evaluated as there
+//  (friction reads the contact law's fn), the force of law k alone returned
+struct pairLawPart
+{
+    const pairLawSum& all;
+    const label k;
+
+    Eigen::Vector3d operator()
+    (
+        const int i,
+        const int j,
+        const Eigen::Vector3d& rij
+    ) const
+    {
+        const double d = rij.norm();
+        const emp::PairInput pair
+        {
+            rij, d, emp::unitNormal(rij, d), all.v[j] - all.v[i],
+            all.R[i], all.R[j], all.m[i], all.m[j], all.w[i]*all.w[j]
+        };
+        emp::PairResult sum{Eigen::Vector3d::Zero(), 0};
+        for (label l = 0; l < k; ++l)
+        {
+            all.laws[l].add(pair, sum);
+        }
+        const Eigen::Vector3d before(sum.F);
+        all.laws[k].add(pair, sum);
+        return sum.F - before;
+    }
+};
+
+
 /*---------------------------------------------------------------------------*\
                        Class pairInteraction Declaration
 \*---------------------------------------------------------------------------*/
@@ -105,6 +137,9 @@ class pairInteraction
         //- In evaluation order: contact, friction, near field
         PtrList<pairLaw> laws_;
 
+        //- Their keywords in the pairInteractions dictionary
+        wordList lawNames_;
+
         autoPtr<emp::NeighbourSearch> search_;
 
         const Vector<bool> periodic_;
@@ -114,6 +149,10 @@ class pairInteraction
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
         label offset_;
+
+        //- Each law's own force of the last evaluation, when recorded
+        bool recordLaws_;
+        std::vector<std::vector<Eigen::Vector3d>> lawF_;
 
         //- Rebuild the lists at the next evaluation (the particles may have
         //  changed processor: their order changed)
@@ -166,6 +205,27 @@ public:
         const Eigen::Vector3d& force(const label i) const
         {
             return F_[offset_ + i];
+        }
+
+        //- The laws' keywords (contact, friction, nearField), in
+        //  evaluation order
+        const wordList& lawNames() const
+        {
+            return lawNames_;
+        }
+
+        //- Also evaluate each law's own force at the next evaluations
+        //  (a pass over the pairs per law, for output: forceBreakdown)
+        void recordLaws(const bool on)
+        {
+            recordLaws_ = on;
+        }
+
+        //- Force of law k alone on this processor's particle i, of the
+        //  last evaluation while recordLaws is on
+        const Eigen::Vector3d& lawForce(const label k, const label i) const
+        {
+            return lawF_[k][offset_ + i];
         }
 
         //- Wall time of the evaluations since the last call [s]

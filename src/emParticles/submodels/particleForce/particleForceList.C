@@ -93,6 +93,32 @@ void Foam::particleForceList::linearize
 }
 
 
+void Foam::particleForceList::linearizeEach
+(
+    const particleForceInput& in,
+    std::vector<emp::LinearizedForce>& F
+) const
+{
+    F.resize(forces_.size());
+    forAll(forces_, k)
+    {
+        F[k] = emp::noForce();
+        forces_[k].add(in, F[k]);
+    }
+}
+
+
+Foam::wordList Foam::particleForceList::names() const
+{
+    wordList names(forces_.size());
+    forAll(forces_, k)
+    {
+        names[k] = forces_[k].type();
+    }
+    return names;
+}
+
+
 void Foam::particleForceList::describe(Ostream& os) const
 {
     for (const particleForce& f : forces_)

@@ -34,6 +34,7 @@ SourceFiles
 
 #include "particleForce.H"
 #include "PtrList.H"
+#include <vector>
 
 namespace Foam
 {
@@ -80,6 +81,17 @@ public:
             emp::LinearizedForce& F,
             emp::LinearizedForce& Fcoupled
         ) const;
+
+        //- Each force's own linearization at the iterate 'in', in the
+        //  order of the dictionary (names()): F[k] of force k alone
+        void linearizeEach
+        (
+            const particleForceInput& in,
+            std::vector<emp::LinearizedForce>& F
+        ) const;
+
+        //- The forces' type names, in the order of the dictionary
+        wordList names() const;
 
         //- One log line per force
         void describe(Ostream& os) const;

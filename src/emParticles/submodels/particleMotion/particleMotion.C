@@ -7,6 +7,7 @@
 #include "particleMotion.H"
 #include "selectModel.H"
 #include "particleForce.H"
+#include "checkedRead.H"
 
 namespace Foam
 {
@@ -22,6 +23,13 @@ Foam::autoPtr<Foam::particleMotion> Foam::particleMotion::New
 )
 {
     const word name(cloudProperties.get<word>("motion"));
+    if (readYesNo(cloudProperties, "writeForces", false) && name != "dynamic")
+    {
+        FatalIOErrorInFunction(cloudProperties)
+            << "Entry 'writeForces' in " << cloudProperties.name()
+            << " is yes, but motion " << name << " has no forces to write:"
+            << " it needs motion dynamic" << exit(FatalIOError);
+    }
     return selectModel
     (
         dictionaryConstructorTablePtr_, name, cloudProperties, "motion"

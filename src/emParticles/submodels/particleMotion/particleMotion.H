@@ -138,6 +138,11 @@ public:
             return 0;
         }
 
+        //- Write the motion's own cloud fields (output only, never read
+        //  back), after the particles' at a write time
+        virtual void writeFields(const Cloud<emParticle>& c) const
+        {}
+
         //- The motion, for the cloud's first log line
         virtual void describe(Ostream& os) const = 0;
 

@@ -56,6 +56,10 @@ void Foam::phiSchemeMotion::linearize
     {
         F.Fexplicit += pairs_->force(i);
     }
+    if (breakdown_.active())
+    {
+        breakdown_.record(i, forces_, {p, x, v, p.cell(), Uf}, pairs_.get());
+    }
 }
 
 
@@ -156,6 +160,11 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.particles
         )
     ),
+    breakdown_
+    (
+        cloudProperties, forces_, pairs_.get(), controls_.phi,
+        controls_.subSteps
+    ),
     maxIterationsUsed_(0),
     nNotConverged_(0)
 {}
@@ -185,11 +194,13 @@ void Foam::phiSchemeMotion::beginStep()
         ++i;
     }
     end_ = start_;
+    breakdown_.beginStep(n, time.writeTime());
 
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(time.value() - dt);
     if (pairs_.valid())
     {
+        pairs_->recordLaws(breakdown_.active());
         pairs_->beginStep(cloud_.particles);
         pairs_->evaluate(start_, dt/controls_.subSteps);
     }
@@ -200,6 +211,10 @@ void Foam::phiSchemeMotion::beginStep()
         linearize(i, start_[i], Uf0_[i], F, Fcoupled);
         F0_[i] = emp::linearizedForce(F, start_[i].v);
         coupled0_[i] = emp::linearizedForce(Fcoupled, start_[i].v);
+    }
+    if (breakdown_.active())
+    {
+        breakdown_.start(start_);
     }
 }
 
@@ -230,11 +245,19 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     maxIterationsUsed_ = 0;
     nNotConverged_ = 0;
 
+    if (breakdown_.active())
+    {
+        breakdown_.beginSolve();
+    }
     for (label sub = 0; sub < nSub; ++sub)
     {
         setTime(t0 + (sub + 1)*h);
         iterateSubStep(sub, h);
         closeSubStep();
+        if (breakdown_.active())
+        {
+            breakdown_.closeSubStep(s_);
+        }
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -260,6 +283,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 void Foam::phiSchemeMotion::setTrackingVelocities()
 {
     const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
+    if (breakdown_.active())
+    {
+        breakdown_.accept(particles_, cloud_.fluid.mesh().time().value());
+    }
     label i = 0;
     for (emParticle& p : cloud_.particles)
     {

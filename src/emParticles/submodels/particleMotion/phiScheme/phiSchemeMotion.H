@@ -48,6 +48,8 @@ Usage
 
     forces { drag { law Chow; } lorentz {} }    // particleForceList.H
     pairInteractions { ... }                    // optional, pairInteraction.H
+    writeForces     no;     // yes: each force's field at write times,
+                            // forceBreakdown.H
     \endverbatim
 
 SourceFiles
@@ -61,6 +63,7 @@ SourceFiles
 #include "particleMotion.H"
 #include "particleForceList.H"
 #include "pairInteraction.H"
+#include "forceBreakdown.H"
 #include "particleUpdate.H"
 #include <vector>
 
@@ -93,6 +96,10 @@ private:
 
         //- nullptr when the cloud names no pairInteractions
         autoPtr<pairInteraction> pairs_;
+
+        //- Each model's force over the steps that end at write times
+        //  (writeForces; output only, filled as the forces are evaluated)
+        mutable forceBreakdown breakdown_;
 
 
         // State of the step, in cloud order
@@ -188,6 +195,11 @@ public:
         virtual scalar takePairTime()
         {
             return pairs_.valid() ? pairs_->takeTime() : 0;
+        }
+
+        virtual void writeFields(const Cloud<emParticle>& c) const
+        {
+            breakdown_.write(c);
         }
 
         virtual void describe(Ostream& os) const;
