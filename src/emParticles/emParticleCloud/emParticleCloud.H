@@ -51,6 +51,7 @@ Usage
     initialParticles { ... }        // particleInjection.H
     patchInteraction { walls { type rebound; e 1; } }
     trajectories    { interval 100; }   // trajectoriesFunctionObject.H
+    writeForces     no;             // yes: forceBreakdown.H (dynamic)
     \endverbatim
 
 SourceFiles
