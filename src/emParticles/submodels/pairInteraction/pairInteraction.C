@@ -25,6 +25,7 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
     if (contact.get<word>("model") != "none")
     {
         laws_.append(contactLaw::New(contact).ptr());
+        lawNames_.append("contact");
     }
     else
     {
@@ -52,10 +53,12 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
                 "pair law"
             )
         );
+        lawNames_.append("friction");
     }
     if (const dictionary* nearField = dict.findDict("nearField"))
     {
         laws_.append(pairLaw::New("nearField", *nearField, "pair law"));
+        lawNames_.append("nearField");
     }
 }
 
@@ -107,9 +110,12 @@ Foam::pairInteraction::pairInteraction
 )
 :
     laws_(),
+    lawNames_(),
     search_(),
     periodic_(periodic),
     offset_(0),
+    recordLaws_(false),
+    lawF_(),
     rebuild_(true),
     time_(0),
     historyIO_()
@@ -273,7 +279,17 @@ void Foam::pairInteraction::evaluate
     {
         search_->update(x_);
     }
-    search_->accumulatePairForces(x_, pairLawSum{v_, R_, m_, w_, id_, laws_}, F_);
+    const pairLawSum all{v_, R_, m_, w_, id_, laws_};
+    search_->accumulatePairForces(x_, all, F_);
+    if (recordLaws_)
+    {
+        lawF_.resize(laws_.size());
+        forAll(laws_, k)
+        {
+            lawF_[k].assign(x_.size(), Eigen::Vector3d::Zero());
+            search_->accumulatePairForces(x_, pairLawPart{all, k}, lawF_[k]);
+        }
+    }
 }
 
 

@@ -90,6 +90,10 @@ void Foam::phiSchemeMotion::linearize
     {
         F.Fexplicit += pairs_->force(i);
     }
+    if (breakdown_.active())
+    {
+        breakdown_.record(i, forces_, {p, x, v, p.cell(), Uf}, pairs_.get());
+    }
 }
 
 
@@ -321,10 +325,29 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.particles
         )
     ),
+    breakdown_
+    (
+        cloudProperties, forces_, pairs_.get(), controls_.scheme.phi,
+        controls_.subSteps
+    ),
     report_(),
     nAccepted_(0),
     stepError_()
-{}
+{
+    if
+    (
+        breakdown_.enabled()
+     && controls_.scheme.scheme == emp::StepScheme::type::exponential
+    )
+    {
+        // The breakdown weights each model's force at the sub-step's ends
+        // by phi; the exponential step weights them by its exact integral
+        FatalIOErrorInFunction(cloudProperties)
+            << "writeForces yes in " << cloudProperties.name()
+            << " is available with integration { scheme phi; } only, not"
+            << " with scheme exponential" << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -351,11 +374,13 @@ void Foam::phiSchemeMotion::beginStep()
         ++i;
     }
     end_ = start_;
+    breakdown_.beginStep(n, time.writeTime());
 
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(time.value() - dt);
     if (pairs_.valid())
     {
+        pairs_->recordLaws(breakdown_.active());
         pairs_->beginStep(cloud_.particles);
         pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
@@ -363,6 +388,10 @@ void Foam::phiSchemeMotion::beginStep()
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
         linearize(i, start_[i], Uf0_[i], F0_[i], coupled0_[i]);
+    }
+    if (breakdown_.active())
+    {
+        breakdown_.start(start_);
     }
 }
 
@@ -398,11 +427,19 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     report_.exactGyration =
         controls_.scheme.scheme == emp::StepScheme::type::exponential;
 
+    if (breakdown_.active())
+    {
+        breakdown_.beginSolve();
+    }
     for (label sub = 0; sub < nSub; ++sub)
     {
         setTime(t0 + (sub + 1)*h);
         iterateSubStep(sub, h);
         closeSubStep(h);
+        if (breakdown_.active())
+        {
+            breakdown_.closeSubStep(s_);
+        }
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -431,19 +468,11 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 
 void Foam::phiSchemeMotion::setTrackingVelocities()
 {
-    // The step is accepted: estimate its error every errorInterval steps
-    ++nAccepted_;
-    stepError_ = errorEstimate();
-    if
-    (
-        controls_.errorInterval > 0
-     && nAccepted_ % controls_.errorInterval == 0
-    )
-    {
-        estimateError();
-    }
-
     const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
+    if (breakdown_.active())
+    {
+        breakdown_.accept(particles_, cloud_.fluid.mesh().time().value());
+    }
     label i = 0;
     for (emParticle& p : cloud_.particles)
     {
@@ -454,6 +483,19 @@ void Foam::phiSchemeMotion::setTrackingVelocities()
     if (pairs_.valid())
     {
         pairs_->endStep();
+    }
+
+    // The step is accepted: estimate its error every errorInterval steps
+    // (last: its runs must not enter the force breakdown's record)
+    ++nAccepted_;
+    stepError_ = errorEstimate();
+    if
+    (
+        controls_.errorInterval > 0
+     && nAccepted_ % controls_.errorInterval == 0
+    )
+    {
+        estimateError();
     }
 }
 
