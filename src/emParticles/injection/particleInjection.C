@@ -28,10 +28,14 @@ void Foam::injectInitialParticles
 
     const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
 
+    // The defaults, without the list: copied once, not once per particle
+    // (a copy of the whole list per particle made injection O(N^2))
+    dictionary defaults(dict);
+    defaults.remove("particles");
+
     forAll(entries, i)
     {
-        dictionary pdict(dict);
-        pdict.remove("particles");
+        dictionary pdict(defaults);
         pdict.merge(entries[i]);
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
         checkKeys(pdict, particleKeys);
