@@ -19,7 +19,11 @@ Description
         every submodel with its keys, a staggered dictionary, one step;
       - reinsert: the same box with plain left/right patches re-inserting
         into each other, walls (the y faces, one patch facing two ways),
-        bottom and top.
+        bottom and top;
+      - placed: the box case whose particles are the initial cloud of time
+        0 written by emPlaceParticles (output cloud, ascii: 50 particles of
+        radius 0.02), initialParticles giving only their properties; its
+        rows edit the cloud's files as a user or another tool might.
 
 \*---------------------------------------------------------------------------*/
 
@@ -128,6 +132,18 @@ boundaryField
     right               { type fixedValue; value uniform 0; }
     "(walls|bottom|top)" { type zeroGradient; }
 }
+)~";
+
+//- The placed case: the particles' properties, and 50 particles placed
+const std::string placedDefaults = R"~(initialParticles
+{
+    density 5000; chargeDensity 1; gamma 1e-6; species 1;
+}
+)~";
+
+const std::string placeDict = R"~(
+nParticles 50; seed 3; radius { type constant; value 0.02; }
+velocity (0.01 0 0); periodic (true false false); output cloud;
 )~";
 
 //- A field file for the volField type (box case)
@@ -250,8 +266,23 @@ Foam::fileName baseCase(const std::string& base)
         files["0/U"] = {"volVectorField", reinsertU};
         files["0/p"] = {"volScalarField", reinsertP};
     }
+    const bool placed = base == "placed";
+    if (placed)
+    {
+        const std::size_t from = cloud.find("initialParticles");
+        const std::size_t to = cloud.find("PATCHES") == std::string::npos
+          ? cloud.find("patchInteraction") : cloud.find("PATCHES");
+        cloud.replace(from, to - from, placedDefaults);
+        files["constant/emCloudProperties"] = {"dictionary", cloud};
+        files["system/emPlaceParticlesDict"] = {"dictionary", placeDict};
+    }
     testCase tc("valid_" + base, files);
     const Foam::fileName dir = tc.dir();
+    if (placed && runInCase(dir, "emPlaceParticles > log.place 2>&1") != 0)
+    {
+        throw std::runtime_error("emPlaceParticles failed in " + dir);
+    }
+    Foam::rm(dir/"log.place");
     {
         std::ofstream os((dir/"system/fvSolution").c_str(), std::ios::app);
         os  << staggeredBody;
@@ -326,6 +357,20 @@ const std::string transport = "constant/transportProperties";
 const std::string fvSolution = "system/fvSolution";
 const std::string controlDict = "system/controlDict";
 
+//- The folder of the placed cloud (and its files, by appending the name)
+const std::string PC = "0/lagrangian/emCloud/";
+
+//- n copies of text
+std::string repeat(const std::string& text, const int n)
+{
+    std::string out;
+    for (int i = 0; i < n; ++i)
+    {
+        out += text;
+    }
+    return out;
+}
+
 // The file names the messages give
 const std::string CP = "emCloudProperties";
 const std::string TP = "transportProperties";
@@ -343,6 +388,19 @@ malformedInput box
 )
 {
     return {name, "box", {{file, from, to}}, words};
+}
+
+//- A row that edits one file of the placed case
+malformedInput placed
+(
+    const std::string& name,
+    const std::string& file,
+    const std::string& from,
+    const std::string& to,
+    const std::vector<std::string>& words
+)
+{
+    return {name, "placed", {{file, from, to}}, words};
 }
 
 //- A row that edits the patch interactions of the reinsert case
@@ -529,6 +587,32 @@ const std::vector<malformedInput> malformedInputs
     box("particlesMissing", cloud, "particles\n", "particle\n",
         {CP + ".initialParticles", "'particle'"}),
 
+    // the initial cloud of time 0 (emPlaceParticles, output cloud)
+    placed("placedRadiusNegative", PC + "R", "50{0.02}",
+        "50(-0.02" + repeat(" 0.02", 49) + ")",
+        {PC + "R", "Particle 0 (id 0)", "R = -0.02", "(0, 0.5]"}),
+    placed("placedRadiusLargerThanMesh", PC + "R", "50{0.02}",
+        "50(0.02 0.6" + repeat(" 0.02", 48) + ")",
+        {PC + "R", "Particle 1 (id 1)", "(0, 0.5]"}),
+    placed("placedOverlap", PC + "R", "50{0.02}", "50{0.4}",
+        {"overlapping pairs", "0/lagrangian/emCloud"}),
+    placed("placedFieldShort", PC + "R", "50{0.02}", "49{0.02}",
+        {PC + "R", "49 entries for 50 particles"}),
+    placed("placedFieldLong", PC + "U", "50{(0.01 0 0)}", "51{(0.01 0 0)}",
+        {PC + "U", "51 entries for 50 particles"}),
+    placed("placedDensityZero", PC + "rho", "50{5000}", "50{0}",
+        {PC + "rho", "rho = 0", "> 0"}),
+    placed("placedSpeciesZero", PC + "c", "50{1}", "50{0}",
+        {PC + "c", "1 or -1"}),
+    placed("placedIdTwice", PC + "id", "\n(\n0\n1\n", "\n(\n0\n0\n",
+        {PC + "id", "id 0", "unique"}),
+    placed("placedCountNotMarker", "0/uniform/lagrangian/emCloud/cloudState",
+        "nParticles      50;", "nParticles 51;",
+        {"incomplete cloud", "50 particles", "51", "emPlaceParticles"}),
+    placed("placedAndParticleList", cloud, "species 1;",
+        "species 1; particles ( { position (1 0.5 0.5); U (0 0 0); } );",
+        {CP + ".initialParticles", "'particles'", "initial cloud"}),
+
     // patchInteraction and each patch's dictionary
     box("patchMissing", cloud, walls, "", {CP + ".patchInteraction", "walls",
         "rebound"}),
@@ -636,7 +720,7 @@ class malformedInputTest
 // is not refused writes files (so the snapshot would see them)
 TEST(malformedInputs, validCasesRun)
 {
-    for (const std::string base : {"box", "reinsert"})
+    for (const std::string base : {"box", "reinsert", "placed"})
     {
         const Foam::fileName dir = copyCase(base, "run_" + base);
         const snapshot before = takeSnapshot(dir);

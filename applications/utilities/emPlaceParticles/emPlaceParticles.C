@@ -9,15 +9,37 @@ Application
 Description
     Places N non-overlapping particles at random in a box inside the mesh
     (random sequential addition, seeded and reproducible: randomPacking.H)
-    and writes them to constant/emCloudPositions, a fragment to #include
-    inside the initialParticles dictionary of constant/emCloudProperties:
+    and writes them in one of two forms ('output'):
 
-        particles ( { position (x y z); U (u v w); } ... );
+      - cloud: the cloud itself, as an OpenFOAM lagrangian cloud in the
+        start time, <startTime>/lagrangian/<cloudName>/ (positions and
+        coordinates, U, R, rho, Q, gamma, c, id, origProcId, origId) with
+        OpenFOAM's uniform/lagrangian/<cloudName>/cloudProperties and the
+        marker cloudState ('writtenBy emPlaceParticles;'), in the case's
+        writeFormat (binary when controlDict asks; ascii with 17
+        significant digits, an exact round trip). The solver reads it as
+        it reads a restart, in time linear in N, and checks it as it
+        checks injected particles (initialCloud.H). The properties other
+        than the radius (density, the charge, gamma, species) are the
+        defaults of initialParticles in constant/<cloudName>Properties,
+        which then lists no particles (its 'radius', if given, must be the
+        one placed). decomposePar distributes the cloud of a decomposed
+        case. An old cloud of the start time is replaced;
 
-    with 'radius r;' in each entry when the radii differ; equal particles
-    take the radius of initialParticles, which must then be the one placed
-    (the file's header says which). Positions are written with 17
-    significant digits (exact round trip).
+      - includeFile (the default): constant/emCloudPositions, a fragment to
+        #include inside the initialParticles dictionary of
+        constant/emCloudProperties,
+
+            particles ( { position (x y z); U (u v w); } ... );
+
+        with 'radius r;' in each entry when the radii differ; equal
+        particles take the radius of initialParticles, which must then be
+        the one placed (the file's header says which). Positions are
+        written with 17 significant digits (exact round trip).
+
+    Both forms hold the same particles in the same order (the random
+    sequence does not depend on the form), and a run from either gives
+    the same results to the last bit.
 
     A centre is kept only if it lies in a mesh cell (polyMesh::findCell),
     and lies at least R from the region's faces in the non-periodic
@@ -48,9 +70,23 @@ Usage
                                     // the mesh (one period)
     maxAttempts     100000;         // optional, >= 1: consecutive failed
                                     // trials for one particle
+    output          cloud;          // optional: cloud | includeFile
+                                    // (default includeFile)
+    cloudName       emCloud;        // optional, output cloud: the cloud
     \endverbatim
 
-    constant/emCloudProperties:
+    constant/emCloudProperties for output cloud (no particle list):
+    \verbatim
+    initialParticles
+    {
+        density         5000;
+        specificCharge  1;
+        gamma           0;
+        species         1;
+    }
+    \endverbatim
+
+    constant/emCloudProperties for output includeFile:
     \verbatim
     initialParticles
     {
@@ -72,6 +108,10 @@ Usage
 #include "checkedRead.H"
 #include "eigenVector.H"
 #include "randomPacking.H"
+#include "emParticle.H"
+#include "Cloud.H"
+#include "particleProperties.H"
+#include "cloudTimeState.H"
 
 #include <limits>
 
@@ -297,7 +337,7 @@ struct placementInput
         return
         {
             "nParticles", "seed", "radius", "minGap", "region", "velocity",
-            "periodic", "maxAttempts"
+            "periodic", "maxAttempts", "output", "cloudName"
         };
     }
 
@@ -307,6 +347,8 @@ struct placementInput
     boundBox region;
     std::array<bool, 3> periodic;
     vector U;
+    bool cloud;
+    word cloudName;
 
     placementInput(const dictionary& dict, const polyMesh& mesh)
     :
@@ -315,7 +357,9 @@ struct placementInput
         controls(readLabelAtLeast(dict, "seed", 0)),
         region(readRegion(dict, mesh.bounds())),
         periodic(readPeriodic(dict, region, mesh.bounds())),
-        U(dict.getOrDefault<vector>("velocity", Zero))
+        U(dict.getOrDefault<vector>("velocity", Zero)),
+        cloud(readOutput(dict)),
+        cloudName(dict.getOrDefault<word>("cloudName", "emCloud"))
     {
         if (dict.found("minGap"))
         {
@@ -344,6 +388,18 @@ struct placementInput
                 << dict.name() << " do not fit: " << e.what()
                 << exit(FatalIOError);
         }
+    }
+
+    static bool readOutput(const dictionary& dict)
+    {
+        const word output(dict.getOrDefault<word>("output", "includeFile"));
+        if (output != "cloud" && output != "includeFile")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'output' in " << dict.name() << " is '" << output
+                << "', valid are cloud and includeFile" << exit(FatalIOError);
+        }
+        return output == "cloud";
     }
 
     emp::Box box() const
@@ -389,6 +445,142 @@ void writePositions
     os  << ");" << nl;
 }
 
+//- The properties of the particles placed as a cloud: the defaults of
+//  initialParticles in the cloud properties, checked before placing
+class cloudDefaults
+{
+    dictionary defaults_;
+
+    scalar Rmax_;
+
+    //- Properties of the last radius asked for
+    mutable scalar lastR_;
+    mutable particleProperties last_;
+
+public:
+
+    cloudDefaults(const Time& runTime, const placementInput& in, const polyMesh& mesh)
+    :
+        defaults_(),
+        Rmax_(0.5*cmptMin(mesh.bounds().span())),
+        lastR_(-1),
+        last_()
+    {
+        const IOdictionary cloudProperties
+        (
+            IOobject
+            (
+                in.cloudName + "Properties",
+                runTime.constant(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        const dictionary& dict = cloudProperties.subDict("initialParticles");
+        if (dict.found("particles"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particles' in " << dict.name() << ": with "
+                << "'output cloud;' emPlaceParticles writes the particles "
+                << "to the start time, and initialParticles gives only "
+                << "their properties; remove the list (e.g. its #include)"
+                << exit(FatalIOError);
+        }
+        checkKeys(dict, particleProperties::keys());
+        if (dict.found("radius"))
+        {
+            const scalar R = dict.get<scalar>("radius");
+            if (!in.radius.monodisperse() || R != in.radius.Rmin())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'radius' in " << dict.name() << " is " << R
+                    << ", the particles placed have radius "
+                    << describe(in.radius).c_str() << ": remove the entry"
+                    << " (the placed radii are written) or make it the one"
+                    << " placed" << exit(FatalIOError);
+            }
+        }
+        defaults_ = dict;
+        defaults_.name() = dict.name();
+
+        // Every entry checked now, before anything is placed or written
+        (void)properties(in.radius.Rmin());
+        (void)properties(in.radius.Rmax());
+    }
+
+    //- The properties of a particle of radius R
+    const particleProperties& properties(const scalar R) const
+    {
+        if (R != lastR_)
+        {
+            dictionary dict(defaults_);
+            dict.name() = defaults_.name();
+            dict.set("radius", R);
+            last_ = particleProperties(dict, Rmax_);
+            lastR_ = R;
+        }
+        return last_;
+    }
+};
+
+
+//- Write the particles as the cloud of the start time
+void writeCloud
+(
+    const polyMesh& mesh,
+    const placementInput& in,
+    const cloudDefaults& defaults,
+    const emp::Packing& p
+)
+{
+    const Time& runTime = mesh.time();
+
+    // An old cloud of this time is replaced, never read
+    for
+    (
+        const fileName& dir
+      : {
+            runTime.timePath()/cloud::prefix/in.cloudName,
+            runTime.timePath()/"uniform"/cloud::prefix/in.cloudName
+        }
+    )
+    {
+        if (isDir(dir))
+        {
+            rmDir(dir);
+        }
+    }
+
+    Cloud<emParticle> cloud(mesh, in.cloudName, false);
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        const point x(toFoam(p.x[i]));
+        const particleProperties& props = defaults.properties(p.R[i]);
+        cloud.addParticle
+        (
+            new emParticle
+            (
+                mesh, x, mesh.findCell(x), in.U,
+                props.R, props.rho, props.Q, props.gamma, props.c, label(i)
+            )
+        );
+    }
+
+    // ascii: every digit, so that the run reads the particles placed
+    IOstream::defaultPrecision
+    (
+        max
+        (
+            IOstream::defaultPrecision(),
+            unsigned(std::numeric_limits<scalar>::max_digits10)
+        )
+    );
+    cloud.write();
+    writeCloudState(cloud, cloudWriterPlacement);
+}
+
 } // End namespace
 
 
@@ -399,7 +591,8 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Place non-overlapping particles at random in the mesh: writes"
-        " constant/emCloudPositions from system/emPlaceParticlesDict"
+        " constant/emCloudPositions, or the cloud of the start time (output"
+        " cloud), from system/emPlaceParticlesDict"
     );
     argList::noParallel();
 
@@ -420,6 +613,11 @@ int main(int argc, char *argv[])
     );
     checkKeys(dict, placementInput::keys());
     const placementInput in(dict, mesh);
+    autoPtr<cloudDefaults> defaults;
+    if (in.cloud)
+    {
+        defaults.reset(new cloudDefaults(runTime, in, mesh));
+    }
 
     Info<< "Placing " << in.n << " particles, radius "
         << describe(in.radius).c_str() << ", seed " << in.controls.seed
@@ -449,13 +647,25 @@ int main(int argc, char *argv[])
             << exit(FatalIOError);
     }
 
-    const fileName path(runTime.constantPath()/"emCloudPositions");
-    writePositions(path, in, packing);
+    fileName path(runTime.constantPath()/"emCloudPositions");
+    if (in.cloud)
+    {
+        writeCloud(mesh, in, *defaults, packing);
+        path = runTime.timePath()/cloud::prefix/in.cloudName;
+    }
+    else
+    {
+        writePositions(path, in, packing);
+    }
 
     Info<< "Placed " << packing.x.size() << " particles in "
         << packing.attempts << " trials: volume fraction "
         << packing.volumeFraction << ", seed " << in.controls.seed << nl
-        << "Wrote " << path.c_str() << nl << nl << "End" << nl << endl;
+        << "Wrote " << path.c_str()
+        << (in.cloud ? " (" : "")
+        << (in.cloud ? IOstream::formatNames[runTime.writeFormat()] : word())
+        << (in.cloud ? ")" : "")
+        << nl << nl << "End" << nl << endl;
 
     return 0;
 }

@@ -81,7 +81,8 @@ namespace Foam
                 << " particles (positions): the cloud of time "
                 << c.db().time().timeName() << " is incomplete or was"
                 << " edited; remove that time and restart from the one"
-                << " before" << exit(FatalError);
+                << " before (at the start time: run emPlaceParticles again)"
+                << exit(FatalError);
         }
         return tf;
     }

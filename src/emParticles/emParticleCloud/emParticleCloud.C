@@ -8,6 +8,7 @@
 #include "particleInjection.H"
 #include "cloudTimeState.H"
 #include "initialOverlaps.H"
+#include "initialCloud.H"
 #include "parallelReinsertion.H"
 #include "checkedRead.H"
 
@@ -43,14 +44,12 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
 
 void Foam::emParticleCloud::createParticles()
 {
-    if (cloudInCurrentTime(*this))
-    {
-        emParticle::readFields(*this);
-        checkCloudCount(*this);
-        Info<< "Cloud " << name() << ": read " << nTotal()
-            << " particles from time " << mesh_.time().timeName() << endl;
-    }
-    else
+    const cloudSource source = currentCloudSource(*this);
+    const fileName dir
+    (
+        mesh_.time().timeName()/cloud::prefix/name()
+    );
+    if (source == cloudSource::inject)
     {
         injectInitialParticles
         (
@@ -58,11 +57,34 @@ void Foam::emParticleCloud::createParticles()
         );
         checkInitialOverlaps
         (
-            *this, mesh_, patchInteraction_.periodicDirections(), properties_
+            *this, mesh_, patchInteraction_.periodicDirections(),
+            properties_.objectPath()
         );
         Info<< "Cloud " << name() << ": injected " << nTotal()
             << " particles from " << properties_.name() << endl;
+        return;
     }
+
+    emParticle::readFields(*this);
+    checkCloudCount(*this);
+    if (source == cloudSource::restart)
+    {
+        Info<< "Cloud " << name() << ": read " << nTotal()
+            << " particles from time " << mesh_.time().timeName()
+            << " (" << dir << ", " << describeCloudFiles(*this).c_str()
+            << ")" << endl;
+        return;
+    }
+
+    checkInitialCloud
+    (
+        *this, mesh_, patchInteraction_.periodicDirections(), properties_
+    );
+    Info<< "Cloud " << name() << ": read the initial cloud of "
+        << nTotal() << " particles from " << dir << " ("
+        << describeCloudFiles(*this).c_str() << "); checked as a particle"
+        << " list is (radius, density, charge, gamma, species, unique ids,"
+        << " no overlaps); initialParticles is not read" << endl;
 }
 
 

@@ -8,6 +8,7 @@
 #include "IOdictionary.H"
 #include "OSspecific.H"
 #include "Time.H"
+#include "IFstream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -55,9 +56,11 @@ void stopIncomplete
         << "Time " << cloud.db().time().timeName() << " of "
         << cloud.db().time().globalPath() << " holds an incomplete cloud '"
         << cloud.name() << "': " << why.c_str() << nl
-        << "    The run that wrote it was interrupted while writing. Remove"
-        << " the time folder (in every processor* folder of a decomposed"
-        << " case) and restart from the time before it." << exit(FatalError);
+        << "    The application that wrote it was interrupted while writing,"
+        << " or its files were edited. Remove the time folder (in every"
+        << " processor* folder of a decomposed case) and restart from the"
+        << " time before it; at the start time, run emPlaceParticles again."
+        << exit(FatalError);
 }
 
 } // End anonymous namespace
@@ -65,7 +68,11 @@ void stopIncomplete
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-bool Foam::cloudInCurrentTime(const Cloud<emParticle>& cloud)
+const Foam::word Foam::cloudWriterSolver("emParticleFoam");
+const Foam::word Foam::cloudWriterPlacement("emPlaceParticles");
+
+
+Foam::cloudSource Foam::currentCloudSource(const Cloud<emParticle>& cloud)
 {
     const fileName uniform(uniformDir(cloud));
     const bool written =
@@ -76,11 +83,12 @@ bool Foam::cloudInCurrentTime(const Cloud<emParticle>& cloud)
         (
             cloud.db().time().timePath()/cloud::prefix/cloud.name()
         );
-        return returnReduce
+        const bool found = returnReduce
         (
             isFile(dir/"positions") || isFile(dir/"coordinates"),
             orOp<bool>()
         );
+        return found ? cloudSource::initial : cloudSource::inject;
     }
     if (!returnReduce(isFile(uniform/stateName), andOp<bool>()))
     {
@@ -90,7 +98,50 @@ bool Foam::cloudInCurrentTime(const Cloud<emParticle>& cloud)
             "no " + (uniform/stateName) + ", the marker written last"
         );
     }
-    return true;
+
+    // The same writer on every processor (decomposePar copies the marker)
+    const IOdictionary state(stateIO(cloud, IOobject::MUST_READ));
+    const word writer
+    (
+        state.getOrDefault<word>("writtenBy", cloudWriterSolver)
+    );
+    const bool placed =
+        returnReduce(writer == cloudWriterPlacement, orOp<bool>());
+    return placed ? cloudSource::initial : cloudSource::restart;
+}
+
+
+std::string Foam::describeCloudFiles(const Cloud<emParticle>& cloud)
+{
+    const fileName dir
+    (
+        cloud.db().time().timePath()/cloud::prefix/cloud.name()
+    );
+    std::string format("no positions on this processor");
+    for (const word file : {"coordinates", "positions"})
+    {
+        if (isFile(dir/file))
+        {
+            IFstream is(dir/file);
+            IOobject io(file, cloud.db().time().timeName(), cloud.db());
+            if (io.readHeader(is))
+            {
+                format = IOstream::formatNames[is.format()];
+                break;
+            }
+        }
+    }
+
+    IOobject io(stateIO(cloud, IOobject::MUST_READ));
+    std::string writer("written by another tool (no marker)");
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary state(io);
+        writer =
+            "written by "
+          + state.getOrDefault<word>("writtenBy", cloudWriterSolver);
+    }
+    return format + ", " + writer;
 }
 
 
@@ -103,22 +154,35 @@ void Foam::checkCloudCount(const Cloud<emParticle>& cloud)
     }
     const IOdictionary state(io);
     const label n = state.get<label>("nParticles");
-    if (returnReduce(n != cloud.size(), orOp<bool>()))
+
+    // emPlaceParticles counts the whole cloud (serial, copied by decomposePar
+    // to every processor), a run the particles of each processor
+    const bool whole =
+        state.getOrDefault<word>("writtenBy", cloudWriterSolver)
+     == cloudWriterPlacement;
+    const label have =
+        whole ? returnReduce(cloud.size(), sumOp<label>()) : cloud.size();
+    if (returnReduce(n != have, orOp<bool>()))
     {
         stopIncomplete
         (
             cloud,
-            "it holds " + Foam::name(cloud.size()) + " particles where "
+            "it holds " + Foam::name(have) + " particles where "
           + state.objectPath() + " says " + Foam::name(n)
         );
     }
 }
 
 
-void Foam::writeCloudState(const Cloud<emParticle>& cloud)
+void Foam::writeCloudState
+(
+    const Cloud<emParticle>& cloud,
+    const word& writtenBy
+)
 {
     IOdictionary state(stateIO(cloud, IOobject::NO_READ));
     state.add("nParticles", cloud.size());
+    state.add("writtenBy", writtenBy);
     state.regIOobject::writeObject
     (
         IOstream::ASCII,

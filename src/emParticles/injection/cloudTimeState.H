@@ -4,18 +4,23 @@
     License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
 
 Description
-    Whether a time folder holds a complete cloud, for restarts. With every
-    write time the cloud writes, after its per-particle fields, the marker
-    <time>/uniform/lagrangian/<cloudName>/cloudState (its particle count on
-    this processor). At the start of a run:
-      - a time a run wrote the cloud to (OpenFOAM's cloudProperties in the
-        same folder, written before the fields) must hold the marker and as
-        many particles as it states, else the run stops naming the time:
-        the run that wrote it was interrupted. A cloud of zero particles
-        (all left) is read as such, never re-injected;
-      - a time no run wrote (the initial time) is read from its lagrangian
-        folder when that holds positions (emPlaceParticles), else the
-        particles are injected (particleInjection.H).
+    Whether a time folder holds a complete cloud, and who wrote it. With
+    every write time the cloud writes, after its per-particle fields, the
+    marker <time>/uniform/lagrangian/<cloudName>/cloudState (its particle
+    count on this processor, and 'writtenBy emParticleFoam;', or
+    'writtenBy emPlaceParticles;' for the initial cloud that utility
+    places). At the start of a run the cloud comes from one of:
+      - restart: a time a run wrote the cloud to (OpenFOAM's cloudProperties
+        in the same folder, written before the fields) must hold the marker
+        and as many particles as it states, else the run stops naming the
+        time: the run that wrote it was interrupted. A cloud of zero
+        particles (all left) is read as such, never re-injected;
+      - initial: the same files written by emPlaceParticles (the marker says
+        so), or a lagrangian folder with positions and no cloudProperties
+        (written by another tool): read as a restart is, then checked as
+        injected particles are (initialCloud.H);
+      - inject: no cloud in the time; the particles of initialParticles are
+        injected (particleInjection.H).
 
 SourceFiles
     cloudTimeState.C
@@ -31,15 +36,36 @@ SourceFiles
 namespace Foam
 {
 
-//- Is the cloud to be read from the current time (true) or injected?
-//  Stops with an error when the time holds an incomplete cloud
-bool cloudInCurrentTime(const Cloud<emParticle>& cloud);
+//- Where the particles of a run's start come from
+enum class cloudSource
+{
+    inject,     //!< no cloud in the time: initialParticles
+    initial,    //!< an initial cloud in the time (emPlaceParticles)
+    restart     //!< the cloud a run wrote
+};
+
+//- Where the cloud of the current time comes from. Stops with an error
+//  when the time holds an incomplete cloud
+cloudSource currentCloudSource(const Cloud<emParticle>& cloud);
+
+//- How the cloud of the current time was written, for the log: e.g.
+//  "binary, written by emPlaceParticles" (the format of its positions)
+std::string describeCloudFiles(const Cloud<emParticle>& cloud);
 
 //- After reading: stop unless the count matches the marker's
 void checkCloudCount(const Cloud<emParticle>& cloud);
 
-//- Write the marker of a complete cloud at the current time
-void writeCloudState(const Cloud<emParticle>& cloud);
+//- The application written as writtenBy in the marker
+extern const word cloudWriterSolver;
+extern const word cloudWriterPlacement;
+
+//- Write the marker of a complete cloud at the current time, naming the
+//  application that wrote it
+void writeCloudState
+(
+    const Cloud<emParticle>& cloud,
+    const word& writtenBy = cloudWriterSolver
+);
 
 } // End namespace Foam
 

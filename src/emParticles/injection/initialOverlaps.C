@@ -9,14 +9,13 @@
 #include "volMesh.H"
 #include "eigenVector.H"
 #include "neighbourSearch.H"
-#include "IOdictionary.H"
 
 void Foam::checkInitialOverlaps
 (
     const Cloud<emParticle>& cloud,
     const fvMesh& mesh,
     const Vector<bool>& periodic,
-    const IOdictionary& properties
+    const fileName& source
 )
 {
     List<vector> centres(cloud.size());
@@ -95,10 +94,9 @@ void Foam::checkInitialOverlaps
 
     if (nOverlaps)
     {
-        FatalIOErrorInFunction(properties)
+        FatalErrorInFunction
             << nOverlaps << " overlapping pairs of initial particles in "
-            << properties.objectPath() << nl << pairs.str()
-            << exit(FatalIOError);
+            << source << nl << pairs.str() << exit(FatalError);
     }
 }
 

@@ -21,19 +21,19 @@ SourceFiles
 #include "emParticle.H"
 #include "Cloud.H"
 #include "fvMesh.H"
-#include "IOdictionary.H"
 
 namespace Foam
 {
 
 //- Stop with an error naming (up to ten of) the overlapping pairs, and the
-//  cloud properties 'properties' the particles came from
+//  file the particles came from (the cloud properties, or the folder of an
+//  initial cloud)
 void checkInitialOverlaps
 (
     const Cloud<emParticle>& cloud,
     const fvMesh& mesh,
     const Vector<bool>& periodic,
-    const IOdictionary& properties
+    const fileName& source
 );
 
 } // End namespace Foam

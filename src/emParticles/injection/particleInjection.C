@@ -26,44 +26,71 @@ void Foam::injectInitialParticles
     // A particle must fit in the mesh's bounding box
     const scalar Rmax = 0.5*cmptMin(mesh.bounds().span());
 
+    // The defaults without the list: a copy per particle of the whole
+    // dictionary would make reading quadratic in the number of particles
+    dictionary defaults(dict.name());
+    for (const entry& e : dict)
+    {
+        if (e.keyword() != "particles")
+        {
+            defaults.add(e.clone(defaults).ptr());
+        }
+    }
+
     const List<dictionary> entries(dict.get<List<dictionary>>("particles"));
 
+    // Each particle checked, its properties read and its cell found
+    List<particleProperties> props(entries.size());
+    List<vector> positions(entries.size());
+    List<vector> velocities(entries.size());
+    labelList cells(entries.size());
     forAll(entries, i)
     {
-        dictionary pdict(dict);
-        pdict.remove("particles");
+        dictionary pdict(defaults);
         pdict.merge(entries[i]);
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
         checkKeys(pdict, particleKeys);
 
-        const particleProperties props(pdict, Rmax);
-        const vector position = pdict.get<vector>("position");
-        const label celli = mesh.findCell(position);
+        props[i] = particleProperties(pdict, Rmax);
+        positions[i] = pdict.get<vector>("position");
+        velocities[i] = pdict.get<vector>("U");
+        cells[i] = mesh.findCell(positions[i]);
+    }
 
-        if (returnReduce(celli, maxOp<label>()) < 0)
+    // Of the processors holding a position, the lowest adds it (one
+    // reduction for all particles)
+    labelList owner(entries.size(), Pstream::nProcs());
+    forAll(cells, i)
+    {
+        if (cells[i] >= 0)
         {
-            FatalIOErrorInFunction(pdict)
+            owner[i] = Pstream::myProcNo();
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+    }
+
+    forAll(entries, i)
+    {
+        if (owner[i] == Pstream::nProcs())
+        {
+            FatalIOErrorInFunction(dict)
                 << "Particle " << i << " of " << dict.name()
-                << " has position " << position
+                << " has position " << positions[i]
                 << ", which is outside the mesh" << exit(FatalIOError);
         }
-
-        // Of the processors holding the position, the lowest adds it
-        const label owner =
-            returnReduce
-            (
-                celli >= 0 ? Pstream::myProcNo() : Pstream::nProcs(),
-                minOp<label>()
-            );
-
-        if (owner == Pstream::myProcNo())
+        if (owner[i] == Pstream::myProcNo())
         {
+            const particleProperties& p = props[i];
             cloud.addParticle
             (
                 new emParticle
                 (
-                    mesh, position, celli, pdict.get<vector>("U"),
-                    props.R, props.rho, props.Q, props.gamma, props.c, i
+                    mesh, positions[i], cells[i], velocities[i],
+                    p.R, p.rho, p.Q, p.gamma, p.c, i
                 )
             );
         }

@@ -6,9 +6,14 @@
 Description
     Where a cloud's particles come from at the start of a run: the current
     time's lagrangian/<cloudName>/ folder when it holds the cloud (a
-    restart, cloudTimeState.H), else the 'initialParticles' list of the
-    cloud properties, checked for particles outside the mesh and for
-    overlaps (initialOverlaps.H) before anything is written.
+    restart, or the initial cloud emPlaceParticles writes with 'output
+    cloud': cloudTimeState.H, initialCloud.H), else the 'initialParticles'
+    list of the cloud properties, checked for particles outside the mesh
+    and for overlaps (initialOverlaps.H) before anything is written.
+    Reading the list takes time linear in its length: each particle's
+    entries are merged into a copy of the defaults, never of the whole
+    dictionary, and the processor that adds each particle is decided in
+    one reduction for all of them.
 
 Usage
     In constant/<cloud>Properties:

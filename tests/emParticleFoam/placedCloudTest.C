@@ -1,0 +1,216 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    emPlaceParticles' two forms of output, run by the real solver on the
+    test box (cyclic in x1, walls elsewhere): the initial cloud written to
+    time 0 (output cloud) and the initialParticles list (output
+    includeFile) hold the same particles and give the same run to the last
+    byte of the time series and the trajectories; the cloud decomposed by
+    decomposePar runs on 2 ranks as in serial; bad entries of
+    emPlaceParticlesDict and of initialParticles stop emPlaceParticles
+    before it writes anything. The checks of the cloud the solver reads
+    are rows of malformedInputsTest.C.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <map>
+#include <string>
+
+using namespace emptest;
+
+namespace
+{
+
+//- Particles carried by a flow in x1 under E and B, colliding; initial:
+//  the inside of initialParticles
+std::string cloudBody(const std::string& initial)
+{
+    return std::string(R"~(
+motion          dynamic;
+coupling        oneWay;
+integration     { phi 0.5; tolerance 1e-12; maxIterations 50; subSteps 2; }
+forces          { drag { law Stokes; } lorentz {} }
+electricField   { type uniform; value constant (0 0 1); }
+magneticField   { type uniform; value constant (0 0 10); }
+pairInteractions { contact { model overlap; Kp 0.01; pp 2; } }
+initialParticles
+{
+)~")
+      + initial + R"~(
+}
+patchInteraction { walls { type rebound; e 0.9; } }
+trajectories    { interval 1; }
+)~";
+}
+
+const std::string properties =
+    "density 5000; chargeDensity 1; gamma 0; species 1;";
+
+const std::string placeBody(const std::string& output)
+{
+    return
+        "nParticles 40; seed 7; radius { type constant; value 0.03; }\n"
+        "velocity (0.05 0.01 0); periodic (true false false);\n"
+        "output " + output + ";\n";
+}
+
+std::map<std::string, std::pair<std::string, std::string>> files
+(
+    const std::string& output
+)
+{
+    return
+    {
+        {"constant/emCloudProperties",
+            {"dictionary", cloudBody
+                (
+                    output == "includeFile"
+                  ? properties + " radius 0.03; #include \"emCloudPositions\""
+                  : properties
+                )}},
+        {"system/emPlaceParticlesDict", {"dictionary", placeBody(output)}},
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom latestTime; startTime 0;\n"
+            "stopAt endTime; endTime 0.5; deltaT 0.05;\n"
+            "writeControl timeStep; writeInterval 5; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 6;\n"
+            "runTimeModifiable false;"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "coeffs { n (2 1 1); }"}}
+    };
+}
+
+} // End anonymous namespace
+
+
+// The same particles through either form give the same run, byte for byte
+TEST(placedCloud, cloudAndListGiveTheSameRun)
+{
+    testCase list("placedList", files("includeFile"));
+    testCase cloud("placedCloud", files("cloud"));
+    for (const testCase* c : {&list, &cloud})
+    {
+        ASSERT_EQ(runInCase(c->dir(), "emPlaceParticles"), 0)
+            << fileText(c->dir()/"log.test");
+    }
+    EXPECT_TRUE(Foam::isFile(list.dir()/"constant/emCloudPositions"));
+    EXPECT_FALSE(Foam::isDir(list.dir()/"0/lagrangian"));
+    EXPECT_TRUE(Foam::isFile(cloud.dir()/"0/lagrangian/emCloud/coordinates"));
+    EXPECT_NE(fileText(cloud.dir()/"0/uniform/lagrangian/emCloud/cloudState")
+        .find("writtenBy       emPlaceParticles;"), std::string::npos);
+    EXPECT_FALSE(Foam::isFile(cloud.dir()/"constant/emCloudPositions"));
+
+    for (const testCase* c : {&list, &cloud})
+    {
+        ASSERT_EQ(runInCase(c->dir(), "emParticleFoam"), 0)
+            << fileText(c->dir()/"log.test");
+    }
+    const std::string log = fileText(cloud.dir()/"log.test");
+    EXPECT_NE(log.find("read the initial cloud of 40 particles"),
+        std::string::npos) << log;
+    EXPECT_NE(log.find("ascii, written by emPlaceParticles"),
+        std::string::npos) << log;
+    EXPECT_EQ(log.find("injected"), std::string::npos) << log;
+    EXPECT_NE(fileText(list.dir()/"log.test").find("injected 40 particles"),
+        std::string::npos);
+
+    for
+    (
+        const std::string f
+      : {
+            "postProcessing/emParticleFoam/0/timeSeries.dat",
+            "postProcessing/emCloud/0/trajectories.dat",
+            "0.5/lagrangian/emCloud/U"
+        }
+    )
+    {
+        const std::string a = fileText(list.dir()/f);
+        EXPECT_FALSE(a.empty()) << f;
+        EXPECT_EQ(a, fileText(cloud.dir()/f)) << f;
+    }
+
+    // The particles moved and collided: the comparison is not of nothing
+    const auto rows = timeSeries(cloud.dir());
+    ASSERT_GE(rows.size(), 10u);
+}
+
+
+// Rerunning emPlaceParticles replaces the cloud of the start time; the
+// placed cloud decomposed onto 2 ranks gives the serial run (to round-off
+// of the processor transfer)
+TEST(placedCloud, decomposedCloudRunsAsSerial)
+{
+    testCase serial("placedSerial", files("cloud"));
+    testCase parallel("placedParallel", files("cloud"));
+    ASSERT_EQ(runInCase(serial.dir(), "emPlaceParticles"), 0);
+    ASSERT_EQ(runInCase(parallel.dir(),
+        "emPlaceParticles && emPlaceParticles"), 0)
+        << fileText(parallel.dir()/"log.test");
+    EXPECT_EQ
+    (
+        fileText(serial.dir()/"0/lagrangian/emCloud/coordinates"),
+        fileText(parallel.dir()/"0/lagrangian/emCloud/coordinates")
+    );
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runParallel(parallel.dir(), 2), 0)
+        << fileText(parallel.dir()/"log.test");
+    EXPECT_NE(fileText(parallel.dir()/"log.test")
+        .find("read the initial cloud of 40 particles"), std::string::npos);
+
+    const auto a = timeSeries(serial.dir());
+    const auto b = timeSeries(parallel.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a[i].size(), b[i].size());
+        for (std::size_t j = 0; j < a[i].size(); ++j)
+        {
+            EXPECT_NEAR(a[i][j], b[i][j], 1e-12*(1 + std::abs(a[i][j])))
+                << "row " << i << ", column " << j;
+        }
+    }
+}
+
+
+// Bad entries stop emPlaceParticles before it writes anything
+TEST(placedCloud, badEntriesWriteNothing)
+{
+    struct row { std::string name, file, text, word; };
+    const std::vector<row> rows
+    {
+        {"outputUnknown", "system/emPlaceParticlesDict",
+            placeBody("lagrangian"), "'output'"},
+        {"listWithCloud", "constant/emCloudProperties",
+            cloudBody(properties + " particles ();"), "'particles'"},
+        {"radiusNotPlaced", "constant/emCloudProperties",
+            cloudBody(properties + " radius 0.02;"), "'radius'"},
+        {"densityMissing", "constant/emCloudProperties",
+            cloudBody("chargeDensity 1; gamma 0; species 1;"), "density"},
+        {"unknownKey", "constant/emCloudProperties",
+            cloudBody(properties + " U (0 0 0);"), "'U'"}
+    };
+    for (const row& r : rows)
+    {
+        testCase c("placedBad_" + r.name, files("cloud"));
+        writeFoamFile(c.dir()/r.file, "dictionary", r.text);
+        EXPECT_EQ(runInCase(c.dir(), "emPlaceParticles"), 256) << r.name;
+        const std::string log = fileText(c.dir()/"log.test");
+        EXPECT_NE(log.find("FOAM FATAL"), std::string::npos) << r.name << log;
+        EXPECT_NE(log.find(r.word), std::string::npos) << r.name << log;
+        EXPECT_FALSE(Foam::isDir(c.dir()/"0/lagrangian")) << r.name;
+        EXPECT_FALSE(Foam::isDir(c.dir()/"0/uniform")) << r.name;
+        EXPECT_FALSE(Foam::isFile(c.dir()/"constant/emCloudPositions"))
+            << r.name;
+    }
+}
+
+
+// ************************************************************************* //
