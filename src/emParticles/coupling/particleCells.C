@@ -21,9 +21,7 @@ void Foam::cellsInsideParticle
 
     cells.clear();
 
-    // A particle much smaller than its cell reaches no neighbour's centre
-    // (each lies at least half a cell width beyond a face of this cell)
-    if (R < 0.25*cbrt(mesh.V()[celli]))
+    if (smallerThanCell(R, mesh.V()[celli]))
     {
         cells.append(celli);
         return;

@@ -23,6 +23,14 @@ Description
 namespace Foam
 {
 
+//- A particle much smaller than its cell (R < V^(1/3)/4) reaches no
+//  neighbour's centre: each lies at least half a cell width beyond a face
+//  of the cell (compared as 64 R^3 < V: no cube root per particle)
+inline bool smallerThanCell(const scalar R, const scalar V)
+{
+    return 64*R*R*R < V;
+}
+
 //- Cells whose centres lie within R of x, walking from celli (which must
 //  contain x); {celli} when there are none. Result in 'cells'.
 void cellsInsideParticle

@@ -30,7 +30,9 @@ Foam::particleFluidExchange::particleFluidExchange
             "coupling", cloudProperties, couplingType::oneWay
         )
     ),
-    cells_()
+    cellStart_(),
+    cells_(),
+    work_()
 {
     if (twoWay() && fluid_.prescribed())
     {
@@ -44,17 +46,31 @@ Foam::particleFluidExchange::particleFluidExchange
 
 void Foam::particleFluidExchange::findCells
 (
-    const Cloud<emParticle>& particles
+    const Cloud<emParticle>& particles,
+    const UList<point>& x
 )
 {
-    cells_.setSize(particles.size());
-    DynamicList<label> work;
+    const fvMesh& mesh = fluid_.mesh();
+    const scalarField& V = mesh.V();
+    cellStart_.setSize(particles.size() + 1);
+    cells_.clear();
     label i = 0;
     for (const emParticle& p : particles)
     {
-        cellsInsideParticle(fluid_.mesh(), p.position(), p.R(), p.cell(), work);
-        cells_[i++] = work;
+        cellStart_[i] = cells_.size();
+        const label celli = p.cell();
+        if (smallerThanCell(p.R(), V[celli]))
+        {
+            cells_.append(celli);
+        }
+        else
+        {
+            cellsInsideParticle(mesh, x[i], p.R(), celli, work_);
+            cells_.append(work_);
+        }
+        ++i;
     }
+    cellStart_[i] = cells_.size();
 }
 
 
@@ -64,16 +80,18 @@ Foam::vector Foam::particleFluidExchange::meanFluidVelocity
     const label i
 ) const
 {
-    const labelList& cells = cells_[i];
-    if (cells.size() == 1)
+    const label begin = cellStart_[i];
+    const label end = cellStart_[i + 1];
+    if (end - begin == 1)
     {
-        return U[cells[0]];
+        return U[cells_[begin]];
     }
     const scalarField& V = fluid_.mesh().V();
     vector sum(Zero);
     scalar Vsum = 0;
-    for (const label c : cells)
+    for (label k = begin; k < end; ++k)
     {
+        const label c = cells_[k];
         sum += V[c]*U[c];
         Vsum += V[c];
     }
@@ -92,17 +110,19 @@ void Foam::particleFluidExchange::setReverseForce
     f.primitiveFieldRef() = Zero;
     const scalarField& V = fluid_.mesh().V();
     const scalar rho = fluid_.rho();
-    forAll(cells_, i)
+    for (label i = 0; i + 1 < cellStart_.size(); ++i)
     {
+        const label begin = cellStart_[i];
+        const label end = cellStart_[i + 1];
         scalar Vsum = 0;
-        for (const label c : cells_[i])
+        for (label k = begin; k < end; ++k)
         {
-            Vsum += V[c];
+            Vsum += V[cells_[k]];
         }
         const vector fi = -toFoam(F[i])/(rho*Vsum);
-        for (const label c : cells_[i])
+        for (label k = begin; k < end; ++k)
         {
-            f[c] += fi;
+            f[cells_[k]] += fi;
         }
     }
     f.correctBoundaryConditions();

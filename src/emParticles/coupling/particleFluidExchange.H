@@ -54,8 +54,14 @@ private:
 
     const couplingType coupling_;
 
-    //- Cells inside each particle at the step's start, in cloud order
-    labelListList cells_;
+    //- Cells inside each particle at the step's start, in cloud order:
+    //  particle i's are cells_[cellStart_[i]] ... cells_[cellStart_[i+1]-1]
+    //  (one flat list: no allocation per particle and step)
+    labelList cellStart_;
+    DynamicList<label> cells_;
+
+    //- Work list of the walk over a particle's cells
+    DynamicList<label> work_;
 
 
 public:
@@ -80,8 +86,13 @@ public:
             return couplingTypeNames[coupling_];
         }
 
-        //- Find the cells inside every particle (at the step's start)
-        void findCells(const Cloud<emParticle>& particles);
+        //- Find the cells inside every particle at the step's start, the
+        //  particles' positions x given (cloud order)
+        void findCells
+        (
+            const Cloud<emParticle>& particles,
+            const UList<point>& x
+        );
 
         //- Mean of U over the cells inside particle i, Eq. (6.5)
         vector meanFluidVelocity(const volVectorField& U, const label i) const;

@@ -136,6 +136,12 @@ Foam::emParticleCloud::emParticleCloud
     (void)mesh_.C();
     (void)mesh_.cellCells();
 
+    // ... and the cells' faces, which tracking needs at the first face a
+    // particle crosses (a particle list builds them when it locates its
+    // particles, a cloud read from a time does not): built here, in the
+    // set-up, not inside the first step (0.1-0.5 s at 1e5 cells)
+    (void)mesh_.cells();
+
     createParticles();
     motion_ = particleMotion::New
     (

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particlePatchInteraction.H"
+#include "matchPoints.H"
 #include "emParticle.H"
 #include "checkedRead.H"
 #include "coupledPolyPatch.H"
@@ -192,7 +193,16 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
         return false;
     }
 
-    const label celli = mesh_.cellTree().findInside(x);
+    // The cell behind the matching face of the neighbour patch: x lies in
+    // it (a box's matching faces), or locate() tracks there from its
+    // centre. Only without matching faces does the mesh's cell octree,
+    // built on first use (seconds for 1e5 cells), find the cell
+    const labelList& image = imageCells_[patchi];
+    const label facei = p.face() - mesh_.boundaryMesh()[patchi].start();
+    const label celli =
+        image.size()
+      ? image[facei]
+      : mesh_.cellTree().findInside(x);
     if (celli < 0)
     {
         FatalErrorInFunction
@@ -325,6 +335,42 @@ Foam::particlePatchInteraction::particlePatchInteraction
                 << " { type reinsert; neighbourPatch " << pbm[patchi].name()
                 << "; }" << exit(FatalIOError);
         }
+    }
+
+    // Each reinsert face's image on the neighbour patch, matched by face
+    // centres (to a tenth of the face's size; O(F log F))
+    imageCells_.setSize(pbm.size());
+    forAll(pbm, patchi)
+    {
+        const label nbri = neighbour_[patchi];
+        if (nbri < 0)
+        {
+            continue;
+        }
+        const polyPatch& pp = pbm[patchi];
+        const polyPatch& np = pbm[nbri];
+        const pointField images(pp.faceCentres() + translation_[patchi]);
+        const scalarField tol(0.1*sqrt(mag(pp.faceAreas())));
+        labelList toNbr;
+        if
+        (
+            pp.size() == np.size()
+         && matchPoints(images, np.faceCentres(), tol, false, toNbr)
+        )
+        {
+            imageCells_[patchi] = labelList(UIndirectList<label>
+            (
+                np.faceCells(), toNbr
+            ));
+        }
+    }
+
+    // In parallel a re-inserted particle is searched for on every
+    // processor (parallelReinsertion.C): the cell octree is built now, in
+    // the set-up, rather than in the first step that re-inserts
+    if (Pstream::parRun() && max(neighbour_) >= 0)
+    {
+        (void)mesh_.cellTree();
     }
 }
 

@@ -114,6 +114,12 @@ private:
         //- Small inward shift of a re-inserted particle [m]
         scalar nudge_;
 
+        //- Per reinsert patch face: the cell behind the matching face of
+        //  the neighbour patch, where a particle leaving through that face
+        //  re-enters (the search starts there: no octree of the cells).
+        //  Empty for a patch whose faces the neighbour's do not match
+        List<labelList> imageCells_;
+
         //- Particles re-inserted since the start of the run
         label nReinserted_;
 

@@ -175,16 +175,19 @@ void Foam::phiSchemeMotion::beginStep()
     F0_.resize(n);
     coupled0_.resize(n);
     Uf0_.setSize(n);
-    cloud_.exchange.findCells(cloud_.particles);
+    x0_.setSize(n);
 
+    // One barycentric-to-Cartesian conversion per particle and step
     label i = 0;
     for (const emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
-        start_[i] = {toEigen(p.position()), toEigen(p.U())};
+        x0_[i] = p.position();
+        start_[i] = {toEigen(x0_[i]), toEigen(p.U())};
         ++i;
     }
     end_ = start_;
+    cloud_.exchange.findCells(cloud_.particles, x0_);
 
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(time.value() - dt);

@@ -109,6 +109,9 @@ private:
             //- Mean fluid velocity over each particle at t
             List<vector> Uf0_;
 
+            //- Position of each particle at t (converted once per step)
+            List<point> x0_;
+
 
         // Work arrays of one sub-solve
 
