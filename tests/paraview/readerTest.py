@@ -70,6 +70,16 @@ def solverCounts(case):
     return counts
 
 
+def nearest(counts, t):
+    """The count at the time series' time closest to t, if within the
+    rounding of a time folder's name (timePrecision 6: up to 5e-6 relative);
+    variable steps give times like 0.12230712..., named 0.122307"""
+    if not counts:
+        return None
+    key = min(counts, key=lambda k: abs(k - t))
+    return counts[key] if abs(key - t) <= 1e-5*max(abs(t), 1e-3) else None
+
+
 def solverDeposited(case):
     """The number deposited at the end, from the log's last cloud line"""
     n = None
@@ -157,7 +167,7 @@ def checkCase(case, decomposed):
             check(n == 0, '%s t = %g: no cloud at the start time (%d read)'
                   % (label, t, n))
             continue
-        expected = counts.get(round(t, 9))
+        expected = nearest(counts, t)
         if not check(cloud is not None and n == expected,
                      '%s t = %g: cloud read, %d particles (solver: %s)'
                      % (label, t, n, expected)):
