@@ -219,6 +219,45 @@ void expectStableCollision(const collision& c)
     EXPECT_NEAR(c.summary.at("dtMin"), c.dtMin, 1e-8*c.dtMin);
 }
 
+//- A particle of Q/m = 1 C/kg at 0.01 m/s across a uniform B along z in
+//  still fluid, Lorentz force only, run to endTime; returns the case folder
+Foam::fileName gyrate
+(
+    const std::string& name,
+    const std::string& endTime,
+    const std::string& deltaT,
+    const std::string& B,
+    const std::string& integration
+)
+{
+    testCase tc
+    (
+        name,
+        {
+            {"system/controlDict", controlDict(endTime, deltaT)},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"constant/transportProperties", stillFluid},
+            {"0/U", zeroU},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
+                    "walls { type rebound; e 1; }",
+                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
+                    " species 1;"
+                )
+              + "integration { " + integration + " }\n"
+                "forces { lorentz {} }\n"
+                "magneticField { type uniform; value constant (0 0 " + B
+              + "); }\n"}}
+        }
+    );
+    EXPECT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    return tc.dir();
+}
+
 } // End anonymous namespace
 
 
@@ -273,33 +312,15 @@ TEST(stepControlHardCase, stiffContactResolved)
 // omega h = 5 per step, far beyond what the phi-scheme resolves
 TEST(stepControlHardCase, summaryAndOmegaHWarning)
 {
-    testCase tc
+    const Foam::fileName dir = gyrate
     (
-        "omegaHWarning",
-        {
-            {"system/controlDict", controlDict("1", "0.05")},
-            {"system/fvSolution", fvSolutionFile("")},
-            {"constant/transportProperties", stillFluid},
-            {"0/U", zeroU},
-            {"constant/emCloudProperties", {"dictionary",
-                cloudProperties
-                (
-                    "dynamic",
-                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
-                    "walls { type rebound; e 1; }",
-                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
-                    " species 1;"
-                )
-              + "integration { phi 0.5; tolerance 1e-12; maxIterations 20; }\n"
-                "forces { lorentz {} }\n"
-                "magneticField { type uniform; value constant (0 0 100); }\n"}}
-        }
+        "omegaHWarning", "1", "0.05", "100",
+        "phi 0.5; tolerance 1e-12; maxIterations 20;"
     );
-    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0);
-    const Foam::fileName log = tc.dir()/"log.test";
+    const Foam::fileName log = dir/"log.test";
     EXPECT_EQ(count(log, "Warning: omega h = 5"), 1) << fileText(log);
 
-    const auto s = runSummary(tc.dir());
+    const auto s = runSummary(dir);
     EXPECT_EQ(s.at("steps"), 20);
     EXPECT_EQ(s.at("startTime"), 0);
     EXPECT_EQ(s.at("time"), 1);
@@ -328,31 +349,12 @@ TEST(stepControlHardCase, summaryAndOmegaHWarning)
 // right to O(h) relative: 1 % here
 TEST(stepControlHardCase, errorEstimateMatchesGyrationClosedForm)
 {
-    testCase tc
+    const Foam::fileName dir = gyrate
     (
-        "errorEstimate",
-        {
-            {"system/controlDict", controlDict("2", "0.1")},
-            {"system/fvSolution", fvSolutionFile("")},
-            {"constant/transportProperties", stillFluid},
-            {"0/U", zeroU},
-            {"constant/emCloudProperties", {"dictionary",
-                cloudProperties
-                (
-                    "dynamic",
-                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
-                    "walls { type rebound; e 1; }",
-                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
-                    " species 1;"
-                )
-              + "integration { phi 0.5; tolerance 1e-14; maxIterations 20;"
-                " errorInterval 5; }\n"
-                "forces { lorentz {} }\n"
-                "magneticField { type uniform; value constant (0 0 1); }\n"}}
-        }
+        "errorEstimate", "2", "0.1", "1",
+        "phi 0.5; tolerance 1e-14; maxIterations 20; errorInterval 5;"
     );
-    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0);
-    const auto s = runSummary(tc.dir());
+    const auto s = runSummary(dir);
     EXPECT_EQ(s.at("errorEstimates"), 4);
     const double delta = 0.1 - 2*std::atan(0.05);
     const double dv = 0.01*2*std::sin(delta/2);

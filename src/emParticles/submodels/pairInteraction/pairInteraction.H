@@ -84,7 +84,8 @@ struct pairLawSum
     const std::vector<long>& id;
     const PtrList<pairLaw>& laws;
 
-    Eigen::Vector3d operator()
+    //- The pair (i, j) at separation rij as the laws see it
+    emp::PairInput input
     (
         const int i,
         const int j,
@@ -92,11 +93,21 @@ struct pairLawSum
     ) const
     {
         const double d = rij.norm();
-        const emp::PairInput pair
+        return
         {
             rij, d, emp::unitNormal(rij, d), v[j] - v[i],
             R[i], R[j], m[i], m[j], w[i]*w[j], id[i], id[j]
         };
+    }
+
+    Eigen::Vector3d operator()
+    (
+        const int i,
+        const int j,
+        const Eigen::Vector3d& rij
+    ) const
+    {
+        const emp::PairInput pair(input(i, j, rij));
         emp::PairResult sum{Eigen::Vector3d::Zero(), 0};
         for (const pairLaw& law : laws)
         {
@@ -121,13 +132,7 @@ struct pairLawPart
         const Eigen::Vector3d& rij
     ) const
     {
-        const double d = rij.norm();
-        const emp::PairInput pair
-        {
-            rij, d, emp::unitNormal(rij, d), all.v[j] - all.v[i],
-            all.R[i], all.R[j], all.m[i], all.m[j], all.w[i]*all.w[j],
-            all.id[i], all.id[j]
-        };
+        const emp::PairInput pair(all.input(i, j, rij));
         emp::PairResult sum{Eigen::Vector3d::Zero(), 0};
         for (label l = 0; l < k; ++l)
         {
