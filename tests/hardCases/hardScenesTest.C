@@ -147,6 +147,36 @@ const std::vector<scene>& scenes()
             1, 6, 6, 0
         });
 
+        // A near-field pair (Eq. 11.1, mass basis, a1 1e3, beta1 2,
+        // a2 6.25e-3, beta2 4: balance at d* = 2.5 mm) released at rest
+        // 6 mm apart: the attraction drives them close until the
+        // repulsive core turns them, 1.5 m/s at d*, every 4 ms. Energy:
+        // with V(d) = -w (a1/d - a2/(3 d^3)), w = m^2, each particle's
+        // speed is at most sqrt((V(d0) - V(d*))/m)
+        {
+            const double pi = 3.14159265358979323846;
+            const double m = 5000*4.0/3.0*pi*1e-9;
+            const double a1 = 1e3, a2 = 6.25e-3, d0 = 6e-3;
+            const double dStar = std::sqrt(a2/a1);
+            const auto V = [&](const double d)
+            {
+                return -m*m*(a1/d - a2/(3*d*d*d));
+            };
+            t.push_back
+            ({
+                "nearFieldPair", "0.02", "1e-3", "",
+                "{ position (0.997 0.5 0.5); U (0 0 0); }\n"
+                "{ position (1.003 0.5 0.5); U (0 0 0); }",
+                "radius 1e-3; density 5000; charge 0; gamma 0; species 1;",
+                "integration { phi 0.5; tolerance 1e-12; maxIterations 50;"
+                " subSteps 20; }\nforces {}\n"
+                "pairInteractions { contact { model none; } nearField {"
+                " basis mass; a1 1e3; beta1 2; a2 6.25e-3; beta2 4;"
+                " cutoff 1e-2; } }\n",
+                2, std::sqrt((V(d0) - V(dStar))/m)*(1 + 1e-3), -1, 0
+            });
+        }
+
         // A 3 x 3 x 3 pack of touching-close spheres (radius 0.05 at
         // spacing 0.1004) moving with alternating velocities into each
         // other: stiff contact, friction and Stokes drag in still fluid.
