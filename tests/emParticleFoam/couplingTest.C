@@ -55,34 +55,6 @@ foamFile periodicField(const std::string& cls, const std::string& dims,
     };
 }
 
-foamFile controlDict(const std::string& endTime, const std::string& deltaT)
-{
-    return
-    {
-        "dictionary",
-        "application emParticleFoam; startFrom startTime; startTime 0;\n"
-        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
-        "writeControl adjustableRunTime; writeInterval " + endTime + ";\n"
-        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
-        "timePrecision 10; runTimeModifiable false;\n"
-    };
-}
-
-foamFile fvSolutionFile(const std::string& staggered)
-{
-    return
-    {
-        "dictionary",
-        "solvers {\n"
-        " p { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }\n"
-        " pFinal { $p; }\n"
-        "}\n"
-        "PISO { momentumPredictor no; nCorrectors 2;"
-        " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
-        + staggered
-    };
-}
-
 //- Columns of timeSeries.dat (0-based): fluid and particle momentum
 const int fluidMomentum = 18, particleMomentum = 21;
 
@@ -114,7 +86,7 @@ TEST(coupling, twoWayConservesMomentumInPeriodicBox)
             "momentum" + std::string(scheme),
             {
                 {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-                {"system/controlDict", controlDict("0.5", "0.01")},
+                {"system/controlDict", controlDictFile("0.5", "0.01")},
                 {"system/fvSolution", fvSolutionFile
                 (
                     "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.02; }\n"
@@ -204,7 +176,7 @@ TEST(coupling, twoWayStiffLightParticlesConserveMomentum)
         "momentumStiff",
         {
             {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-            {"system/controlDict", controlDict("0.1", "0.01")},
+            {"system/controlDict", controlDictFile("0.1", "0.01")},
             {"system/fvSolution", fvSolutionFile
             (
                 "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.01; }\n"
@@ -282,7 +254,7 @@ TEST(coupling, terminalVelocityInStillFluid)
         (
             "terminal" + lc.law,
             {
-                {"system/controlDict", controlDict
+                {"system/controlDict", controlDictFile
                     (std::to_string(lc.endTime), std::to_string(lc.dt))},
                 {"constant/transportProperties", {"dictionary",
                     "nu 1e-2; rho 1000; flow prescribed;"}},
@@ -334,7 +306,7 @@ TEST(coupling, restartRestoresTheStepExactly)
     {
         return std::map<std::string, std::pair<std::string, std::string>>
         {
-            {"system/controlDict", controlDict("1", deltaT)},
+            {"system/controlDict", controlDictFile("1", deltaT)},
             {"system/fvSolution", fvSolutionFile
             (
                 "staggered { tolerance 1e-5; Kd 3; maxDeltaT 0.2;"
@@ -403,7 +375,7 @@ TEST(coupling, restartRestoresTheContactHistory)
     {
         return std::map<std::string, std::pair<std::string, std::string>>
         {
-            {"system/controlDict", controlDict("0.6", deltaT)},
+            {"system/controlDict", controlDictFile("0.6", deltaT)},
             {"system/fvSolution", fvSolutionFile
             (
                 "staggered { tolerance 1e-5; Kd 3; maxDeltaT 0.2;"
@@ -476,7 +448,7 @@ TEST(coupling, unreachableToleranceStopsAtDtFloor)
     (
         "dtFloor",
         {
-            {"system/controlDict", controlDict("1", "0.05")},
+            {"system/controlDict", controlDictFile("1", "0.05")},
             {"system/fvSolution", fvSolutionFile
             (
                 "staggered { tolerance 1e-30; Kd 3; minDeltaT 1e-3; }\n"

@@ -159,6 +159,43 @@ emptest::foamCase::foamCase(const Foam::fileName& dir)
 {}
 
 
+std::pair<std::string, std::string> emptest::controlDictFile
+(
+    const std::string& endTime,
+    const std::string& deltaT
+)
+{
+    return
+    {
+        "dictionary",
+        "application emParticleFoam; startFrom startTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
+        "writeControl adjustableRunTime; writeInterval " + endTime + ";\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n"
+    };
+}
+
+
+std::pair<std::string, std::string> emptest::fvSolutionFile
+(
+    const std::string& staggered
+)
+{
+    return
+    {
+        "dictionary",
+        "solvers {\n"
+        " p { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; }\n"
+        " pFinal { $p; }\n"
+        "}\n"
+        "PISO { momentumPredictor no; nCorrectors 2;"
+        " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
+      + staggered
+    };
+}
+
+
 std::string emptest::cloudProperties
 (
     const std::string& motion,

@@ -89,6 +89,21 @@ struct foamCase
 };
 
 
+//- A controlDict {class, body} for emParticleFoam from 0 to endTime at
+//  deltaT, one write at the end (adjustableRunTime), ascii, 17 digits
+std::pair<std::string, std::string> controlDictFile
+(
+    const std::string& endTime,
+    const std::string& deltaT
+);
+
+//- An fvSolution {class, body}: PCG for p to 1e-12, PISO without the
+//  momentum predictor, plus the given text (e.g. a staggered dictionary)
+std::pair<std::string, std::string> fvSolutionFile
+(
+    const std::string& staggered
+);
+
 //- The emCloudProperties body for the given motion, particles and walls
 std::string cloudProperties
 (

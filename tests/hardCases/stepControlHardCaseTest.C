@@ -76,32 +76,6 @@ int count(const Foam::fileName& path, const std::string& what)
     return n;
 }
 
-foamFile controlDict(const std::string& endTime, const std::string& deltaT)
-{
-    return
-    {
-        "dictionary",
-        "application emParticleFoam; startFrom startTime; startTime 0;\n"
-        "stopAt endTime; endTime " + endTime + "; deltaT " + deltaT + ";\n"
-        "writeControl adjustableRunTime; writeInterval " + endTime + ";\n"
-        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
-        "timePrecision 10; runTimeModifiable false;\n"
-    };
-}
-
-foamFile fvSolutionFile(const std::string& staggered)
-{
-    return
-    {
-        "dictionary",
-        "solvers { p { solver PCG; preconditioner DIC; tolerance 1e-12;"
-        " relTol 0; } pFinal { $p; } }\n"
-        "PISO { momentumPredictor no; nCorrectors 2;"
-        " nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }\n"
-      + staggered
-    };
-}
-
 const foamFile stillFluid
 {
     "dictionary", "nu 1e-6; rho 1000; flow prescribed;\n"
@@ -145,7 +119,7 @@ collision headOn
     (
         name,
         {
-            {"system/controlDict", controlDict("0.5", "0.05")},
+            {"system/controlDict", controlDictFile("0.5", "0.05")},
             {"system/fvSolution", fvSolutionFile(staggered)},
             {"constant/transportProperties", stillFluid},
             {"0/U", zeroU},
@@ -234,7 +208,7 @@ Foam::fileName gyrate
     (
         name,
         {
-            {"system/controlDict", controlDict(endTime, deltaT)},
+            {"system/controlDict", controlDictFile(endTime, deltaT)},
             {"system/fvSolution", fvSolutionFile("")},
             {"constant/transportProperties", stillFluid},
             {"0/U", zeroU},
