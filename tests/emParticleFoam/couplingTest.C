@@ -58,6 +58,61 @@ foamFile periodicField(const std::string& cls, const std::string& dims,
 //- Columns of timeSeries.dat (0-based): fluid and particle momentum
 const int fluidMomentum = 18, particleMomentum = 21;
 
+//- Case files for a given deltaT
+typedef std::map<std::string, foamFile> caseFiles;
+
+//- Run A at deltaT 0.2 (which must restart its first step) and B started
+//  with the dt A finally accepted; the largest relative difference of their
+//  time series rows, the restart count excluded (HUGE_VAL if a run failed)
+double restartAgainstAcceptedStart
+(
+    const std::string& name,
+    caseFiles (*files)(const std::string& deltaT)
+)
+{
+    testCase a(name + "A", files("0.2"));
+    EXPECT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    const auto rowsA = timeSeries(a.dir());
+    if (rowsA.size() <= 2u || rowsA[0][4] < 1)
+    {
+        ADD_FAILURE() << "run A did not run, or did not restart its first step";
+        return HUGE_VAL;
+    }
+
+    std::ostringstream dt;
+    dt.precision(17);
+    dt << rowsA[0][1];
+    testCase b(name + "B", files(dt.str()));
+    EXPECT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    const auto rowsB = timeSeries(b.dir());
+    if (rowsB.size() != rowsA.size())
+    {
+        ADD_FAILURE() << "A has " << rowsA.size() << " rows, B " << rowsB.size();
+        return HUGE_VAL;
+    }
+    EXPECT_EQ(rowsB[0][4], 0);
+
+    double worst = 0;
+    for (std::size_t r = 0; r < rowsA.size(); ++r)
+    {
+        for (std::size_t c = 0; c < rowsA[r].size(); ++c)
+        {
+            if (c == 4)
+            {
+                continue;       // the restart count itself
+            }
+            const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
+            worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
+        }
+    }
+    std::cout << "    restarts in A's first step: " << rowsA[0][4]
+        << ", first dt " << rowsA[0][1] << ", largest relative difference"
+        << " A - B " << worst << " over " << rowsA.size() << " steps\n";
+    return worst;
+}
+
 } // End anonymous namespace
 
 
@@ -304,7 +359,7 @@ TEST(coupling, restartRestoresTheStepExactly)
 {
     const auto files = [](const std::string& deltaT)
     {
-        return std::map<std::string, std::pair<std::string, std::string>>
+        return caseFiles
         {
             {"system/controlDict", controlDictFile("1", deltaT)},
             {"system/fvSolution", fvSolutionFile
@@ -326,40 +381,7 @@ TEST(coupling, restartRestoresTheStepExactly)
         };
     };
 
-    testCase a("restartA", files("0.2"));
-    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
-        << fileText(a.dir()/"log.test");
-    const auto rowsA = timeSeries(a.dir());
-    ASSERT_GT(rowsA.size(), 2u);
-    ASSERT_GE(rowsA[0][4], 1) << "run A did not restart its first step";
-
-    std::ostringstream dt;
-    dt.precision(17);
-    dt << rowsA[0][1];
-    testCase b("restartB", files(dt.str()));
-    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
-        << fileText(b.dir()/"log.test");
-    const auto rowsB = timeSeries(b.dir());
-    EXPECT_EQ(rowsB[0][4], 0);
-
-    ASSERT_EQ(rowsA.size(), rowsB.size());
-    double worst = 0;
-    for (std::size_t r = 0; r < rowsA.size(); ++r)
-    {
-        for (std::size_t c = 0; c < rowsA[r].size(); ++c)
-        {
-            if (c == 4)
-            {
-                continue;       // the restart count itself
-            }
-            const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
-            worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
-        }
-    }
-    std::cout << "    restarts in A's first step: " << rowsA[0][4]
-        << ", largest relative difference A - B " << worst << " over "
-        << rowsA.size() << " steps\n";
-    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(restartAgainstAcceptedStart("restart", files), 1e-12);
 }
 
 
@@ -373,7 +395,7 @@ TEST(coupling, restartRestoresTheContactHistory)
 {
     const auto files = [](const std::string& deltaT)
     {
-        return std::map<std::string, std::pair<std::string, std::string>>
+        return caseFiles
         {
             {"system/controlDict", controlDictFile("0.6", deltaT)},
             {"system/fvSolution", fvSolutionFile
@@ -402,40 +424,7 @@ TEST(coupling, restartRestoresTheContactHistory)
         };
     };
 
-    testCase a("restartSpringA", files("0.2"));
-    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
-        << fileText(a.dir()/"log.test");
-    const auto rowsA = timeSeries(a.dir());
-    ASSERT_GT(rowsA.size(), 2u);
-    ASSERT_GE(rowsA[0][4], 1) << "run A did not restart its first step";
-
-    std::ostringstream dt;
-    dt.precision(17);
-    dt << rowsA[0][1];
-    testCase b("restartSpringB", files(dt.str()));
-    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
-        << fileText(b.dir()/"log.test");
-    const auto rowsB = timeSeries(b.dir());
-    EXPECT_EQ(rowsB[0][4], 0);
-
-    ASSERT_EQ(rowsA.size(), rowsB.size());
-    double worst = 0;
-    for (std::size_t r = 0; r < rowsA.size(); ++r)
-    {
-        for (std::size_t c = 0; c < rowsA[r].size(); ++c)
-        {
-            if (c == 4)
-            {
-                continue;
-            }
-            const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
-            worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
-        }
-    }
-    std::cout << "    restarts in A's first step: " << rowsA[0][4]
-        << ", first dt " << rowsA[0][1] << ", largest relative difference"
-        << " A - B " << worst << " over " << rowsA.size() << " steps\n";
-    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(restartAgainstAcceptedStart("restartSpring", files), 1e-12);
 }
 
 
