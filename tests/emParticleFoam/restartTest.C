@@ -473,18 +473,148 @@ TEST(restart, tangentialSpringRefusesDuplicateIds)
     testCase tc("restartSpringDuplicateIds", springFiles("0.2"));
     ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
         << fileText(tc.dir()/"log.test");
+    // The second particle of the written list gets the first one's id
+    // (the list is in cell order, not in id order)
+    const Foam::fileName ids(tc.dir()/"0.2/lagrangian/emCloud/id");
+    const std::string before = fileText(ids);
     ASSERT_EQ
     (
-        runInCase(tc.dir(), "sed -i 's/^10(0 1 /10(0 0 /' 0.2/lagrangian/emCloud/id"),
+        runInCase
+        (
+            tc.dir(),
+            "sed -i 's/^10(\\([0-9]*\\) [0-9]* /10(\\1 \\1 /' "
+            "0.2/lagrangian/emCloud/id"
+        ),
         0
     );
-    ASSERT_NE(fileText(tc.dir()/"0.2/lagrangian/emCloud/id").find("10(0 0 "),
-        std::string::npos) << "the edit did not apply: a weak test";
+    const std::string after = fileText(ids);
+    ASSERT_NE(after, before) << "the edit did not apply: a weak test";
+    const std::string::size_type open = after.find("10(");
+    ASSERT_NE(open, std::string::npos) << after;
+    std::istringstream list(after.substr(open + 3));
+    long first = -1, second = -2;
+    list >> first >> second;
+    ASSERT_EQ(first, second) << after;
     setEndTime(tc.dir(), "0.4");
     EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0);
     const std::string log = fileText(tc.dir()/"log.test");
-    EXPECT_NE(log.find("have the id 0"), std::string::npos) << log;
+    EXPECT_NE(log.find("have the id " + std::to_string(first)),
+        std::string::npos) << log;
     EXPECT_FALSE(Foam::isDir(tc.dir()/"0.4"));
+}
+
+
+//- Reverse the particle list of every field file of the cloud at a time
+//  (ascii, one particle per line; a uniform list "N{...}" stays)
+void reverseCloudFiles(const Foam::fileName& cloudDir)
+{
+    for (const Foam::word& f : Foam::readDir(cloudDir))
+    {
+        std::istringstream is(fileText(cloudDir/f));
+        std::vector<std::string> lines;
+        std::string line;
+        while (std::getline(is, line))
+        {
+            lines.push_back(line);
+        }
+        std::size_t open = 0;
+        while (open < lines.size() && lines[open] != "(")
+        {
+            ++open;
+        }
+        std::size_t close = open;
+        while (close < lines.size() && lines[close] != ")")
+        {
+            ++close;
+        }
+        if (close >= lines.size())
+        {
+            continue;
+        }
+        std::reverse(lines.begin() + open + 1, lines.begin() + close);
+        std::ofstream os(cloudDir/f);
+        for (const std::string& l : lines)
+        {
+            os << l << '\n';
+        }
+    }
+}
+
+
+//- Particle velocities by id at a time (the list order may differ)
+std::map<long, std::vector<double>> velocitiesById
+(
+    const Foam::fileName& timeDir
+)
+{
+    const std::vector<double> ids(numbers(timeDir/"lagrangian/emCloud/id"));
+    const std::vector<double> U(numbers(timeDir/"lagrangian/emCloud/U"));
+    std::map<long, std::vector<double>> byId;
+    for (std::size_t i = 1; i < ids.size() && 3*i < U.size(); ++i)
+    {
+        byId[long(ids[i])] = {U[3*i - 2], U[3*i - 1], U[3*i]};
+    }
+    return byId;
+}
+
+
+// The cloud is kept in cell order (cellOrder.H): a restart whose written
+// list is reversed is sorted at its first step; twelve particles in
+// contact then give the continuous run, particle by particle (by id) and
+// in the fluid, to round-off
+TEST(restart, reorderedCloudGivesTheContinuousRun)
+{
+    auto twelve = [](const std::string& endTime)
+    {
+        caseFiles f(files(endTime, walls));
+        std::string& cloud = f["constant/emCloudProperties"].second;
+        cloud.insert
+        (
+            cloud.find("particles (\n") + 12,
+            "  { position (0.99 0.4 0.5); U (-0.1 0 0); charge 5; }\n"
+            "  { position (0.99 0.5601 0.5); U (0.1 0 0); charge -5; }\n"
+            "  { position (1.5 0.5 0.3); U (0 0.1 0); }\n"
+            "  { position (1.5 0.5 0.7); U (0 -0.1 0); }\n"
+        );
+        return f;
+    };
+    testCase a("restartReorderedContinuous", twelve("0.6"));
+    testCase b("restartReordered", twelve("0.2"));
+    for (const testCase* c : {&a, &b})
+    {
+        ASSERT_EQ(runInCase(c->dir(), "emParticleFoam"), 0)
+            << fileText(c->dir()/"log.test");
+    }
+    const Foam::fileName cloudDir(b.dir()/"0.2/lagrangian/emCloud");
+    const std::string before = fileText(cloudDir/"id");
+    reverseCloudFiles(cloudDir);
+    ASSERT_NE(fileText(cloudDir/"id"), before)
+        << "the list was not reversed: a weak test";
+    ASSERT_EQ(velocitiesById(b.dir()/"0.2").size(), 12u);
+
+    setEndTime(b.dir(), "0.6");
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    const auto Ua = velocitiesById(a.dir()/"0.6");
+    const auto Ub = velocitiesById(b.dir()/"0.6");
+    ASSERT_EQ(Ua.size(), 12u);
+    ASSERT_EQ(Ub.size(), 12u);
+    double scale = 0, diff = 0;
+    for (const auto& entry : Ua)
+    {
+        const std::vector<double>& ub = Ub.at(entry.first);
+        for (int k = 0; k < 3; ++k)
+        {
+            scale = std::max(scale, std::abs(entry.second[k]));
+            diff = std::max(diff, std::abs(entry.second[k] - ub[k]));
+        }
+    }
+    std::cout << "    reversed restart: particle velocities at 0.6 differ"
+        << " by " << diff/scale << " of the largest\n";
+    EXPECT_LT(diff/scale, 1e-9);
+    const double dU = fileDifference(a.dir()/"0.6/U", b.dir()/"0.6/U");
+    std::cout << "    fluid velocity at 0.6 differs by " << dU << "\n";
+    EXPECT_LT(dU, 1e-9);
 }
 
 

@@ -11,6 +11,7 @@
 #include "initialCloud.H"
 #include "parallelReinsertion.H"
 #include "checkedRead.H"
+#include "cellOrder.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -143,6 +144,11 @@ Foam::emParticleCloud::emParticleCloud
     (void)mesh_.cells();
 
     createParticles();
+    if (currentCloudSource(*this) != cloudSource::restart)
+    {
+        // A restart keeps the written order, which the continuous run had
+        sortByCell(*this);
+    }
     motion_ = particleMotion::New
     (
         properties_,
@@ -170,6 +176,7 @@ void Foam::emParticleCloud::start()
 
 void Foam::emParticleCloud::beginStep()
 {
+    keepInCellOrder(*this);
     motion_->beginStep();
 }
 

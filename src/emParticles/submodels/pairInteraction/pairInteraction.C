@@ -234,6 +234,12 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
     m_.assign(mAll.begin(), mAll.end());
     w_.assign(wAll.begin(), wAll.end());
     const labelList idAll(allGather(id, offset_));
+    // The pair list holds list indices: other particles or another order
+    // (the cloud is kept in cell order, cellOrder.H) need a new list
+    rebuild_ =
+        rebuild_
+     || std::size_t(idAll.size()) != id_.size()
+     || !std::equal(idAll.begin(), idAll.end(), id_.begin());
     id_.assign(idAll.begin(), idAll.end());
     if (historyIO_.valid())
     {
