@@ -18,6 +18,9 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include <vector>
+#include <algorithm>
+#include <sstream>
 #include <map>
 #include <string>
 
@@ -105,6 +108,31 @@ TEST(placedCloud, cloudAndListGiveTheSameRun)
     EXPECT_NE(fileText(cloud.dir()/"0/uniform/lagrangian/emCloud/cloudState")
         .find("writtenBy       emPlaceParticles;"), std::string::npos);
     EXPECT_FALSE(Foam::isFile(cloud.dir()/"constant/emCloudPositions"));
+
+    // The cloud is written in cell order (each line of coordinates:
+    // barycentric coordinates, then cell, tet face and tet point)
+    {
+        std::istringstream is
+        (
+            fileText(cloud.dir()/"0/lagrangian/emCloud/coordinates")
+        );
+        std::string line;
+        std::vector<long> cells;
+        while (std::getline(is, line))
+        {
+            const std::size_t close = line.find(')');
+            if (line.size() > 1 && line[0] == '(' && close != std::string::npos)
+            {
+                std::istringstream rest(line.substr(close + 1));
+                long celli = -1;
+                rest >> celli;
+                cells.push_back(celli);
+            }
+        }
+        ASSERT_EQ(cells.size(), 40u);
+        EXPECT_TRUE(std::is_sorted(cells.begin(), cells.end()));
+        EXPECT_LT(cells.front(), cells.back()) << "all in one cell: weak";
+    }
 
     for (const testCase* c : {&list, &cloud})
     {

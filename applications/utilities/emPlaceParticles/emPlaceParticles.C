@@ -37,9 +37,11 @@ Description
         the one placed (the file's header says which). Positions are
         written with 17 significant digits (exact round trip).
 
-    Both forms hold the same particles in the same order (the random
-    sequence does not depend on the form), and a run from either gives
-    the same results to the last bit.
+    Both forms hold the same particles (the random sequence does not
+    depend on the form): the list in the order of placement, the cloud in
+    cell order, which the solver sorts the list into (stably, by the
+    cell: the same order), and a run from either gives the same results
+    to the last bit.
 
     A centre is kept only if it lies in a mesh cell (polyMesh::findCell),
     and lies at least R from the region's faces in the non-periodic
@@ -107,6 +109,7 @@ Usage
 #include "Switch.H"
 #include "checkedRead.H"
 #include "eigenVector.H"
+#include <algorithm>
 #include "randomPacking.H"
 #include "emParticle.H"
 #include "Cloud.H"
@@ -532,7 +535,8 @@ void writeCloud
     const polyMesh& mesh,
     const placementInput& in,
     const cloudDefaults& defaults,
-    const emp::Packing& p
+    const emp::Packing& p,
+    const labelList& cellOf
 )
 {
     const Time& runTime = mesh.time();
@@ -553,17 +557,32 @@ void writeCloud
         }
     }
 
-    Cloud<emParticle> cloud(mesh, in.cloudName, false);
-    for (std::size_t i = 0; i < p.x.size(); ++i)
+    // In cell order (stable: ids, the placement order, ascend within a
+    // cell), the order the solver keeps its cloud in (cellOrder.H), each
+    // particle in the cell the placement found
+    labelList order(p.x.size());
+    forAll(order, i)
     {
-        const point x(toFoam(p.x[i]));
+        order[i] = i;
+    }
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&cellOf](const label a, const label b)
+        {
+            return cellOf[a] < cellOf[b];
+        }
+    );
+    Cloud<emParticle> cloud(mesh, in.cloudName, false);
+    for (const label i : order)
+    {
         const particleProperties& props = defaults.properties(p.R[i]);
         cloud.addParticle
         (
             new emParticle
             (
-                mesh, x, mesh.findCell(x), in.U,
-                props.R, props.rho, props.Q, props.gamma, props.c, label(i)
+                mesh, toFoam(p.x[i]), cellOf[i], in.U,
+                props.R, props.rho, props.Q, props.gamma, props.c, i
             )
         );
     }
@@ -627,15 +646,23 @@ int main(int argc, char *argv[])
         << Switch(in.periodic[0]) << " " << Switch(in.periodic[1]) << " "
         << Switch(in.periodic[2]) << ")" << nl << endl;
 
+    // The cell of each placed centre, found once: a trial accepted here is
+    // placed, so the cells are in the order of the packing's centres
     emp::Packing packing;
+    DynamicList<label> cellOf(in.n);
     try
     {
         packing = emp::randomPacking
         (
             in.box(), in.n, in.radius, in.controls,
-            [&mesh](const Eigen::Vector3d& x)
+            [&mesh, &cellOf](const Eigen::Vector3d& x)
             {
-                return mesh.findCell(toFoam(x)) >= 0;
+                const label celli = mesh.findCell(toFoam(x));
+                if (celli >= 0)
+                {
+                    cellOf.append(celli);
+                }
+                return celli >= 0;
             }
         );
     }
@@ -650,7 +677,7 @@ int main(int argc, char *argv[])
     fileName path(runTime.constantPath()/"emCloudPositions");
     if (in.cloud)
     {
-        writeCloud(mesh, in, *defaults, packing);
+        writeCloud(mesh, in, *defaults, packing, cellOf);
         path = runTime.timePath()/cloud::prefix/in.cloudName;
     }
     else

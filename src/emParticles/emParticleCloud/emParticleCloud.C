@@ -144,9 +144,14 @@ Foam::emParticleCloud::emParticleCloud
     (void)mesh_.cells();
 
     createParticles();
-    if (currentCloudSource(*this) != cloudSource::restart)
+    if
+    (
+        currentCloudSource(*this) != cloudSource::restart
+     && cellOrderDescents(*this) > 0
+    )
     {
-        // A restart keeps the written order, which the continuous run had
+        // In cell order from the first step (emPlaceParticles writes it
+        // so); a restart keeps the written order, the continuous run's
         sortByCell(*this);
     }
     motion_ = particleMotion::New
