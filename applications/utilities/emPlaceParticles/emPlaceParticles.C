@@ -37,11 +37,12 @@ Description
         the one placed (the file's header says which). Positions are
         written with 17 significant digits (exact round trip).
 
-    Both forms hold the same particles (the random sequence does not
-    depend on the form): the list in the order of placement, the cloud in
-    cell order, which the solver sorts the list into (stably, by the
-    cell: the same order), and a run from either gives the same results
-    to the last bit.
+    Both forms hold the same particles in the same order (the random
+    sequence does not depend on the form), and a run from either gives
+    the same results to the last bit. The order is that of the cells the
+    centres lie in (particles of one cell in the order of placement), the
+    order the solver keeps its cloud in (cellOrder.H); the ids count in
+    that order from 0.
 
     A centre is kept only if it lies in a mesh cell (polyMesh::findCell),
     and lies at least R from the region's faces in the non-periodic
@@ -557,24 +558,8 @@ void writeCloud
         }
     }
 
-    // In cell order (stable: ids, the placement order, ascend within a
-    // cell), the order the solver keeps its cloud in (cellOrder.H), each
-    // particle in the cell the placement found
-    labelList order(p.x.size());
-    forAll(order, i)
-    {
-        order[i] = i;
-    }
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&cellOf](const label a, const label b)
-        {
-            return cellOf[a] < cellOf[b];
-        }
-    );
     Cloud<emParticle> cloud(mesh, in.cloudName, false);
-    for (const label i : order)
+    for (std::size_t i = 0; i < p.x.size(); ++i)
     {
         const particleProperties& props = defaults.properties(p.R[i]);
         cloud.addParticle
@@ -582,7 +567,7 @@ void writeCloud
             new emParticle
             (
                 mesh, toFoam(p.x[i]), cellOf[i], in.U,
-                props.R, props.rho, props.Q, props.gamma, props.c, i
+                props.R, props.rho, props.Q, props.gamma, props.c, label(i)
             )
         );
     }
@@ -672,6 +657,32 @@ int main(int argc, char *argv[])
             << e.what() << nl << "(entries nParticles, radius, region, "
             << "minGap and maxAttempts of " << dict.objectPath() << ")"
             << exit(FatalIOError);
+    }
+
+    // Both forms in cell order (stable: particles of one cell in the order
+    // of placement), ids the order, which the solver keeps (cellOrder.H)
+    {
+        labelList order(packing.x.size());
+        forAll(order, i)
+        {
+            order[i] = i;
+        }
+        std::stable_sort
+        (
+            order.begin(), order.end(),
+            [&cellOf](const label a, const label b)
+            {
+                return cellOf[a] < cellOf[b];
+            }
+        );
+        const emp::Packing placed(packing);
+        const labelList placedCells(cellOf);
+        forAll(order, i)
+        {
+            packing.x[i] = placed.x[order[i]];
+            packing.R[i] = placed.R[order[i]];
+            cellOf[i] = placedCells[order[i]];
+        }
     }
 
     fileName path(runTime.constantPath()/"emCloudPositions");
