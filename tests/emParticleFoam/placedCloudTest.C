@@ -18,6 +18,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include <sys/wait.h>
 #include <vector>
 #include <algorithm>
 #include <sstream>
@@ -166,6 +167,61 @@ TEST(placedCloud, cloudAndListGiveTheSameRun)
     // The particles moved and collided: the comparison is not of nothing
     const auto rows = timeSeries(cloud.dir());
     ASSERT_GE(rows.size(), 10u);
+}
+
+
+// A cloud stores its positions relative to the cells of the mesh it was
+// written on: after re-meshing (another cell count; the same count graded)
+// the solver refuses it, naming the marker and the entry that differs,
+// before it writes anything; placed again, the case runs
+TEST(placedCloud, cloudOfAnotherMeshIsRefused)
+{
+    const std::string uniform = "(10 5 5) simpleGrading (1 1 1)";
+    for
+    (
+        const std::pair<std::string, std::string>& remesh
+      : std::vector<std::pair<std::string, std::string>>
+        {
+            {"(12 5 5) simpleGrading (1 1 1)", "nCells"},
+            {"(10 5 5) simpleGrading (3 1 1)", "meanCellCentre"}
+        }
+    )
+    {
+        testCase tc("placedRemeshed", files("cloud"));
+        ASSERT_EQ(runInCase(tc.dir(), "emPlaceParticles"), 0)
+            << fileText(tc.dir()/"log.test");
+        ASSERT_EQ
+        (
+            runInCase
+            (
+                tc.dir(),
+                "sed -i 's/" + uniform + "/" + remesh.first
+              + "/' system/blockMeshDict && grep -q '" + remesh.first
+              + "' system/blockMeshDict && blockMesh"
+            ),
+            0
+        ) << fileText(tc.dir()/"log.test");
+        const std::string before =
+            fileText(tc.dir()/"0/lagrangian/emCloud/coordinates");
+        const int status = runInCase(tc.dir(), "emParticleFoam");
+        const std::string log = fileText(tc.dir()/"log.test");
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
+        EXPECT_NE(log.find("was written on another mesh"), std::string::npos)
+            << log;
+        EXPECT_NE(log.find("0/uniform/lagrangian/emCloud/cloudState"),
+            std::string::npos) << log;
+        EXPECT_NE(log.find("mesh { " + remesh.second), std::string::npos)
+            << log;
+        EXPECT_NE(log.find("run emPlaceParticles again"), std::string::npos);
+        EXPECT_FALSE(Foam::isDir(tc.dir()/"postProcessing"));
+        EXPECT_FALSE(Foam::isDir(tc.dir()/"0.5"));
+        EXPECT_EQ(fileText(tc.dir()/"0/lagrangian/emCloud/coordinates"), before);
+
+        // Placed on the new mesh, it runs
+        ASSERT_EQ(runInCase(tc.dir(), "emPlaceParticles"), 0);
+        EXPECT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+            << fileText(tc.dir()/"log.test");
+    }
 }
 
 

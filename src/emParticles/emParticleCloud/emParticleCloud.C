@@ -107,7 +107,10 @@ Foam::emParticleCloud::emParticleCloud
     const word& cloudName
 )
 :
-    Cloud<emParticle>(fluid.mesh(), cloudName, false),
+    Cloud<emParticle>
+    (
+        checkCloudMesh(fluid.mesh(), cloudName), cloudName, false
+    ),
     mesh_(fluid.mesh()),
     fluid_(fluid),
     properties_

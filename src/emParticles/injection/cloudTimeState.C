@@ -10,6 +10,7 @@
 #include "OSspecific.H"
 #include "Time.H"
 #include "IFstream.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -20,7 +21,8 @@ const Foam::word stateName("cloudState");
 
 Foam::IOobject stateIO
 (
-    const Foam::Cloud<Foam::emParticle>& cloud,
+    const Foam::objectRegistry& db,
+    const Foam::word& cloudName,
     const Foam::IOobject::readOption r
 )
 {
@@ -28,13 +30,72 @@ Foam::IOobject stateIO
     return IOobject
     (
         stateName,
-        cloud.db().time().timeName(),
-        "uniform"/cloud::prefix/cloud.name(),
-        cloud.db(),
+        db.time().timeName(),
+        "uniform"/cloud::prefix/cloudName,
+        db,
         r,
         IOobject::NO_WRITE,
         false
     );
+}
+
+
+Foam::IOobject stateIO
+(
+    const Foam::Cloud<Foam::emParticle>& cloud,
+    const Foam::IOobject::readOption r
+)
+{
+    return stateIO(cloud.db(), cloud.name(), r);
+}
+
+
+//- An entry of the mesh signature as text, e.g. "128000" or "(0 0 0)"
+std::string entryText(const Foam::dictionary& d, const Foam::word& key)
+{
+    using namespace Foam;
+    OStringStream os;
+    os.precision(12);
+    if (key == "nCells")
+    {
+        os << d.get<label>(key);
+    }
+    else if (key == "bounds")
+    {
+        os << d.get<boundBox>(key);
+    }
+    else if (key == "meanCellCentre")
+    {
+        os << d.get<vector>(key);
+    }
+    else
+    {
+        os << d.get<scalar>(key);
+    }
+    return os.str();
+}
+
+
+//- What the marker records of a mesh: the same on any decomposition of it
+//  (to round-off of the sums)
+Foam::dictionary meshSignature(const Foam::polyMesh& mesh)
+{
+    using namespace Foam;
+    const label n = returnReduce(mesh.nCells(), sumOp<label>());
+    const vectorField& C = mesh.cellCentres();
+    vector mean(gSum(C)/max(n, 1));
+    scalar spread = 0;
+    forAll(C, i)
+    {
+        spread += magSqr(C[i] - mean);
+    }
+    reduce(spread, sumOp<scalar>());
+    dictionary d;
+    d.add("nCells", n);
+    d.add("bounds", mesh.bounds());
+    d.add("meanCellCentre", mean);
+    d.add("cellCentreSpread", Foam::sqrt(spread/max(n, 1)));
+    return d;
 }
 
 
@@ -146,6 +207,81 @@ std::string Foam::describeCloudFiles(const Cloud<emParticle>& cloud)
 }
 
 
+const Foam::polyMesh& Foam::checkCloudMesh
+(
+    const polyMesh& mesh,
+    const word& cloudName
+)
+{
+    IOobject io(stateIO(mesh, cloudName, IOobject::MUST_READ));
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return mesh;    // no cloud, or one without a marker
+    }
+    const IOdictionary state(io);
+    const dictionary* written = state.findDict("mesh");
+    if (!written)
+    {
+        return mesh;    // a marker written before it recorded the mesh
+    }
+    const dictionary here(meshSignature(mesh));
+    const scalar L = max(mag(mesh.bounds().span()), VSMALL);
+
+    // Which entry differs: sums over processors agree to round-off
+    word entry;
+    if (written->get<label>("nCells") != here.get<label>("nCells"))
+    {
+        entry = "nCells";
+    }
+    else
+    {
+        const boundBox a(written->get<boundBox>("bounds"));
+        const boundBox b(here.get<boundBox>("bounds"));
+        if (mag(a.min() - b.min()) + mag(a.max() - b.max()) > 1e-9*L)
+        {
+            entry = "bounds";
+        }
+        else if
+        (
+            mag
+            (
+                written->get<vector>("meanCellCentre")
+              - here.get<vector>("meanCellCentre")
+            ) > 1e-9*L
+        )
+        {
+            entry = "meanCellCentre";
+        }
+        else if
+        (
+            mag
+            (
+                written->get<scalar>("cellCentreSpread")
+              - here.get<scalar>("cellCentreSpread")
+            ) > 1e-9*L
+        )
+        {
+            entry = "cellCentreSpread";
+        }
+    }
+    if (!entry.empty())
+    {
+        FatalErrorInFunction
+            << "The cloud '" << cloudName << "' of time "
+            << mesh.time().timeName() << " was written on another mesh: "
+            << state.objectPath() << " records mesh { " << entry << ' '
+            << entryText(*written, entry).c_str() << "; } where the case's"
+            << " mesh has " << entryText(here, entry).c_str() << "." << nl
+            << "    Particle positions are stored relative to the cells of"
+            << " the mesh they were written on (valid: the same mesh, any"
+            << " decomposition of it). After changing the mesh, run"
+            << " emPlaceParticles again for the start time, or restart from"
+            << " a time written on this mesh." << exit(FatalError);
+    }
+    return mesh;
+}
+
+
 void Foam::checkCloudCount(const Cloud<emParticle>& cloud)
 {
     IOobject io(stateIO(cloud, IOobject::MUST_READ));
@@ -186,6 +322,7 @@ void Foam::writeCloudState
     IOdictionary state(stateIO(cloud, IOobject::NO_READ));
     state.add("nParticles", cloud.size());
     state.add("writtenBy", writtenBy);
+    state.add("mesh", meshSignature(cloud.pMesh()));
     state.regIOobject::writeObject
     (
         IOstream::ASCII,

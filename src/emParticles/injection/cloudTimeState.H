@@ -22,6 +22,15 @@ Description
       - inject: no cloud in the time; the particles of initialParticles are
         injected (particleInjection.H).
 
+    The marker also records the mesh the cloud was written on (its cell
+    count, bounding box, and the mean and spread of the cell centres, all
+    over every processor, so a decomposition or reconstruction keeps
+    them). A particle's position is stored as barycentric coordinates in a
+    tet of that mesh: read on another mesh it would silently sit somewhere
+    else, or stop the run inside OpenFOAM's tracking. checkCloudMesh()
+    compares them with the case's mesh before the cloud is read, and stops
+    naming the marker, the entry that differs and both values.
+
 SourceFiles
     cloudTimeState.C
 
@@ -51,6 +60,11 @@ cloudSource currentCloudSource(const Cloud<emParticle>& cloud);
 //- How the cloud of the current time was written, for the log: e.g.
 //  "binary, written by emPlaceParticles" (the format of its positions)
 std::string describeCloudFiles(const Cloud<emParticle>& cloud);
+
+//- Before reading: stop unless the cloud of the current time (if any, and
+//  if its marker records its mesh) was written on this mesh. Returns the
+//  mesh, so that it can check in a constructor's initializer list
+const polyMesh& checkCloudMesh(const polyMesh& mesh, const word& cloudName);
 
 //- After reading: stop unless the count matches the marker's
 void checkCloudCount(const Cloud<emParticle>& cloud);
