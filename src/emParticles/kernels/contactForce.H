@@ -213,6 +213,25 @@ inline double effectiveModulus
 }
 
 
+//- Hertz's force 4/3 sqrt(R*) E* delta^(3/2) of Eq. (10.7) for the overlap
+//  delta and effective radius R*; zero unless delta > 0. Shared by the
+//  pair (hertzContactForce) and the wall (R* = R_i, wallContact.H)
+inline double hertzNormalForce
+(
+    const double delta,
+    const double Rstar,
+    const HertzContactCoeffs& coeffs
+)
+{
+    if (delta <= 0)
+    {
+        return 0;
+    }
+
+    return 4.0/3.0*std::sqrt(Rstar)*coeffs.Estar*delta*std::sqrt(delta);
+}
+
+
 //- Magnitude of the Hertz contact force, Eq. (10.7)
 inline double hertzContactForce
 (
@@ -222,15 +241,7 @@ inline double hertzContactForce
     const HertzContactCoeffs& coeffs
 )
 {
-    const double delta = Ri + Rj - d;
-
-    if (delta <= 0)
-    {
-        return 0;
-    }
-
-    return 4.0/3.0*std::sqrt(effectiveRadius(Ri, Rj))*coeffs.Estar
-        *delta*std::sqrt(delta);
+    return hertzNormalForce(Ri + Rj - d, effectiveRadius(Ri, Rj), coeffs);
 }
 
 } // End namespace emp

@@ -162,6 +162,28 @@ inline double springDashpotContactDuration
 }
 
 
+//- f_n = k_n delta + eta_n ddelta/dt for the overlap delta, its rate
+//  ddelta/dt and the effective mass meff, zero unless delta > 0; shared
+//  by the pair (springDashpotNormalForce) and the wall (meff = m_i, the
+//  wall's mass infinite: wallContact.H). Throws as springDashpotDamping()
+//  in contact if c.e is outside (0, 1]
+inline double springDashpotForce
+(
+    const double delta,
+    const double approachRate,
+    const double meff,
+    const SpringDashpotCoeffs& c
+)
+{
+    if (delta <= 0)
+    {
+        return 0;
+    }
+
+    return c.kn*delta + springDashpotDamping(c.kn, c.e, meff)*approachRate;
+}
+
+
 //- Magnitude f_n of the spring-dashpot normal force on the pair i, j,
 //  repulsive positive, zero unless delta = R_i + R_j - d > 0; the force on
 //  i is -f_n n. rij = r_j - r_i (not read: the law needs only d and n
@@ -180,17 +202,10 @@ inline double springDashpotNormalForce
     const SpringDashpotCoeffs& c
 )
 {
-    const double delta = Ri + Rj - d;
-
-    if (delta <= 0)
-    {
-        return 0;
-    }
-
-    const double approachRate = -vij.dot(n);
-    const double eta = springDashpotDamping(c.kn, c.e, effectiveMass(mi, mj));
-
-    return c.kn*delta + eta*approachRate;
+    return springDashpotForce
+    (
+        Ri + Rj - d, -vij.dot(n), effectiveMass(mi, mj), c
+    );
 }
 
 } // End namespace emp

@@ -28,6 +28,7 @@ Foam::particlePatchInteraction::interactionTypeNames
     { interactionType::escape, "escape" },
     { interactionType::stick, "stick" },
     { interactionType::reinsert, "reinsert" },
+    { interactionType::contact, "contact" },
 });
 
 
@@ -60,6 +61,12 @@ void Foam::particlePatchInteraction::readPatch
     {
         checkKeys(dict, {"type", "neighbourPatch"});
         readReinsert(patchi, dict);
+    }
+    else if (type_[patchi] == interactionType::contact)
+    {
+        // The laws are read and checked by wallInteraction
+        checkKeys(dict, {"type", "law", "friction"});
+        contact_.set(patchi, new dictionary(dict));
     }
     else
     {
@@ -251,6 +258,7 @@ Foam::particlePatchInteraction::particlePatchInteraction
     mesh_(mesh),
     type_(mesh.boundaryMesh().size(), interactionType::none),
     e_(mesh.boundaryMesh().size(), Zero),
+    contact_(mesh.boundaryMesh().size()),
     neighbour_(mesh.boundaryMesh().size(), -1),
     translation_(mesh.boundaryMesh().size(), Zero),
     normal_(mesh.boundaryMesh().size(), Zero),
@@ -405,6 +413,17 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         {
             keepParticle = reinsert(p);
             ++nReinserted_;
+            return true;
+        }
+        case interactionType::contact:
+        {
+            FatalErrorInFunction
+                << "The centre of particle " << p.id() << " reached the"
+                << " contact wall " << mesh_.boundaryMesh()[patchi].name()
+                << " at " << p.position() << " while it was tracked: its"
+                << " surface should have met the wall first. Lower"
+                << " maxDeltaT or raise subSteps so that a step moves a"
+                << " particle by less than its radius" << exit(FatalError);
             return true;
         }
         case interactionType::escape:

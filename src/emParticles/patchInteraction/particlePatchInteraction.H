@@ -31,6 +31,14 @@ Description
         number and mass deposited per face are accumulated in the fields
         depositedNumber and depositedMass (written with the fluid fields,
         boundary values on the patch; ParaView shows them on the patch).
+      - contact: the particle's surface meets the wall: a contact law
+        (overlap, Hertz or springDashpot, the pair laws' wall forms) and
+        optionally the stick/slip friction of Eqs. (5.5)-(5.8) act with
+        the wall as a partner of infinite mass at rest, at every iterate
+        of the particle step (wallInteraction.H; motion dynamic only).
+        The centre must never reach the wall: an iterate whose centre
+        lies on or behind a contact face rejects the step, and a centre
+        that reaches one while tracked stops the run.
 
 Usage
     In constant/<cloud>Properties:
@@ -42,6 +50,9 @@ Usage
         left        { type reinsert; neighbourPatch right; }
         right       { type reinsert; neighbourPatch left; }
         "bottom.*"  { type stick; }
+        floor       { type contact;
+                      law { model springDashpot; kn 1e4; e 0.9; }
+                      friction { Kf 0.01; muS 0.3; muD 0.2; } } // optional
     }
     \endverbatim
 
@@ -72,7 +83,10 @@ class particlePatchInteraction
 {
 public:
 
-    enum class interactionType { none, rebound, escape, stick, reinsert };
+    enum class interactionType
+    {
+        none, rebound, escape, stick, reinsert, contact
+    };
 
     //- A particle re-inserted in a parallel run, waiting for the processor
     //  that holds its new position
@@ -102,6 +116,10 @@ private:
 
         //- Per patch: restitution coefficient (rebound only)
         scalarList e_;
+
+        //- Per patch: the dictionary of a contact patch (else null),
+        //  read by wallInteraction
+        PtrList<dictionary> contact_;
 
         //- Per patch: the neighbour patch (reinsert only, else -1)
         labelList neighbour_;
@@ -184,6 +202,12 @@ public:
         label nReinserted() const
         {
             return nReinserted_;
+        }
+
+        //- The dictionary of contact patch patchi, or nullptr
+        const dictionary* contactDict(const label patchi) const
+        {
+            return contact_.set(patchi) ? &contact_[patchi] : nullptr;
         }
 
         //- Take the parallel re-insertions recorded since the last call

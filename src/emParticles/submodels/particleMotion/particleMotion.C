@@ -30,6 +30,17 @@ Foam::autoPtr<Foam::particleMotion> Foam::particleMotion::New
             << " is yes, but motion " << name << " has no forces to write:"
             << " it needs motion dynamic" << exit(FatalIOError);
     }
+    forAll(cloud.fluid.mesh().boundaryMesh(), patchi)
+    {
+        if (name != "dynamic" && cloud.patches.contactDict(patchi))
+        {
+            FatalIOErrorInFunction(cloudProperties)
+                << "Patch " << cloud.fluid.mesh().boundaryMesh()[patchi].name()
+                << " has type contact in " << cloudProperties.name()
+                << ", but motion " << name << " has no forces: contact"
+                << " walls need motion dynamic" << exit(FatalIOError);
+        }
+    }
     return selectModel
     (
         dictionaryConstructorTablePtr_, name, cloudProperties, "motion"

@@ -19,6 +19,15 @@ Description
 
         double normalForce(const emp::PairInput& pair) const;
 
+    and its form at a wall (the wall a partner of infinite mass and radius
+    at rest, kernels/wallContact.H; wallInteraction.H)
+
+        scalar wallNormalForce
+        (
+            const emp::WallSite& s, scalar R, scalar m,
+            const Eigen::Vector3d& v
+        ) const;
+
     and registers with addToRunTimeSelectionTable(contactLaw, Law,
     dictionary).
 
@@ -31,6 +40,7 @@ SourceFiles
 #define contactLaw_H
 
 #include "pairLaw.H"
+#include "wallContact.H"
 
 namespace Foam
 {
@@ -70,6 +80,16 @@ public:
     {
         return true;
     }
+
+    //- Magnitude of the normal force (repulsive positive) of a particle of
+    //  radius R, mass m and velocity v at the wall site s
+    virtual scalar wallNormalForce
+    (
+        const emp::WallSite& s,
+        const scalar R,
+        const scalar m,
+        const Eigen::Vector3d& v
+    ) const = 0;
 };
 
 

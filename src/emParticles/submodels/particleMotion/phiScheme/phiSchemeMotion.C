@@ -90,6 +90,10 @@ void Foam::phiSchemeMotion::linearize
     {
         F.Fexplicit += pairs_->force(i);
     }
+    if (walls_.valid())
+    {
+        F.Fexplicit += walls_->force(p, s.r, s.v);
+    }
     if (breakdown_.active())
     {
         breakdown_.record(i, forces_, {p, x, v, p.cell(), Uf}, pairs_.get());
@@ -136,7 +140,8 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             const scalar scale = max(trial.v.norm(), s_[i].v.norm());
             const scalar change = (trial.v - next_[i].v).norm();
             converged[i] =
-                change <= max(controls_.tolerance, roundOff(i, h))*scale;
+                (iter > 1 || !walls_.valid())
+             && change <= max(controls_.tolerance, roundOff(i, h))*scale;
             const scalar relative = change/max(scale, VSMALL);
             if (iter == 1)
             {
@@ -325,6 +330,10 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.particles
         )
     ),
+    walls_
+    (
+        wallInteraction::New(cloud.fluid.mesh(), cloud.patches, cloud.particles)
+    ),
     breakdown_
     (
         cloudProperties, forces_, pairs_.get(), controls_.scheme.phi,
@@ -346,6 +355,14 @@ Foam::phiSchemeMotion::phiSchemeMotion
             << "writeForces yes in " << cloudProperties.name()
             << " is available with integration { scheme phi; } only, not"
             << " with scheme exponential" << exit(FatalIOError);
+    }
+    if (breakdown_.enabled() && walls_.valid())
+    {
+        FatalIOErrorInFunction(cloudProperties)
+            << "writeForces yes in " << cloudProperties.name()
+            << " does not record the force of contact walls yet: use"
+            << " writeForces no with patches of type contact"
+            << exit(FatalIOError);
     }
 }
 
@@ -381,6 +398,10 @@ void Foam::phiSchemeMotion::beginStep()
 
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(time.value() - dt);
+    if (walls_.valid())
+    {
+        walls_->setSubStep(dt/controls_.subSteps);
+    }
     if (pairs_.valid())
     {
         pairs_->recordLaws(breakdown_.active());
@@ -427,6 +448,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     coupled1_.resize(n);
     stepCoupled_.assign(n, Eigen::Vector3d::Zero());
     report_ = iterationChange();
+    if (walls_.valid())
+    {
+        walls_->takeCrossings();
+    }
     report_.exactGyration =
         controls_.scheme.scheme == emp::StepScheme::type::exponential;
 
@@ -443,6 +468,11 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         {
             breakdown_.closeSubStep(s_);
         }
+    }
+    if (walls_.valid())
+    {
+        // A centre on or behind a contact wall: the step is rejected
+        report_.notConverged += walls_->takeCrossings();
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -531,6 +561,12 @@ void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
     {
         os  << "    ";
         pairs_->describe(os);
+        os  << nl;
+    }
+    if (walls_.valid())
+    {
+        os  << "    ";
+        walls_->describe(os);
         os  << nl;
     }
     wordList inactive(forces_.inactive());

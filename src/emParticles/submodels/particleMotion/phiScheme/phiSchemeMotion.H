@@ -49,6 +49,12 @@ Description
     cell the particle starts the step in; analytic fields at the iterate's
     own position.
 
+    Walls of type contact (wallInteraction.H) add their force at every
+    iterate's position and velocity, as the pair forces do; with them
+    every particle takes at least two iterates per sub-step (the first is
+    the start state), and an iterate whose centre reaches a contact wall
+    rejects the step.
+
 Usage
     In constant/<cloud>Properties:
     \verbatim
@@ -87,6 +93,7 @@ SourceFiles
 #include "particleMotion.H"
 #include "particleForceList.H"
 #include "pairInteraction.H"
+#include "wallInteraction.H"
 #include "stepScheme.H"
 #include "Enum.H"
 #include "forceBreakdown.H"
@@ -130,6 +137,9 @@ private:
 
         //- nullptr when the cloud names no pairInteractions
         autoPtr<pairInteraction> pairs_;
+
+        //- nullptr when no patch has type contact
+        autoPtr<wallInteraction> walls_;
 
         //- Each model's force over the steps that end at write times
         //  (writeForces; output only, filled as the forces are evaluated)

@@ -49,6 +49,18 @@ public:
         return emp::overlapContactForce(pair.d, pair.Ri, pair.Rj, coeffs_);
     }
 
+    //- Its form at a wall (kernels/wallContact.H)
+    virtual scalar wallNormalForce
+    (
+        const emp::WallSite& s,
+        const scalar R,
+        const scalar m,
+        const Eigen::Vector3d& v
+    ) const
+    {
+        return emp::overlapWallForce(s, R, coeffs_);
+    }
+
     virtual void describe(Ostream& os) const;
 };
 

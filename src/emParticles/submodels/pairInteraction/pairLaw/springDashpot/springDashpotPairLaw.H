@@ -57,6 +57,18 @@ public:
         );
     }
 
+    //- Its form at a wall (kernels/wallContact.H)
+    virtual scalar wallNormalForce
+    (
+        const emp::WallSite& s,
+        const scalar R,
+        const scalar m,
+        const Eigen::Vector3d& v
+    ) const
+    {
+        return emp::springDashpotWallForce(s, v, m, coeffs_);
+    }
+
     virtual void describe(Ostream& os) const;
 };
 
