@@ -46,6 +46,9 @@ struct scene
     //- Closed form of the final speed of particle 0 (a single-particle
     //  scene), and its tolerance; negative: none
     double finalSpeed, finalTol;
+
+    //- The walls' patch interaction (empty: rebound, e = 1)
+    std::string walls;
 };
 
 std::string str(const double x)
@@ -209,6 +212,52 @@ const std::vector<scene>& scenes()
                 27, std::sqrt(27.0)*0.05*std::sqrt(3.0), -1, 0
             });
         }
+        // A magnetizable particle (R 5 mm, 5000 kg/m^3, gamma -100, so
+        // drawn towards stronger field) released at rest 0.2 m from a
+        // dipole of 100 A m^2 that lies 0.1 m behind the floor, on its
+        // axis; the floor a spring-dashpot contact wall (kn 1e6, e 0.8).
+        // Energy: gamma B.B is the potential, the contact only stores or
+        // dissipates, so the speed is bounded by sqrt(2 |gamma| (B.B(z_c)
+        // - B.B(z_0))/m), z_c the closest the centre gets: the surface at
+        // the wall with an overlap below R/2 (the law's largest overlap
+        // at the bound's speed is 0.05 R), B.B = (mu0/4pi 2 m_d/r^3)^2 on
+        // the axis. At every dt from 1e-3 to 2e-2
+        {
+            const double pi = 3.14159265358979323846;
+            const double R = 5e-3, m = 5000*4.0/3.0*pi*R*R*R, gamma = 100;
+            const auto BB = [](const double r)
+            {
+                const double B = 1e-7*2*100/(r*r*r);
+                return B*B;
+            };
+            const double bound =
+                std::sqrt(2*gamma*(BB(0.1 + R/2) - BB(0.2))/m);
+            for (const std::string dt : {"1e-3", "5e-3", "1e-2", "2e-2"})
+            {
+                std::string tag = "dipoleWall_dt" + dt;
+                for (char& c : tag)
+                {
+                    if (c == '-')
+                    {
+                        c = 'm';
+                    }
+                }
+                t.push_back
+                ({
+                    tag, "0.3", dt, "",
+                    "{ position (1 0.5 0.1); U (0 0 0); }",
+                    "radius 5e-3; density 5000; charge 0; gamma -100;"
+                    " species 1;",
+                    "integration { phi 0.5; tolerance 1e-10;"
+                    " maxIterations 50; }\nforces { magnetization {} }\n"
+                    "magneticField { type dipole; moment (0 0 100);"
+                    " origin (1 0.5 -0.1); }\n",
+                    1, bound, -1, 0,
+                    "walls { type contact; law { model springDashpot;"
+                    " kn 1e6; e 0.8; } }"
+                });
+            }
+        }
         return t;
     }();
     return table;
@@ -249,7 +298,8 @@ TEST_P(hardScene, staysBounded)
             {"constant/emCloudProperties", {"dictionary",
                 cloudProperties
                 (
-                    "dynamic", s.particles, "walls { type rebound; e 1; }",
+                    "dynamic", s.particles,
+                    s.walls.empty() ? "walls { type rebound; e 1; }" : s.walls,
                     s.defaults
                 )
               + s.cloud}}
@@ -276,6 +326,9 @@ TEST_P(hardScene, staysBounded)
             );
         }
     }
+    std::cout << "    " << s.name << ": largest velocity component "
+        << largest << " m/s, bound " << s.speedBound << ", " << rows.size()
+        << " steps\n";
     EXPECT_LE(largest, s.speedBound);
     if (s.finalSpeed >= 0)
     {
