@@ -465,6 +465,80 @@ TEST(restart, tangentialSpringHistoryRestartsExactly)
 }
 
 
+//- The restart case with contact walls (spring-dashpot, the paper's
+//  friction) and two more particles pressed onto the wall y = 0 by the
+//  field (charge -5 C in E_y = 0.5 V/m: 2.5 N, 2.1 kg), one beside the
+//  processor boundary x = 1 of the 2-rank decomposition
+caseFiles wallFiles(const std::string& endTime)
+{
+    caseFiles f
+    (
+        files
+        (
+            endTime,
+            "walls { type contact; law { model springDashpot; kn 1e4;"
+            " e 0.7; } friction { Kf 10; muS 0.3; muD 0.2; } }"
+        )
+    );
+    std::string& cloud = f["constant/emCloudProperties"].second;
+    cloud.insert
+    (
+        cloud.find("particles (\n") + 12,
+        "  { position (0.5 0.0805 0.5); U (0.1 0 0); charge -5; }\n"
+        "  { position (0.995 0.0805 0.3); U (0.05 0 0); charge -5; }\n"
+    );
+    return f;
+}
+
+
+// Contact walls keep no state of their own across steps: a run with two
+// particles pressed onto a contact wall (they touch it from t = 0.03 s
+// on and rest on it, overlap about 2.5e-4 m, while the field turns them,
+// through the write time 0.2), stopped at 0.2 and restarted, equals the
+// continuous run as above, in serial and on 2 ranks (one pressed
+// particle 5 mm from the processor boundary, its wall faces on both
+// sides): every particle and field at 0.6 to 1e-12 of its largest value,
+// every step's t, dt, K, w to 1e-10.
+TEST(restart, contactWallRestartsExactly)
+{
+    for (const int nProcs : {1, 2})
+    {
+        const std::string tag = std::to_string(nProcs);
+        testCase a("restartWallContinuous" + tag, wallFiles("0.6"));
+        testCase b("restartWallRestarted" + tag, wallFiles("0.2"));
+        const std::string solver =
+            nProcs == 1
+          ? "emParticleFoam"
+          : "mpirun --allow-run-as-root --oversubscribe -np 2"
+            " emParticleFoam -parallel";
+        if (nProcs == 1)
+        {
+            ASSERT_EQ(runInCase(a.dir(), solver), 0)
+                << fileText(a.dir()/"log.test");
+            ASSERT_EQ(runInCase(b.dir(), solver), 0)
+                << fileText(b.dir()/"log.test");
+        }
+        else
+        {
+            ASSERT_EQ(runParallel(a.dir(), 2), 0)
+                << fileText(a.dir()/"log.test");
+            ASSERT_EQ(runParallel(b.dir(), 2), 0)
+                << fileText(b.dir()/"log.test");
+        }
+        setEndTime(b.dir(), "0.6");
+        ASSERT_EQ(runInCase(b.dir(), solver), 0)
+            << fileText(b.dir()/"log.test");
+        for (const std::string proc : nProcs == 1
+            ? std::vector<std::string>{""}
+            : std::vector<std::string>{"processor0", "processor1"})
+        {
+            expectSameRun(a.dir(), b.dir(), proc, "0.6");
+        }
+        expectSameSeries(series(a.dir(), "0"), series(b.dir(), "0.2"), 0.2);
+    }
+}
+
+
 // The contact history is keyed by particle id: a time whose particles
 // share an id (here the id field edited so that two read 0) is refused
 // with a message naming the id, not run with mixed-up contacts.
