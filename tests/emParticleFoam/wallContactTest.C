@@ -313,4 +313,66 @@ TEST(wallContact, concaveEdgeOfTwoWalls)
 }
 
 
+// A particle at 10 m/s, 0.01 m from the floor, at dt 0.01 s: the first
+// iterate of the first step puts its centre 0.09 m behind the wall. That
+// iterate fails (no field is taken there in an accepted step): the step
+// is rejected and retried with a smaller dt until the particle iteration
+// converges (restarts counted in the time series), and the particle
+// leaves the floor upwards, no faster than it came and no slower than
+// e = 0.9 allows less a tenth: the steps the control chose, about 1e-3 s,
+// resolve the 2.3e-3 s contact coarsely (omega h about 1.4; measured
+// 9.44 m/s, 30 restarts in 15 steps).
+TEST(wallContact, centreBehindTheWallRejectsTheStep)
+{
+    testCase tc
+    (
+        "wallCrossing",
+        {
+            {"system/controlDict", controlDictFile("0.05", "0.01")},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-2; rho 1000; flow prescribed;\n"}},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+                "boundaryField { left { type cyclic; } right { type cyclic; }"
+                " walls { type slip; } }"}},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (1.1 0.5 " + str(R + 0.01) + "); U (0 0 -10); }",
+                    "walls { type contact; law { model springDashpot; kn 1e6;"
+                    " e 0.9; } }",
+                    "radius " + str(R) + "; density " + str(rho)
+                  + "; charge 0; gamma 0; species 1;"
+                )
+              + "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+                "forces {}\n"}}
+        }
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+        << fileText(tc.dir()/"log.test");
+    const auto rows = timeSeries(tc.dir());
+    ASSERT_FALSE(rows.empty());
+    double restarts = 0;
+    for (const auto& row : rows)
+    {
+        restarts += row[4];
+        EXPECT_EQ(row[17], 1);
+    }
+    const double vz = rows.back()[7];
+    std::cout << "    " << rows.size() << " steps, " << restarts
+        << " restarts, final vz " << vz << " m/s, first dt " << rows[0][1]
+        << "\n";
+    EXPECT_GE(restarts, 1);
+    EXPECT_NE
+    (
+        fileText(tc.dir()/"log.test").find("behind a contact wall"),
+        std::string::npos
+    ) << "the steps were not rejected for the centre behind the wall";
+    EXPECT_GT(vz, 0.9*9);
+    EXPECT_LT(vz, 10);
+}
+
+
 // ************************************************************************* //

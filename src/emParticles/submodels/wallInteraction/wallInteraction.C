@@ -161,7 +161,8 @@ Foam::wallInteraction::wallInteraction
     facePatch_(),
     faceNormal_(),
     bins_(),
-    crossings_(0)
+    crossings_(0),
+    warned_(false)
 {
     readLaws(mesh, patches);
     gatherFaces(mesh, 1.2*Rmax);
@@ -269,8 +270,15 @@ Eigen::Vector3d Foam::wallInteraction::force
 
 Foam::label Foam::wallInteraction::takeCrossings()
 {
-    const label n = crossings_;
+    const label n = returnReduce(crossings_, sumOp<label>());
     crossings_ = 0;
+    if (n && !warned_)
+    {
+        warned_ = true;
+        Info<< "Warning: an iterate put a particle's centre on or behind a"
+            << " contact wall (" << n << " iterates): the step is rejected"
+            << " and retried with a smaller dt (this warning once)" << nl;
+    }
     return n;
 }
 

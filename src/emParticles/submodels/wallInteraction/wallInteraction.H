@@ -98,6 +98,9 @@ class wallInteraction
         //- Iterates found with the centre on or behind a contact face
         mutable label crossings_;
 
+        //- Has the log been told of a failed iterate?
+        bool warned_;
+
 
     // Private Member Functions
 
@@ -155,7 +158,14 @@ public:
             const scalar R
         ) const;
 
-        //- Failed iterates on this processor since the last call
+        //- Forget the failed iterates counted so far (a solve begins)
+        void clearCrossings()
+        {
+            crossings_ = 0;
+        }
+
+        //- Failed iterates since the last call (all processors: called
+        //  by all); the first time there are some, a warning in the log
         label takeCrossings();
 
         void describe(Ostream& os) const;

@@ -450,7 +450,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     report_ = iterationChange();
     if (walls_.valid())
     {
-        walls_->takeCrossings();
+        walls_->clearCrossings();
     }
     report_.exactGyration =
         controls_.scheme.scheme == emp::StepScheme::type::exponential;
@@ -468,11 +468,6 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         {
             breakdown_.closeSubStep(s_);
         }
-    }
-    if (walls_.valid())
-    {
-        // A centre on or behind a contact wall: the step is rejected
-        report_.notConverged += walls_->takeCrossings();
     }
 
     // Change from the previous iterate (iterate 0: the state at t)
@@ -492,6 +487,11 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     reduce(report_.magnitude, sumOp<scalar>());
     reduce(report_.stepRatio, minOp<scalar>());
     reduce(report_.notConverged, sumOp<label>());
+    if (walls_.valid())
+    {
+        // A centre on or behind a contact wall: the step is rejected
+        report_.notConverged += walls_->takeCrossings();
+    }
     reduce(report_.iterations, maxOp<label>());
     reduce(report_.omegaH, maxOp<scalar>());
     reduce(report_.hOverTau, maxOp<scalar>());
