@@ -325,6 +325,32 @@ TEST(restart, parallelRestartEqualsContinuousRun)
 }
 
 
+//- The solver's command on nProcs ranks (1: serial)
+std::string solverCommand(const int nProcs)
+{
+    return
+        nProcs == 1
+      ? "emParticleFoam"
+      : "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(nProcs)
+      + " emParticleFoam -parallel";
+}
+
+
+//- Run the continuous case a and the first part of the restarted case b,
+//  on nProcs ranks (decomposed first when in parallel)
+void runBoth(const testCase& a, const testCase& b, const int nProcs)
+{
+    for (const testCase* tc : {&a, &b})
+    {
+        const int status =
+            nProcs == 1
+          ? runInCase(tc->dir(), solverCommand(1))
+          : runParallel(tc->dir(), nProcs);
+        ASSERT_EQ(status, 0) << fileText(tc->dir()/"log.test");
+    }
+}
+
+
 //- The restart case with the tangential spring for friction
 caseFiles springFiles(const std::string& endTime)
 {
@@ -382,25 +408,9 @@ TEST(restart, tangentialSpringHistoryRestartsExactly)
         const std::string tag = std::to_string(nProcs);
         testCase a("restartSpringContinuous" + tag, springFiles("0.6"));
         testCase b("restartSpringRestarted" + tag, springFiles("0.2"));
-        const std::string solver =
-            nProcs == 1
-          ? "emParticleFoam"
-          : "mpirun --allow-run-as-root --oversubscribe -np 2"
-            " emParticleFoam -parallel";
-        if (nProcs == 1)
-        {
-            ASSERT_EQ(runInCase(a.dir(), solver), 0)
-                << fileText(a.dir()/"log.test");
-            ASSERT_EQ(runInCase(b.dir(), solver), 0)
-                << fileText(b.dir()/"log.test");
-        }
-        else
-        {
-            ASSERT_EQ(runParallel(a.dir(), 2), 0)
-                << fileText(a.dir()/"log.test");
-            ASSERT_EQ(runParallel(b.dir(), 2), 0)
-                << fileText(b.dir()/"log.test");
-        }
+        const std::string solver = solverCommand(nProcs);
+        runBoth(a, b, nProcs);
+        ASSERT_FALSE(HasFatalFailure());
         const Foam::fileName sub(nProcs == 1 ? "" : "processor0");
         const Foam::fileName history
         (
@@ -492,13 +502,13 @@ caseFiles wallFiles(const std::string& endTime)
 
 
 // Contact walls keep no state of their own across steps: a run with two
-// particles pressed onto a contact wall (they touch it from t = 0.03 s
-// on and rest on it, overlap about 2.5e-4 m, while the field turns them,
-// through the write time 0.2), stopped at 0.2 and restarted, equals the
-// continuous run as above, in serial and on 2 ranks (one pressed
-// particle 5 mm from the processor boundary, its wall faces on both
-// sides): every particle and field at 0.6 to 1e-12 of its largest value,
-// every step's t, dt, K, w to 1e-10.
+// particles pressed onto a contact wall (in contact at the write time
+// 0.2: overlaps 6.3e-5 and 4.9e-5 m, read from a run's positions; the
+// second, started 5 mm before the processor boundary x = 1 of the 2-rank
+// run, slides across it along the wall to x = 1.02), stopped at 0.2 and
+// restarted, equals the continuous run as above, in serial and on 2
+// ranks: every particle and field at 0.6 to 1e-12 of its largest value,
+// every step's t, dt, K, w to 1e-10 (measured: 0 for all).
 TEST(restart, contactWallRestartsExactly)
 {
     for (const int nProcs : {1, 2})
@@ -506,25 +516,9 @@ TEST(restart, contactWallRestartsExactly)
         const std::string tag = std::to_string(nProcs);
         testCase a("restartWallContinuous" + tag, wallFiles("0.6"));
         testCase b("restartWallRestarted" + tag, wallFiles("0.2"));
-        const std::string solver =
-            nProcs == 1
-          ? "emParticleFoam"
-          : "mpirun --allow-run-as-root --oversubscribe -np 2"
-            " emParticleFoam -parallel";
-        if (nProcs == 1)
-        {
-            ASSERT_EQ(runInCase(a.dir(), solver), 0)
-                << fileText(a.dir()/"log.test");
-            ASSERT_EQ(runInCase(b.dir(), solver), 0)
-                << fileText(b.dir()/"log.test");
-        }
-        else
-        {
-            ASSERT_EQ(runParallel(a.dir(), 2), 0)
-                << fileText(a.dir()/"log.test");
-            ASSERT_EQ(runParallel(b.dir(), 2), 0)
-                << fileText(b.dir()/"log.test");
-        }
+        const std::string solver = solverCommand(nProcs);
+        runBoth(a, b, nProcs);
+        ASSERT_FALSE(HasFatalFailure());
         setEndTime(b.dir(), "0.6");
         ASSERT_EQ(runInCase(b.dir(), solver), 0)
             << fileText(b.dir()/"log.test");

@@ -196,6 +196,21 @@ std::pair<std::string, std::string> emptest::fvSolutionFile
 }
 
 
+std::map<std::string, std::pair<std::string, std::string>>
+emptest::stillFluidFiles(const std::string& nu)
+{
+    return
+    {
+        {"constant/transportProperties", {"dictionary",
+            "nu " + nu + "; rho 1000; flow prescribed;\n"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type slip; } }"}}
+    };
+}
+
+
 std::string emptest::cloudProperties
 (
     const std::string& motion,

@@ -104,6 +104,13 @@ std::pair<std::string, std::string> fvSolutionFile
     const std::string& staggered
 );
 
+//- A prescribed fluid at rest of viscosity nu (constant/transportProperties,
+//  rho 1000) and its 0/U (the box's cyclic x pair, slip walls), by path
+std::map<std::string, std::pair<std::string, std::string>> stillFluidFiles
+(
+    const std::string& nu
+);
+
 //- The emCloudProperties body for the given motion, particles and walls
 std::string cloudProperties
 (

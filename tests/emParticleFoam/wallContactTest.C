@@ -103,34 +103,27 @@ std::vector<impact> run
 )
 {
     const int nSub = 5;
-    testCase tc
-    (
-        name,
-        {
-            {"system/blockMeshDict", tiltedBox(slope)},
-            {"system/controlDict", controlDictFile(str(endTime), str(nSub*h))},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000; flow prescribed;\n"}},
-            {"0/U", {"volVectorField",
-                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                "boundaryField { left { type cyclic; } right { type cyclic; }"
-                " walls { type slip; } }"}},
-            {"constant/emCloudProperties", {"dictionary",
-                cloudProperties
-                (
-                    "dynamic",
-                    "{ position " + vec(x0) + "; U " + vec(U0) + "; }",
-                    "walls { type contact; law { " + law + " } }",
-                    "radius " + str(R) + "; density " + str(rho)
-                  + "; specificCharge " + str(g) + "; gamma 0; species 1;"
-                )
-              + "integration { phi 0.5; tolerance 1e-14; maxIterations 100;"
-                " subSteps " + std::to_string(nSub) + "; }\n"
-                "forces { lorentz {} }\n"
-                "electricField { type uniform; value constant " + vec(pull)
-              + "; }\n"}}
-        }
-    );
+    auto files = stillFluidFiles("1e-2");
+    files.insert
+    ({
+        {"system/blockMeshDict", tiltedBox(slope)},
+        {"system/controlDict", controlDictFile(str(endTime), str(nSub*h))},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position " + vec(x0) + "; U " + vec(U0) + "; }",
+                "walls { type contact; law { " + law + " } }",
+                "radius " + str(R) + "; density " + str(rho)
+              + "; specificCharge " + str(g) + "; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100;"
+            " subSteps " + std::to_string(nSub) + "; }\n"
+            "forces { lorentz {} }\n"
+            "electricField { type uniform; value constant " + vec(pull)
+          + "; }\n"}}
+    });
+    testCase tc(name, files);
     foamCase c(tc.dir());
     Foam::emParticleCloud cloud(c.fluid);
 
@@ -212,7 +205,7 @@ double touchSpeed(const double s)
 // faces share. Spring-dashpot kn 1e4 N/m, e 0.9: the overlap is a damped
 // oscillator of m_eff = m (the wall's mass infinite), the normal velocity
 // leaves at -e times its arrival, the largest overlap is the closed form
-// (u/omega_n) exp(-zeta acos(zeta)/sqrt(1 - zeta^2)) = 6.87e-4 m. Were
+// (u/omega_n) exp(-zeta acos(zeta)/sqrt(1 - zeta^2)) = 6.94e-4 m. Were
 // the contact counted once per face (four), the overlap would be half.
 // Tolerances: e to 2e-3 (the constant force shifts the oscillator by
 // m g/k_n = 5e-7 m, 7e-4 of the overlap; velocities sampled at fluid
@@ -324,32 +317,25 @@ TEST(wallContact, concaveEdgeOfTwoWalls)
 // 9.44 m/s, 30 restarts in 15 steps).
 TEST(wallContact, centreBehindTheWallRejectsTheStep)
 {
-    testCase tc
-    (
-        "wallCrossing",
-        {
-            {"system/controlDict", controlDictFile("0.05", "0.01")},
-            {"system/fvSolution", fvSolutionFile("")},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000; flow prescribed;\n"}},
-            {"0/U", {"volVectorField",
-                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                "boundaryField { left { type cyclic; } right { type cyclic; }"
-                " walls { type slip; } }"}},
-            {"constant/emCloudProperties", {"dictionary",
-                cloudProperties
-                (
-                    "dynamic",
-                    "{ position (1.1 0.5 " + str(R + 0.01) + "); U (0 0 -10); }",
-                    "walls { type contact; law { model springDashpot; kn 1e6;"
-                    " e 0.9; } }",
-                    "radius " + str(R) + "; density " + str(rho)
-                  + "; charge 0; gamma 0; species 1;"
-                )
-              + "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
-                "forces {}\n"}}
-        }
-    );
+    auto files = stillFluidFiles("1e-2");
+    files.insert
+    ({
+        {"system/controlDict", controlDictFile("0.05", "0.01")},
+        {"system/fvSolution", fvSolutionFile("")},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position (1.1 0.5 " + str(R + 0.01) + "); U (0 0 -10); }",
+                "walls { type contact; law { model springDashpot; kn 1e6;"
+                " e 0.9; } }",
+                "radius " + str(R) + "; density " + str(rho)
+              + "; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+            "forces {}\n"}}
+    });
+    testCase tc("wallCrossing", files);
     ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
         << fileText(tc.dir()/"log.test");
     const auto rows = timeSeries(tc.dir());
