@@ -681,6 +681,8 @@ const std::vector<malformedInput> malformedInputs
         "coupling oneWay; writeForces yes;"}, {cloud, walls,
         "walls { type contact; law { model Hertz; Estar 1e7; } }"}},
         {CP, "writeForces", "contact"}},
+    box("stickAtUnknown", cloud, walls, "walls { type stick; at middle; }",
+        {CP + ".patchInteraction.walls", "'at'", "middle", "surface"}),
     box("escapeKey", cloud, "type rebound;", "type escape;",
         {CP + ".patchInteraction.walls", "'e'"}),
     box("stickKey", cloud, "type rebound;", "type stick;",

@@ -306,6 +306,54 @@ TEST(wallContact, concaveEdgeOfTwoWalls)
 }
 
 
+// 'type stick; at surface;': the particle of the drops above, 0.01 m
+// above the floor at 0.1 m/s under g = 0.01 m/s^2, deposits at the end of
+// the step in which its surface first touches the floor, t_touch =
+// (sqrt(u0^2 + 2 g s) - u0)/g = 0.0995 s (dt 1e-3; at its centre it would
+// reach the floor only at 0.55 s): the cloud loses it in the step that
+// ends in [t_touch, t_touch + dt], and the floor has one deposit of its
+// mass, on one face.
+TEST(wallContact, stickAtTheSurface)
+{
+    auto files = stillFluidFiles("1e-2");
+    files.insert
+    ({
+        {"system/controlDict", controlDictFile("0.2", "1e-3")},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position (1.1 0.5 " + str(R + 0.01) + "); U (0 0 -0.1); }",
+                "walls { type stick; at surface; }",
+                "radius " + str(R) + "; density " + str(rho)
+              + "; specificCharge " + str(g) + "; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100; }\n"
+            "forces { lorentz {} }\n"
+            "electricField { type uniform; value constant (0 0 -1); }\n"}}
+    });
+    testCase tc("wallStickAtSurface", files);
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    double tGone = -1;
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+        cloud.evolve();
+        if (cloud.size() == 0 && tGone < 0)
+        {
+            tGone = c.runTime.value();
+        }
+    }
+    const double tTouch = (touchSpeed(0.01) - u0)/g;
+    std::cout << "    deposited at t = " << tGone << " s (touch at " << tTouch
+        << " s)\n";
+    EXPECT_GE(tGone, tTouch);
+    EXPECT_LE(tGone, tTouch + 1e-3 + 1e-12);
+    EXPECT_EQ(cloud.patchInteraction().nDeposited(), 1);
+}
+
+
 // A particle at 10 m/s, 0.01 m from the floor, at dt 0.01 s: the first
 // iterate of the first step puts its centre 0.09 m behind the wall. That
 // iterate fails (no field is taken there in an accepted step): the step

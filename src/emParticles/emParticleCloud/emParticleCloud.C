@@ -191,6 +191,7 @@ void Foam::emParticleCloud::endStep()
     {
         reinsertPending(*this, patchInteraction_, dt);
     }
+    patchInteraction_.depositAtSurface(*this);
     functions_->postMove();
 }
 

@@ -18,6 +18,9 @@
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "HashSet.H"
+#include "eigenVector.H"
+#include "gatherAll.H"
+#include "labelVector.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -29,6 +32,14 @@ Foam::particlePatchInteraction::interactionTypeNames
     { interactionType::stick, "stick" },
     { interactionType::reinsert, "reinsert" },
     { interactionType::contact, "contact" },
+});
+
+
+const Foam::Enum<Foam::particlePatchInteraction::stickAt>
+Foam::particlePatchInteraction::stickAtNames
+({
+    { stickAt::centre, "centre" },
+    { stickAt::surface, "surface" },
 });
 
 
@@ -61,6 +72,18 @@ void Foam::particlePatchInteraction::readPatch
     {
         checkKeys(dict, {"type", "neighbourPatch"});
         readReinsert(patchi, dict);
+    }
+    else if (type_[patchi] == interactionType::stick)
+    {
+        checkKeys(dict, {"type", "at"});
+        if
+        (
+            readChoice(dict, "at", stickAtNames, stickAt::centre)
+         == stickAt::surface
+        )
+        {
+            stickAtSurface_.append(patchi);
+        }
     }
     else if (type_[patchi] == interactionType::contact)
     {
@@ -244,6 +267,18 @@ Foam::volScalarField Foam::particlePatchInteraction::depositField
         dimensionedScalar(dims, Zero),
         calculatedFvPatchScalarField::typeName
     );
+}
+
+
+void Foam::particlePatchInteraction::deposit
+(
+    const label patchi,
+    const label facei,
+    const scalar m
+)
+{
+    depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
+    depositedMass_.boundaryFieldRef()[patchi][facei] += m;
 }
 
 
@@ -434,15 +469,78 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::stick:
         {
-            const label facei =
-                p.face() - mesh_.boundaryMesh()[patchi].start();
-            depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
-            depositedMass_.boundaryFieldRef()[patchi][facei] += p.mass();
+            deposit
+            (
+                patchi, p.face() - mesh_.boundaryMesh()[patchi].start(),
+                p.mass()
+            );
             keepParticle = false;
             return true;
         }
     }
     return false;
+}
+
+
+void Foam::particlePatchInteraction::depositAtSurface
+(
+    Cloud<emParticle>& particles
+)
+{
+    if (stickAtSurface_.empty())
+    {
+        return;
+    }
+    if (!stickFaces_.valid())
+    {
+        scalar Rmax = 0;
+        for (const emParticle& p : particles)
+        {
+            Rmax = max(Rmax, p.R());
+        }
+        reduce(Rmax, maxOp<scalar>());
+        stickFaces_.reset(new wallFaces(mesh_, stickAtSurface_, Rmax));
+    }
+
+    // Each deposit as (processor, patch, face, mass), for the processor
+    // that holds the face
+    DynamicList<emParticle*> caught;
+    DynamicList<labelVector> where;
+    DynamicList<scalar> mass;
+    for (emParticle& p : particles)
+    {
+        const std::vector<emp::WallSite> sites =
+            stickFaces_->sites(toEigen(p.position()), p.R());
+        if (sites.empty())
+        {
+            continue;
+        }
+        const int f = sites.front().face;
+        caught.append(&p);
+        where.append
+        (
+            labelVector
+            (
+                stickFaces_->proc(f), stickAtSurface_[stickFaces_->patch(f)],
+                stickFaces_->patchFace(f)
+            )
+        );
+        mass.append(p.mass());
+    }
+    for (emParticle* p : caught)
+    {
+        particles.deleteParticle(*p);
+    }
+    label offset;
+    const List<labelVector> allWhere(allGather(where, offset));
+    const scalarList allMass(allGather(mass, offset));
+    forAll(allWhere, k)
+    {
+        if (allWhere[k].x() == Pstream::myProcNo())
+        {
+            deposit(allWhere[k].y(), allWhere[k].z(), allMass[k]);
+        }
+    }
 }
 
 

@@ -31,6 +31,12 @@ Description
         number and mass deposited per face are accumulated in the fields
         depositedNumber and depositedMass (written with the fluid fields,
         boundary values on the patch; ParaView shows them on the patch).
+        With 'at surface;' it deposits at the end of the first step after
+        which its surface touches the patch (on the face nearest to its
+        centre, found as contact walls find theirs, wallFaces.H, also on
+        another processor's face), else ('at centre;', the default) when
+        its centre reaches the patch (also with 'at surface', if a step
+        carries the centre there).
       - contact: the particle's surface meets the wall: a contact law
         (overlap, Hertz or springDashpot, the pair laws' wall forms) and
         optionally the stick/slip friction of Eqs. (5.5)-(5.8) act with
@@ -49,7 +55,8 @@ Usage
         outlet      { type escape; }
         left        { type reinsert; neighbourPatch right; }
         right       { type reinsert; neighbourPatch left; }
-        "bottom.*"  { type stick; }
+        "bottom.*"  { type stick; }             // at centre (default)
+        top         { type stick; at surface; }
         floor       { type contact;
                       law { model springDashpot; kn 1e4; e 0.9; }
                       friction { Kf 0.01; muS 0.3; muD 0.2; } } // optional
@@ -69,6 +76,8 @@ SourceFiles
 #include "Enum.H"
 #include "DynamicList.H"
 #include "particleProperties.H"
+#include "wallFaces.H"
+#include "Cloud.H"
 
 namespace Foam
 {
@@ -104,6 +113,11 @@ public:
 
     static const Enum<interactionType> interactionTypeNames;
 
+    //- Where a stick patch catches a particle
+    enum class stickAt { centre, surface };
+
+    static const Enum<stickAt> stickAtNames;
+
 
 private:
 
@@ -120,6 +134,11 @@ private:
         //- Per patch: the dictionary of a contact patch (else null),
         //  read by wallInteraction
         PtrList<dictionary> contact_;
+
+        //- The stick patches that catch a particle at its surface, and
+        //  their faces (built at the first step)
+        DynamicList<label> stickAtSurface_;
+        autoPtr<wallFaces> stickFaces_;
 
         //- Per patch: the neighbour patch (reinsert only, else -1)
         labelList neighbour_;
@@ -181,6 +200,9 @@ private:
 
         volScalarField depositField(const word& name, const dimensionSet&);
 
+        //- Count a particle of mass m deposited on face facei of patchi
+        void deposit(const label patchi, const label facei, const scalar m);
+
 
 public:
 
@@ -189,6 +211,10 @@ public:
 
 
     // Member Functions
+
+        //- Deposit the particles whose surface touches a stick patch with
+        //  'at surface' (after the step's move; called on every processor)
+        void depositAtSurface(Cloud<emParticle>& particles);
 
         //- Apply the interaction of the particle's current patch.
         //  Returns false when OpenFOAM's own handling is to be used.

@@ -6,7 +6,6 @@
 
 #include "wallInteraction.H"
 #include "eigenVector.H"
-#include "gatherAll.H"
 #include "checkedRead.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -56,94 +55,6 @@ void Foam::wallInteraction::readLaws
 }
 
 
-void Foam::wallInteraction::gatherFaces
-(
-    const fvMesh& mesh,
-    const scalar reach
-)
-{
-    // Every processor's contact faces, as vertex lists, with their patch
-    DynamicList<pointField> vertices;
-    DynamicList<label> patchOf;
-    forAll(wallPatches_, k)
-    {
-        const polyPatch& pp = mesh.boundaryMesh()[wallPatches_[k]];
-        const pointField& pts = mesh.points();
-        for (const face& f : pp)
-        {
-            vertices.append(f.points(pts));
-            patchOf.append(k);
-        }
-    }
-    label offset;
-    const List<pointField> allVertices(allGather(vertices, offset));
-    const labelList allPatch(allGather(patchOf, offset));
-
-    // ... those within reach of this processor's mesh
-    boundBox mine(mesh.points(), false);
-    mine.min() -= vector::uniform(reach);
-    mine.max() += vector::uniform(reach);
-    bins_.reset
-    (
-        new emp::WallFaceBins(toEigen(mine.min()), toEigen(mine.max()), reach)
-    );
-    forAll(allVertices, facei)
-    {
-        const boundBox fb(allVertices[facei], false);
-        if (!fb.overlaps(mine))
-        {
-            continue;
-        }
-        std::vector<Eigen::Vector3d> f;
-        for (const point& p : allVertices[facei])
-        {
-            f.push_back(toEigen(p));
-        }
-        face labels(identity(allVertices[facei].size()));
-        const vector n = labels.unitNormal(allVertices[facei]);
-        bins_->insert(int(faces_.size()), toEigen(fb.min()), toEigen(fb.max()));
-        faces_.push_back(f);
-        facePatch_.push_back(allPatch[facei]);
-        faceNormal_.push_back(toEigen(n));
-    }
-}
-
-
-bool Foam::wallInteraction::behindWall
-(
-    const Eigen::Vector3d& x,
-    const std::vector<emp::WallCandidate>& near
-) const
-{
-    // The nearest point of the wall and the faces that hold it: the
-    // centre is inside when it sees one of them from its inner side
-    double dMin = GREAT;
-    for (const emp::WallCandidate& c : near)
-    {
-        dMin = min(dMin, (c.point - x).norm());
-    }
-    if (near.empty())
-    {
-        return false;
-    }
-    if (dMin == 0)
-    {
-        return true;
-    }
-    const double tol = 1e-9*dMin + 1e-15*x.norm();
-    double facing = -GREAT;
-    for (const emp::WallCandidate& c : near)
-    {
-        const Eigen::Vector3d r = c.point - x;
-        if (r.norm() <= dMin + tol)
-        {
-            facing = max(facing, r.dot(faceNormal_[c.face])/r.norm());
-        }
-    }
-    return facing <= 0;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::wallInteraction::wallInteraction
@@ -158,14 +69,11 @@ Foam::wallInteraction::wallInteraction
     wallPatches_(),
     names_(),
     faces_(),
-    facePatch_(),
-    faceNormal_(),
-    bins_(),
     crossings_(0),
     warned_(false)
 {
     readLaws(mesh, patches);
-    gatherFaces(mesh, 1.2*Rmax);
+    faces_.reset(new wallFaces(mesh, wallPatches_, Rmax));
 }
 
 
@@ -209,21 +117,6 @@ void Foam::wallInteraction::setSubStep(const scalar h)
 }
 
 
-std::vector<emp::WallSite> Foam::wallInteraction::sites
-(
-    const Eigen::Vector3d& x,
-    const scalar R
-) const
-{
-    std::vector<emp::WallCandidate> near;
-    for (const int f : bins_->faces(x))
-    {
-        near.push_back({emp::nearestPointOnFace(x, faces_[f]), f});
-    }
-    return emp::wallSites(x, R, near);
-}
-
-
 Eigen::Vector3d Foam::wallInteraction::force
 (
     const emParticle& p,
@@ -231,12 +124,8 @@ Eigen::Vector3d Foam::wallInteraction::force
     const Eigen::Vector3d& v
 ) const
 {
-    std::vector<emp::WallCandidate> near;
-    for (const int f : bins_->faces(x))
-    {
-        near.push_back({emp::nearestPointOnFace(x, faces_[f]), f});
-    }
-    if (behindWall(x, near))
+    const std::vector<emp::WallCandidate> near(faces_->near(x));
+    if (faces_->behind(x, near))
     {
         ++crossings_;
         return Eigen::Vector3d::Zero();
@@ -246,7 +135,7 @@ Eigen::Vector3d Foam::wallInteraction::force
     Eigen::Vector3d F = Eigen::Vector3d::Zero();
     for (const emp::WallSite& s : emp::wallSites(x, R, near))
     {
-        const label k = facePatch_[s.face];
+        const label k = faces_->patch(s.face);
         emp::PairResult sum
         {
             Eigen::Vector3d::Zero(), laws_[k].wallNormalForce(s, R, m, v)
@@ -296,8 +185,8 @@ void Foam::wallInteraction::describe(Ostream& os) const
             friction_[k].describe(os);
         }
     }
-    os  << nl << "        " << faces_.size() << " wall faces within reach "
-        << bins_->reach() << " of this processor";
+    os  << nl << "        " << faces_->size() << " wall faces within reach "
+        << faces_->reach() << " of this processor";
 }
 
 

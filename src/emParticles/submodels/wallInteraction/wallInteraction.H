@@ -67,7 +67,7 @@ SourceFiles
 #include "emParticle.H"
 #include "Cloud.H"
 #include "PtrList.H"
-#include "wallContact.H"
+#include "wallFaces.H"
 #include <vector>
 
 namespace Foam
@@ -87,13 +87,9 @@ class wallInteraction
         labelList wallPatches_;
         wordList names_;
 
-        //- The contact faces this processor keeps: vertices, their
-        //  contact patch (index into laws_) and outward unit normal
-        std::vector<std::vector<Eigen::Vector3d>> faces_;
-        std::vector<int> facePatch_;
-        std::vector<Eigen::Vector3d> faceNormal_;
-
-        autoPtr<emp::WallFaceBins> bins_;
+        //- The contact faces within reach of this processor (their patch
+        //  an index into laws_)
+        autoPtr<wallFaces> faces_;
 
         //- Iterates found with the centre on or behind a contact face
         mutable label crossings_;
@@ -106,17 +102,6 @@ class wallInteraction
 
         //- Read the laws of the contact patches
         void readLaws(const fvMesh& mesh, const particlePatchInteraction&);
-
-        //- Gather the contact faces within reach of this processor
-        void gatherFaces(const fvMesh& mesh, const scalar reach);
-
-        //- Does the centre x lie on or behind the wall (seen from the
-        //  nearest face within reach)?
-        bool behindWall
-        (
-            const Eigen::Vector3d& x,
-            const std::vector<emp::WallCandidate>& near
-        ) const;
 
 
 public:
@@ -149,13 +134,6 @@ public:
             const emParticle& p,
             const Eigen::Vector3d& x,
             const Eigen::Vector3d& v
-        ) const;
-
-        //- The contact sites of a sphere at x of radius R (for tests)
-        std::vector<emp::WallSite> sites
-        (
-            const Eigen::Vector3d& x,
-            const scalar R
         ) const;
 
         //- Forget the failed iterates counted so far (a solve begins)
