@@ -18,6 +18,9 @@
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "HashSet.H"
+#include "eigenVector.H"
+#include "gatherAll.H"
+#include "labelVector.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -28,6 +31,15 @@ Foam::particlePatchInteraction::interactionTypeNames
     { interactionType::escape, "escape" },
     { interactionType::stick, "stick" },
     { interactionType::reinsert, "reinsert" },
+    { interactionType::contact, "contact" },
+});
+
+
+const Foam::Enum<Foam::particlePatchInteraction::stickAt>
+Foam::particlePatchInteraction::stickAtNames
+({
+    { stickAt::centre, "centre" },
+    { stickAt::surface, "surface" },
 });
 
 
@@ -60,6 +72,24 @@ void Foam::particlePatchInteraction::readPatch
     {
         checkKeys(dict, {"type", "neighbourPatch"});
         readReinsert(patchi, dict);
+    }
+    else if (type_[patchi] == interactionType::stick)
+    {
+        checkKeys(dict, {"type", "at"});
+        if
+        (
+            readChoice(dict, "at", stickAtNames, stickAt::centre)
+         == stickAt::surface
+        )
+        {
+            stickAtSurface_.append(patchi);
+        }
+    }
+    else if (type_[patchi] == interactionType::contact)
+    {
+        // The laws are read and checked by wallInteraction
+        checkKeys(dict, {"type", "law", "friction"});
+        contact_.set(patchi, new dictionary(dict));
     }
     else
     {
@@ -240,6 +270,18 @@ Foam::volScalarField Foam::particlePatchInteraction::depositField
 }
 
 
+void Foam::particlePatchInteraction::deposit
+(
+    const label patchi,
+    const label facei,
+    const scalar m
+)
+{
+    depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
+    depositedMass_.boundaryFieldRef()[patchi][facei] += m;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::particlePatchInteraction::particlePatchInteraction
@@ -251,6 +293,7 @@ Foam::particlePatchInteraction::particlePatchInteraction
     mesh_(mesh),
     type_(mesh.boundaryMesh().size(), interactionType::none),
     e_(mesh.boundaryMesh().size(), Zero),
+    contact_(mesh.boundaryMesh().size()),
     neighbour_(mesh.boundaryMesh().size(), -1),
     translation_(mesh.boundaryMesh().size(), Zero),
     normal_(mesh.boundaryMesh().size(), Zero),
@@ -407,6 +450,17 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
             ++nReinserted_;
             return true;
         }
+        case interactionType::contact:
+        {
+            FatalErrorInFunction
+                << "The centre of particle " << p.id() << " reached the"
+                << " contact wall " << mesh_.boundaryMesh()[patchi].name()
+                << " at " << p.position() << " while it was tracked: its"
+                << " surface should have met the wall first. Lower"
+                << " maxDeltaT or raise subSteps so that a step moves a"
+                << " particle by less than its radius" << exit(FatalError);
+            return true;
+        }
         case interactionType::escape:
         {
             ++nEscaped_;
@@ -415,15 +469,78 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::stick:
         {
-            const label facei =
-                p.face() - mesh_.boundaryMesh()[patchi].start();
-            depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
-            depositedMass_.boundaryFieldRef()[patchi][facei] += p.mass();
+            deposit
+            (
+                patchi, p.face() - mesh_.boundaryMesh()[patchi].start(),
+                p.mass()
+            );
             keepParticle = false;
             return true;
         }
     }
     return false;
+}
+
+
+void Foam::particlePatchInteraction::depositAtSurface
+(
+    Cloud<emParticle>& particles
+)
+{
+    if (stickAtSurface_.empty())
+    {
+        return;
+    }
+    if (!stickFaces_.valid())
+    {
+        scalar Rmax = 0;
+        for (const emParticle& p : particles)
+        {
+            Rmax = max(Rmax, p.R());
+        }
+        reduce(Rmax, maxOp<scalar>());
+        stickFaces_.reset(new wallFaces(mesh_, stickAtSurface_, Rmax));
+    }
+
+    // Each deposit as (processor, patch, face, mass), for the processor
+    // that holds the face
+    DynamicList<emParticle*> caught;
+    DynamicList<labelVector> where;
+    DynamicList<scalar> mass;
+    for (emParticle& p : particles)
+    {
+        const std::vector<emp::WallSite> sites =
+            stickFaces_->sites(toEigen(p.position()), p.R());
+        if (sites.empty())
+        {
+            continue;
+        }
+        const int f = sites.front().face;
+        caught.append(&p);
+        where.append
+        (
+            labelVector
+            (
+                stickFaces_->proc(f), stickAtSurface_[stickFaces_->patch(f)],
+                stickFaces_->patchFace(f)
+            )
+        );
+        mass.append(p.mass());
+    }
+    for (emParticle* p : caught)
+    {
+        particles.deleteParticle(*p);
+    }
+    label offset;
+    const List<labelVector> allWhere(allGather(where, offset));
+    const scalarList allMass(allGather(mass, offset));
+    forAll(allWhere, k)
+    {
+        if (allWhere[k].x() == Pstream::myProcNo())
+        {
+            deposit(allWhere[k].y(), allWhere[k].z(), allMass[k]);
+        }
+    }
 }
 
 

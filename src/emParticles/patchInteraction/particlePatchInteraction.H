@@ -31,6 +31,20 @@ Description
         number and mass deposited per face are accumulated in the fields
         depositedNumber and depositedMass (written with the fluid fields,
         boundary values on the patch; ParaView shows them on the patch).
+        With 'at surface;' it deposits at the end of the first step after
+        which its surface touches the patch (on the face nearest to its
+        centre, found as contact walls find theirs, wallFaces.H, also on
+        another processor's face), else ('at centre;', the default) when
+        its centre reaches the patch (also with 'at surface', if a step
+        carries the centre there).
+      - contact: the particle's surface meets the wall: a contact law
+        (overlap, Hertz or springDashpot, the pair laws' wall forms) and
+        optionally the stick/slip friction of Eqs. (5.5)-(5.8) act with
+        the wall as a partner of infinite mass at rest, at every iterate
+        of the particle step (wallInteraction.H; motion dynamic only).
+        The centre must never reach the wall: an iterate whose centre
+        lies on or behind a contact face rejects the step, and a centre
+        that reaches one while tracked stops the run.
 
 Usage
     In constant/<cloud>Properties:
@@ -41,7 +55,11 @@ Usage
         outlet      { type escape; }
         left        { type reinsert; neighbourPatch right; }
         right       { type reinsert; neighbourPatch left; }
-        "bottom.*"  { type stick; }
+        "bottom.*"  { type stick; }             // at centre (default)
+        top         { type stick; at surface; }
+        floor       { type contact;
+                      law { model springDashpot; kn 1e4; e 0.9; }
+                      friction { Kf 0.01; muS 0.3; muD 0.2; } } // optional
     }
     \endverbatim
 
@@ -58,6 +76,8 @@ SourceFiles
 #include "Enum.H"
 #include "DynamicList.H"
 #include "particleProperties.H"
+#include "wallFaces.H"
+#include "Cloud.H"
 
 namespace Foam
 {
@@ -72,7 +92,10 @@ class particlePatchInteraction
 {
 public:
 
-    enum class interactionType { none, rebound, escape, stick, reinsert };
+    enum class interactionType
+    {
+        none, rebound, escape, stick, reinsert, contact
+    };
 
     //- A particle re-inserted in a parallel run, waiting for the processor
     //  that holds its new position
@@ -90,6 +113,11 @@ public:
 
     static const Enum<interactionType> interactionTypeNames;
 
+    //- Where a stick patch catches a particle
+    enum class stickAt { centre, surface };
+
+    static const Enum<stickAt> stickAtNames;
+
 
 private:
 
@@ -102,6 +130,15 @@ private:
 
         //- Per patch: restitution coefficient (rebound only)
         scalarList e_;
+
+        //- Per patch: the dictionary of a contact patch (else null),
+        //  read by wallInteraction
+        PtrList<dictionary> contact_;
+
+        //- The stick patches that catch a particle at its surface, and
+        //  their faces (built at the first step)
+        DynamicList<label> stickAtSurface_;
+        autoPtr<wallFaces> stickFaces_;
 
         //- Per patch: the neighbour patch (reinsert only, else -1)
         labelList neighbour_;
@@ -163,6 +200,9 @@ private:
 
         volScalarField depositField(const word& name, const dimensionSet&);
 
+        //- Count a particle of mass m deposited on face facei of patchi
+        void deposit(const label patchi, const label facei, const scalar m);
+
 
 public:
 
@@ -171,6 +211,10 @@ public:
 
 
     // Member Functions
+
+        //- Deposit the particles whose surface touches a stick patch with
+        //  'at surface' (after the step's move; called on every processor)
+        void depositAtSurface(Cloud<emParticle>& particles);
 
         //- Apply the interaction of the particle's current patch.
         //  Returns false when OpenFOAM's own handling is to be used.
@@ -184,6 +228,12 @@ public:
         label nReinserted() const
         {
             return nReinserted_;
+        }
+
+        //- The dictionary of contact patch patchi, or nullptr
+        const dictionary* contactDict(const label patchi) const
+        {
+            return contact_.set(patchi) ? &contact_[patchi] : nullptr;
         }
 
         //- Take the parallel re-insertions recorded since the last call
