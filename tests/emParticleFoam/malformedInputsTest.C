@@ -573,6 +573,22 @@ const std::vector<malformedInput> malformedInputs
         {CP + ".magneticField", "'unit'", "field"}},
     box("volFieldFileMissing", cloud, linearB + "\n    " + gradientB,
         "type volField; field B1;", {"B1"}),
+    {"volFieldInterpolationUnknown", "box",
+        {{cloud, linearB + "\n    " + gradientB,
+          "type volField; field B0; interpolation spline;"},
+         {"constant/B0", "", B0File}},
+        {CP + ".magneticField", "'interpolation'", "spline", "cellPoint"}},
+
+    // fluidVelocity: the interpolation drag sees
+    box("fluidVelocityInterpolationUnknown", cloud,
+        "trajectories        { interval 1; }",
+        "fluidVelocity { interpolation cubic; }\n"
+        "trajectories        { interval 1; }",
+        {CP + ".fluidVelocity", "'interpolation'", "cubic", "cellPoint"}),
+    box("fluidVelocityKey", cloud, "trajectories        { interval 1; }",
+        "fluidVelocity { interpolation cell; order 2; }\n"
+        "trajectories        { interval 1; }",
+        {CP + ".fluidVelocity", "'order'", "interpolation"}),
 
     // initialParticles and each particle
     box("particleDefaultKey", cloud, "species 1;", "species 1; colour 2;",

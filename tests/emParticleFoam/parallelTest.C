@@ -331,3 +331,81 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
 
 
 // ************************************************************************* //
+
+
+// Drag in a shear flow u = (0.2 + z, 0, 0) (prescribed), the fluid velocity
+// interpolated at each tracked iterate (cellPoint, the default): three
+// particles at different heights, launched along the flow faster and
+// slower than it, cross the processor boundary (x1 = 1) and the cyclic
+// pair (on the two processors) within steps of 0.05 s (up to 0.3 m per
+// step, cells 0.2 m long). A probe that reaches the processor boundary
+// stops there and is evaluated at that point (doc/numerics.md Sec. 8):
+// along the flow, where u does not vary, that is the serial value, so the
+// time series match to 1e-12 (velocity range and momentum every step).
+TEST(parallel, fluidVelocityAtTrackedIteratesEqualsSerial)
+{
+    const std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom startTime; startTime 0;\n"
+            "stopAt endTime; endTime 1; deltaT 0.05;\n"
+            "writeControl runTime; writeInterval 1; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 10;\n"
+            "runTimeModifiable false;\n"}},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                "{ position (0.83 0.41 0.23); U (6 0 0); }\n"
+                "{ position (1.17 0.63 0.55); U (-4 0 0); }\n"
+                "{ position (1.91 0.27 0.87); U (2 0 0); }",
+                "walls { type rebound; e 1; }",
+                "radius 0.01; density 45000; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100; }\n"
+            "forces { drag { law Stokes; } }\n"
+            "fluidVelocity { interpolation cellPoint; }\n"}}
+    };
+    testCase serial("fieldsSerial", files);
+    testCase parallel("fieldsRanks", files);
+    for (const testCase* tc : {&serial, &parallel})
+    {
+        writeLinearField
+        (
+            tc->dir(), "U", "0", Foam::dimVelocity,
+            Foam::vector(0.2, 0, 0), Foam::Zero,
+            Foam::tensor(0, 0, 1, 0, 0, 0, 0, 0, 0)
+        );
+    }
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runParallel(parallel.dir(), 2), 0)
+        << fileText(parallel.dir()/"log.test");
+    ASSERT_NE
+    (
+        fileText(parallel.dir()/"log.test").find("iterates tracked"),
+        std::string::npos
+    );
+
+    const auto a = timeSeries(serial.dir());
+    const auto b = timeSeries(parallel.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 10u);
+    double worst = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        for (const int c : {8, 9, 10, 11, 12, 13, 21, 22, 23})
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+        }
+        ASSERT_EQ(b[r][17], 3) << "particle count at row " << r;
+    }
+    std::cout << "    serial vs 2 ranks: largest difference " << worst
+        << " over " << a.size() << " steps\n";
+    EXPECT_LT(worst, 1e-12);
+}

@@ -17,6 +17,7 @@ Description
 #include "testCase.H"
 #include "emParticleCloud.H"
 #include "externalField.H"
+#include "externalFields.H"
 #include "particleCells.H"
 #include "fixedValueFvPatchFields.H"
 #include <unsupported/Eigen/MatrixFunctions>
@@ -73,7 +74,8 @@ foamFile dynamicCloud
     const std::string& fields,
     const std::string& phi = "0.5",
     const std::string& defaults =
-        "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;"
+        "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;",
+    const std::string& integration = ""
 )
 {
     return
@@ -81,7 +83,8 @@ foamFile dynamicCloud
         "dictionary",
         cloudProperties("dynamic", particle, "walls { type rebound; e 1; }",
             defaults)
-      + "integration { phi " + phi + "; tolerance 1e-14; maxIterations 50; }\n"
+      + "integration { phi " + phi + "; tolerance 1e-14; maxIterations 50; "
+      + integration + " }\n"
         "forces { " + forces + " }\n" + fields
     };
 }
@@ -402,7 +405,7 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
 
     const Foam::vector x = p.position(), v = Foam::Zero, Uf = Foam::Zero;
     emp::LinearizedForce F = emp::noForce();
-    cloud.forcePtr("magnetization")->add({p, x, v, p.cell(), Uf}, F);
+    cloud.forcePtr("magnetization")->add({p, x, v, p.cell(), Uf, nullptr}, F);
 
     const double h = 1e-5, gamma = 2e-3;
     for (int dir = 0; dir < 3; ++dir)
@@ -435,7 +438,7 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
     Foam::emParticleCloud cloudU(cu.fluid);
     const Foam::emParticle& pu = only(cloudU);
     F = emp::noForce();
-    cloudU.forcePtr("magnetization")->add({pu, x, v, pu.cell(), Uf}, F);
+    cloudU.forcePtr("magnetization")->add({pu, x, v, pu.cell(), Uf, nullptr}, F);
     EXPECT_EQ(F.Fexplicit.norm(), 0);
 }
 
@@ -464,48 +467,12 @@ TEST(particlePhysics, volFieldMatchesAnalyticLinearField)
     );
 
     // Write constant/B0 = the linear field at cell and face centres
-    {
-        foamCase c(tc.dir());
-        const Foam::tensor G(0, 1, 2, 0, 0, 3, 0, -1, 0.5);
-        auto f = [&G](const Foam::vector& x)
-        {
-            return Foam::vector(1, 2, 3) + (G & (x - Foam::vector::uniform(0.5)));
-        };
-        Foam::wordList types(c.mesh.boundary().size(), "fixedValue");
-        forAll(c.mesh.boundary(), patchi)
-        {
-            if (c.mesh.boundary()[patchi].coupled())
-            {
-                types[patchi] = c.mesh.boundary()[patchi].type();
-            }
-        }
-        Foam::volVectorField B0
-        (
-            Foam::IOobject("B0", "constant", c.mesh),
-            c.mesh,
-            Foam::dimensionedVector(Foam::dimless, Foam::Zero),
-            types
-        );
-        forAll(B0, celli)
-        {
-            B0[celli] = f(c.mesh.C()[celli]);
-        }
-        forAll(B0.boundaryField(), patchi)
-        {
-            if (!c.mesh.boundary()[patchi].coupled())
-            {
-                B0.boundaryFieldRef()[patchi] ==
-                    Foam::vectorField(c.mesh.boundary()[patchi].Cf().size());
-                Foam::fvPatchVectorField& pf = B0.boundaryFieldRef()[patchi];
-                forAll(pf, facei)
-                {
-                    pf[facei] = f(c.mesh.boundary()[patchi].Cf()[facei]);
-                }
-            }
-        }
-        B0.correctBoundaryConditions();
-        ASSERT_TRUE(B0.write());
-    }
+    const Foam::tensor G(0, 1, 2, 0, 0, 3, 0, -1, 0.5);
+    const Foam::vector value0(1, 2, 3), origin(Foam::vector::uniform(0.5));
+    writeLinearField
+    (
+        tc.dir(), "B0", "constant", Foam::dimless, value0, origin, G
+    );
 
     foamCase c(tc.dir());
     Foam::emParticleCloud cloud(c.fluid);
@@ -529,6 +496,222 @@ TEST(particlePhysics, volFieldMatchesAnalyticLinearField)
             1e-11*Foam::mag(g0)
         ) << celli;
     }
+
+    // The same file with each interpolation (meshFieldInterpolation.H),
+    // the tet searched or given by a particle located there. linear is
+    // exact everywhere (1e-11 relative, round-off); cellPoint is exact in
+    // the interior (61, 124) and in a cell on one flat wall (24), whose
+    // point values are then exact; in cells at an edge or corner of the
+    // walls (0, 7, 249) OpenFOAM's point value there averages the face
+    // centres next to it, half a cell off the point, so cellPoint is off
+    // there by up to |G| h/2 (h = 0.2, measured 0.02-0.27 of that); cell
+    // is the cell's value, off by exactly G (x - C_c): first order
+    const Foam::labelHashSet edgeCells{0, 7, 249};
+    for (const std::string scheme : {"cellPoint", "cell", "linear"})
+    {
+        Foam::IStringStream is("type volField; field B0; interpolation "
+            + scheme + ";");
+        const Foam::dictionary dict(is);
+        Foam::autoPtr<Foam::externalField> field
+        (
+            Foam::externalField::New("magneticField", c.mesh, dict)
+        );
+        for (const Foam::label celli : {0, 7, 24, 61, 124, 249})
+        {
+            for (const Foam::vector& d :
+                {Foam::vector(0.07, -0.05, 0.09),
+                 Foam::vector(-0.09, 0.02, -0.03)})
+            {
+                const Foam::point x = C[celli] + d;
+                const Foam::emParticle p(c.mesh, x, celli, Foam::Zero, 1e-3,
+                    1000, 0, 0, 1, 0);
+                const Foam::vector exactF = exact.value(x, -1);
+                const Foam::vector expected =
+                    scheme == "cell" ? exactF - (G & d) : exactF;
+                const double tol =
+                    scheme == "cellPoint" && edgeCells.found(celli)
+                  ? 0.5*0.2*Foam::mag(G)
+                  : 1e-11*Foam::mag(exactF);
+                EXPECT_LT(Foam::mag(field->value(x, celli) - expected), tol)
+                    << scheme << " cell " << celli;
+                EXPECT_LT
+                (
+                    Foam::mag(field->valueAt(x, celli, &p) - expected), tol
+                ) << scheme << " cell " << celli << " at a particle";
+            }
+        }
+    }
+}
+
+
+// Drag in a linear shear flow u = (gamma z, 0, 0) (prescribed, walls at
+// the flow's values; gamma = 1/s), Stokes drag with tau = m/beta = 0.1 s
+// (R = 0.01 m, rho_p 45000, mu 10): a particle launched across the shear
+// at w0 = 4 m/s from z0 = 0.31 follows (doc/verification.md Sec. 13)
+//     z = z0 + w0 tau (1 - e^(-t/tau)),
+//     x = x0 + a (t - tau (1 - e^(-t/tau))) + b tau (1 - e^(-t/tau) (1 + t/tau)),
+// a = gamma (z0 + w0 tau), b = -gamma w0 tau. Steps of 0.05 s in 10
+// sub-steps: the first step crosses the cell face z = 0.4 (cells 0.2
+// high). cellPoint and linear are exact for the linear flow on this hex
+// mesh: the two runs agree to 1e-12 m, and both the closed form to the
+// phi-scheme's own error (h/tau = 0.05); the cell value (of the cell the
+// particle starts each step in) is first order in the step's
+// displacement.
+TEST(particlePhysics, shearFlowSeenAtTrackedIterates)
+{
+    const double tau = 0.1, w0 = 4, z0 = 0.31, x0 = 1.03, t = 0.3;
+    const double a = z0 + w0*tau, b = -w0*tau, e = std::exp(-t/tau);
+    const Foam::vector exact
+    (
+        x0 + a*(t - tau*(1 - e)) + b*tau*(1 - e*(1 + t/tau)),
+        0.47,
+        z0 + w0*tau*(1 - e)
+    );
+    std::map<std::string, Foam::vector> end;
+    for (const std::string scheme : {"cellPoint", "linear", "cell"})
+    {
+        testCase tc
+        (
+            "shearFlow" + scheme,
+            {
+                {"system/controlDict", controlDict("0.3", "0.05")},
+                {"constant/transportProperties", prescribedFlow()},
+                {"constant/emCloudProperties", dynamicCloud
+                (
+                    "{ position (1.03 0.47 0.31); U (0 0 4); }",
+                    "drag { law Stokes; }",
+                    "fluidVelocity { interpolation " + scheme + "; }",
+                    "0.5",
+                    "radius 0.01; density 45000; charge 0; gamma 0;"
+                    " species 1;",
+                    "subSteps 10;"
+                )}
+            }
+        );
+        writeLinearField
+        (
+            tc.dir(), "U", "0", Foam::dimVelocity, Foam::Zero, Foam::Zero,
+            Foam::tensor(0, 0, 1, 0, 0, 0, 0, 0, 0)
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        run(c, cloud);
+        end[scheme] = only(cloud).position();
+        std::cout << "    " << scheme << ": error "
+            << Foam::mag(end[scheme] - exact) << " m" << std::endl;
+    }
+    EXPECT_LT(Foam::mag(end["cellPoint"] - end["linear"]), 1e-12);
+    EXPECT_LT(Foam::mag(end["cellPoint"] - exact), 1e-4);
+    EXPECT_GT(Foam::mag(end["cell"] - exact), 1e-3);
+}
+
+
+// A charged particle in a linear volField E = (0, 0, -k (z - 0.5))
+// (k = 100 V/m^2, q/m = 1: a harmonic oscillation of omega = 10 rad/s
+// in z between 0.31 and 0.69, crossing the faces z = 0.4 and 0.6 within
+// steps of 0.05 s in 4 sub-steps), and the same field given in closed
+// form (linearGradient): the integrator is the same, so the volField runs
+// differ from the closed-form run only by their interpolation: to
+// round-off (1e-10 m) for cellPoint and linear, at first order for cell.
+TEST(particlePhysics, linearVolFieldSeenAtTrackedIterates)
+{
+    const std::string gradient =
+        "value (0 0 0); origin (0 0 0.5); gradient (0 0 0  0 0 0  0 0 -100);";
+    std::map<std::string, Foam::vector> end;
+    for (const std::string scheme : {"exact", "cellPoint", "linear", "cell"})
+    {
+        const std::string field =
+            scheme == "exact"
+          ? "electricField { type linearGradient; " + gradient + " }"
+          : "electricField { type volField; field E0; interpolation "
+            + scheme + "; }";
+        testCase tc
+        (
+            "linearVolField" + scheme,
+            {
+                {"system/controlDict", controlDict("0.6", "0.05")},
+                {"constant/transportProperties", prescribedFlow()},
+                {"0/U", uniformU("(0 0 0)")},
+                {"constant/emCloudProperties", dynamicCloud
+                (
+                    "{ position (1.03 0.47 0.31); U (0.3 0 0); }",
+                    "lorentz {}", field, "0.5",
+                    "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
+                    " species 1;",
+                    "subSteps 4;"
+                )}
+            }
+        );
+        writeLinearField
+        (
+            tc.dir(), "E0", "constant", Foam::dimless, Foam::Zero,
+            Foam::vector(0, 0, 0.5), Foam::tensor(0, 0, 0, 0, 0, 0, 0, 0, -100)
+        );
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        run(c, cloud);
+        end[scheme] = only(cloud).position();
+    }
+    for (const std::string scheme : {"cellPoint", "linear", "cell"})
+    {
+        std::cout << "    " << scheme << ": difference from the closed-form"
+            << " field " << Foam::mag(end[scheme] - end["exact"]) << " m"
+            << std::endl;
+    }
+    EXPECT_LT(Foam::mag(end["cellPoint"] - end["exact"]), 1e-10);
+    EXPECT_LT(Foam::mag(end["linear"] - end["exact"]), 1e-10);
+    EXPECT_GT(Foam::mag(end["cell"] - end["exact"]), 1e-4);
+}
+
+
+// A magnetizable particle (gamma = -1e-3: drawn to strong field) flies at
+// 3 m/s onto a rebound wall (z = 1, e = 1), a dipole (moment 6250 A m^2
+// along z) 0.05 m behind it; one step of 0.05 s takes the straight line
+// from z = 0.9 to 1.05: onto the dipole, where the field is singular.
+// The iterate is tracked: reflected at the wall to z ~ 0.95, where the
+// field is evaluated. Energy bounds the speed: 1/2 m v^2 <= 1/2 m v0^2 +
+// |gamma| (B.B at the wall's nearest point - B.B at the start), and the
+// particle ends inside, moving away from the wall.
+TEST(particlePhysics, iterateBeyondReboundWallIsEvaluatedWhereTracked)
+{
+    const Eigen::Vector3d x0(1.03, 0.47, 0.9), dipole(1.03, 0.47, 1.05);
+    const double v0 = 3, gamma = 1e-3, R = 0.01, rho = 5000;
+    testCase tc
+    (
+        "reboundDipole",
+        {
+            {"system/controlDict", controlDict("0.05", "0.05")},
+            {"constant/transportProperties", prescribedFlow()},
+            {"0/U", uniformU("(0 0 0)")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                "{ position (1.03 0.47 0.9); U (0 0 3); }",
+                "magnetization {}",
+                "magneticField { type dipole; moment (0 0 6250);"
+                " origin (1.03 0.47 1.05); }",
+                "0.5",
+                "radius 0.01; density 5000; charge 0; gamma -1e-3;"
+                " species 1;"
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    run(c, cloud);
+    const Foam::emParticle& p = only(cloud);
+
+    const emp::DipoleField B(Eigen::Vector3d(0, 0, 6250), dipole);
+    const double m = rho*4.0/3.0*pi*R*R*R;
+    const double BBwall = B.value(Eigen::Vector3d(1.03, 0.47, 1)).squaredNorm();
+    const double BB0 = B.value(x0).squaredNorm();
+    const double bound = std::sqrt(v0*v0 + 2*gamma*(BBwall - BB0)/m);
+    std::cout << "    speed " << Foam::mag(p.U()) << " m/s, bound " << bound
+        << " m/s, z " << p.position().z() << std::endl;
+    ASSERT_TRUE(std::isfinite(Foam::mag(p.U())));
+    EXPECT_LT(Foam::mag(p.U()), bound);
+    EXPECT_LT(p.U().z(), 0);
+    EXPECT_GT(p.position().z(), 0.9);
+    EXPECT_LT(p.position().z(), 1);
 }
 
 

@@ -196,6 +196,63 @@ std::pair<std::string, std::string> emptest::fvSolutionFile
 }
 
 
+void emptest::writeLinearField
+(
+    const Foam::fileName& dir,
+    const Foam::word& name,
+    const Foam::word& instance,
+    const Foam::dimensionSet& dims,
+    const Foam::vector& F0,
+    const Foam::vector& x0,
+    const Foam::tensor& G
+)
+{
+    const foamCase c(dir);
+    auto f = [&](const Foam::vector& x) { return F0 + (G & (x - x0)); };
+    Foam::wordList types(c.mesh.boundary().size(), "fixedValue");
+    forAll(c.mesh.boundary(), patchi)
+    {
+        if (c.mesh.boundary()[patchi].coupled())
+        {
+            types[patchi] = c.mesh.boundary()[patchi].type();
+        }
+    }
+    Foam::volVectorField F
+    (
+        Foam::IOobject
+        (
+            name, instance, c.mesh, Foam::IOobject::NO_READ,
+            Foam::IOobject::NO_WRITE, false
+        ),
+        c.mesh,
+        Foam::dimensionedVector(dims, Foam::Zero),
+        types
+    );
+    forAll(F, celli)
+    {
+        F[celli] = f(c.mesh.C()[celli]);
+    }
+    forAll(F.boundaryField(), patchi)
+    {
+        if (!c.mesh.boundary()[patchi].coupled())
+        {
+            F.boundaryFieldRef()[patchi] ==
+                Foam::vectorField(c.mesh.boundary()[patchi].Cf().size());
+            Foam::fvPatchVectorField& pf = F.boundaryFieldRef()[patchi];
+            forAll(pf, facei)
+            {
+                pf[facei] = f(c.mesh.boundary()[patchi].Cf()[facei]);
+            }
+        }
+    }
+    F.correctBoundaryConditions();
+    if (!F.write())
+    {
+        throw std::runtime_error("cannot write " + F.objectPath());
+    }
+}
+
+
 std::string emptest::cloudProperties
 (
     const std::string& motion,

@@ -89,6 +89,21 @@ struct foamCase
 };
 
 
+//- Write the field F0 + G (x - x0) at the cell and face centres of the
+//  case's mesh as <instance>/<name> (not registered: it may be the
+//  fluid's U), fixed values on its non-coupled patches
+void writeLinearField
+(
+    const Foam::fileName& dir,
+    const Foam::word& name,
+    const Foam::word& instance,
+    const Foam::dimensionSet& dims,
+    const Foam::vector& F0,
+    const Foam::vector& x0,
+    const Foam::tensor& G
+);
+
+
 //- A controlDict {class, body} for emParticleFoam from 0 to endTime at
 //  deltaT, one write at the end (adjustableRunTime), ascii, 17 digits
 std::pair<std::string, std::string> controlDictFile

@@ -44,7 +44,11 @@ bool Foam::emParticle::move
 
 bool Foam::emParticle::hitPatch(Cloud<emParticle>&, trackingData& td)
 {
-    return td.patches.correct(*this, td.keepParticle);
+    ++td.patchHits;
+    return
+        td.probe
+      ? td.patches.probe(*this, td.keepParticle)
+      : td.patches.correct(*this, td.keepParticle);
 }
 
 

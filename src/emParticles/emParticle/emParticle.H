@@ -99,10 +99,19 @@ public:
 
         particlePatchInteraction& patches;
 
+        //- A probe (a copy tracked to an iterate's position): patches
+        //  apply only their geometric rule, without bookkeeping
+        //  (particlePatchInteraction::probe)
+        const bool probe;
+
+        //- Boundary faces reached since construction
+        label patchHits;
+
         inline trackingData
         (
             const Cloud<emParticle>& cloud,
-            particlePatchInteraction& patches
+            particlePatchInteraction& patches,
+            const bool probe = false
         );
     };
 

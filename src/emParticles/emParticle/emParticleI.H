@@ -11,11 +11,14 @@
 inline Foam::emParticle::trackingData::trackingData
 (
     const Cloud<emParticle>& cloud,
-    particlePatchInteraction& patches
+    particlePatchInteraction& patches,
+    const bool probe
 )
 :
     particle::trackingData(cloud),
-    patches(patches)
+    patches(patches),
+    probe(probe),
+    patchHits(0)
 {}
 
 

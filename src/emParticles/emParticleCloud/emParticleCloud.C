@@ -26,7 +26,7 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     ({
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
-        "patchInteraction", "writeForces"
+        "patchInteraction", "writeForces", "fluidVelocity"
     });
     valid.append
     (

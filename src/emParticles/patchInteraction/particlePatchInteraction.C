@@ -174,24 +174,14 @@ void Foam::particlePatchInteraction::readReinsert
 }
 
 
-bool Foam::particlePatchInteraction::reinsert(emParticle& p)
+Foam::label Foam::particlePatchInteraction::reinsertCell
+(
+    const emParticle& p,
+    point& x
+) const
 {
     const label patchi = p.patch();
-    const point x =
-        p.position() + translation_[patchi] + nudge_*normal_[patchi];
-
-    if (Pstream::parRun())
-    {
-        // The new position may lie on another processor: the particle is
-        // handed over after the move (parallelReinsertion.H)
-        pending_.append
-        ({
-            x, p.U(), p.Ustep(),
-            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
-            p.id(), 1 - p.stepFraction()
-        });
-        return false;
-    }
+    x = p.position() + translation_[patchi] + nudge_*normal_[patchi];
 
     // The cell behind the matching face of the neighbour patch: x lies in
     // it (a box's matching faces), or locate() tracks there from its
@@ -199,10 +189,45 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
     // built on first use (seconds for 1e5 cells), find the cell
     const labelList& image = imageCells_[patchi];
     const label facei = p.face() - mesh_.boundaryMesh()[patchi].start();
-    const label celli =
-        image.size()
-      ? image[facei]
-      : mesh_.cellTree().findInside(x);
+    return image.size() ? image[facei] : mesh_.cellTree().findInside(x);
+}
+
+
+void Foam::particlePatchInteraction::rebound(emParticle& p) const
+{
+    // normal() points out of the domain at the face being hit
+    const vector n = p.normal();
+    const scalar e = e_[p.patch()];
+    for (vector* Up : {&p.U(), &p.Ustep()})
+    {
+        const scalar Un = (*Up & n);
+        if (Un > 0)
+        {
+            *Up -= (1 + e)*Un*n;
+        }
+    }
+}
+
+
+bool Foam::particlePatchInteraction::reinsert(emParticle& p)
+{
+    const label patchi = p.patch();
+    if (Pstream::parRun())
+    {
+        // The new position may lie on another processor: the particle is
+        // handed over after the move (parallelReinsertion.H)
+        pending_.append
+        ({
+            p.position() + translation_[patchi] + nudge_*normal_[patchi],
+            p.U(), p.Ustep(),
+            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
+            p.id(), 1 - p.stepFraction()
+        });
+        return false;
+    }
+
+    point x;
+    const label celli = reinsertCell(p, x);
     if (celli < 0)
     {
         FatalErrorInFunction
@@ -388,17 +413,7 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::rebound:
         {
-            // normal() points out of the domain at the face being hit
-            const vector n = p.normal();
-            const scalar e = e_[patchi];
-            for (vector* Up : {&p.U(), &p.Ustep()})
-            {
-                const scalar Un = (*Up & n);
-                if (Un > 0)
-                {
-                    *Up -= (1 + e)*Un*n;
-                }
-            }
+            rebound(p);
             return true;
         }
         case interactionType::reinsert:
@@ -419,6 +434,54 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
                 p.face() - mesh_.boundaryMesh()[patchi].start();
             depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
             depositedMass_.boundaryFieldRef()[patchi][facei] += p.mass();
+            keepParticle = false;
+            return true;
+        }
+    }
+    return false;
+}
+
+
+bool Foam::particlePatchInteraction::probe
+(
+    emParticle& p,
+    bool& keepParticle
+) const
+{
+    // The geometric rule of the patch only: nothing is counted, deposited
+    // or handed to another processor. A probe that is not reflected or
+    // moved stops at the face (escape, stick; re-insertion in parallel,
+    // whose new position may lie on another processor)
+    const label patchi = p.patch();
+    switch (type_[patchi])
+    {
+        case interactionType::none:
+        {
+            return false;
+        }
+        case interactionType::rebound:
+        {
+            rebound(p);
+            return true;
+        }
+        case interactionType::reinsert:
+        {
+            point x;
+            const label celli =
+                Pstream::parRun() ? -1 : reinsertCell(p, x);
+            if (celli < 0)
+            {
+                keepParticle = false;
+            }
+            else
+            {
+                p.relocate(x, celli);
+            }
+            return true;
+        }
+        case interactionType::escape:
+        case interactionType::stick:
+        {
             keepParticle = false;
             return true;
         }

@@ -157,6 +157,13 @@ private:
         //- Check and store the translation of a reinsert patch
         void readReinsert(const label patchi, const dictionary& dict);
 
+        //- The position x on the neighbour patch where the particle, on
+        //  a reinsert patch, re-enters, and the cell holding it (-1: none)
+        label reinsertCell(const emParticle& p, point& x) const;
+
+        //- Reflect the particle's normal velocity at its rebound patch
+        void rebound(emParticle& p) const;
+
         //- Move the particle onto the neighbour patch of its patch; in
         //  parallel record it as pending and return false (remove it)
         bool reinsert(emParticle& p);
@@ -175,6 +182,13 @@ public:
         //- Apply the interaction of the particle's current patch.
         //  Returns false when OpenFOAM's own handling is to be used.
         bool correct(emParticle& p, bool& keepParticle);
+
+        //- As correct() for a probe, a copy of a particle tracked to an
+        //  iterate's position (phiSchemeMotion.H): the patch's geometric
+        //  rule without bookkeeping. rebound reflects as correct() does;
+        //  reinsert moves it as correct() does in a serial run; otherwise
+        //  (escape, stick, reinsert in parallel) it stops at the face
+        bool probe(emParticle& p, bool& keepParticle) const;
 
         label nEscaped() const
         {

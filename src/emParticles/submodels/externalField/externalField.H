@@ -20,8 +20,11 @@ Description
     setTime(t) is called before the fields are evaluated at time t: at the
     start of each step and at the end of each particle sub-step, again in
     every staggered iterate. value and gradMagSqr are then evaluated per
-    particle and iterate. celli is the cell the particle started the step
-    in (used by volField only).
+    particle and iterate at the iterate's position x in the cell celli
+    that holds it, found by tracking (phiSchemeMotion.H); the ...At
+    variants also receive the tracked particle (its tet and barycentric
+    coordinates), which volField's cellPoint interpolation uses. Only
+    volField uses celli.
 
 SourceFiles
     externalField.C
@@ -35,6 +38,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "particle.H"
 
 namespace Foam
 {
@@ -107,6 +111,36 @@ public:
         //- grad(F.F) at x
         virtual vector gradMagSqr(const vector& x, const label celli) const
             = 0;
+
+        //- Field value at x in celli, 'at' the particle tracked to x
+        //  (nullptr: none); the same as value() unless overridden
+        virtual vector valueAt
+        (
+            const vector& x,
+            const label celli,
+            const particle* at
+        ) const
+        {
+            return value(x, celli);
+        }
+
+        //- grad(F.F) at x in celli, 'at' as for valueAt
+        virtual vector gradMagSqrAt
+        (
+            const vector& x,
+            const label celli,
+            const particle* at
+        ) const
+        {
+            return gradMagSqr(x, celli);
+        }
+
+        //- Is the field the same everywhere (at every time)? Then the
+        //  particles' iterates need not be tracked for it
+        virtual bool uniformInSpace() const
+        {
+            return false;
+        }
 
         //- One line for the log
         virtual void describe(Ostream& os) const = 0;

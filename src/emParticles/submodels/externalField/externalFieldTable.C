@@ -55,6 +55,19 @@ Foam::externalField& Foam::externalFieldTable::require
 }
 
 
+bool Foam::externalFieldTable::uniformInSpace() const
+{
+    forAllConstIters(fields_, iter)
+    {
+        if (!iter.val()->uniformInSpace())
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 void Foam::externalFieldTable::setTime(const scalar t)
 {
     forAllIters(fields_, iter)

@@ -70,6 +70,9 @@ public:
             return fields_.size();
         }
 
+        //- Is every constructed field uniform in space?
+        bool uniformInSpace() const;
+
         void setTime(const scalar t);
 
         //- One log line per constructed field

@@ -47,17 +47,23 @@ struct particleForceInput
     //- The particle (radius, density, charge, gamma, ...)
     const emParticle& p;
 
-    //- Position of the iterate
+    //- Position of the iterate (where it was tracked to)
     const vector& x;
 
     //- Velocity of the iterate
     const vector& v;
 
-    //- The cell the particle started the step in
+    //- The cell that holds x
     const label celli;
 
-    //- Mean fluid velocity over the particle, Eq. (6.5) <v_f>_i
+    //- The fluid velocity the particle sees at the iterate: interpolated
+    //  at x, or the mean over the particle, Eq. (6.5) <v_f>_i
+    //  (phiSchemeMotion.H)
     const vector& Uf;
+
+    //- The particle or its probe tracked to x (tet and barycentric
+    //  coordinates for mesh fields); nullptr when x was not tracked
+    const particle* at;
 };
 
 

@@ -57,7 +57,7 @@ public:
         Cloud<emParticle>& particles;
         incompressibleFluid& fluid;
         externalFieldTable& fields;
-        const particlePatchInteraction& patches;
+        particlePatchInteraction& patches;
         particleFluidExchange& exchange;
     };
 

@@ -64,6 +64,11 @@ public:
         return Zero;
     }
 
+    virtual bool uniformInSpace() const
+    {
+        return true;
+    }
+
     virtual void describe(Ostream& os) const
     {
         os  << name_ << ": uniform " << valueFunction_->type()

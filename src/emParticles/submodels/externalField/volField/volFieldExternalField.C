@@ -43,6 +43,13 @@ Foam::volFieldExternalField::volFieldExternalField
         mesh
     ),
     grad_(fvc::grad(field_)),
+    interpolation_
+    (
+        meshFieldInterpolation::read
+        (
+            dict, meshFieldInterpolation::scheme::linear
+        )
+    ),
     scaleFunction_
     (
         dict.found("scale")
@@ -52,7 +59,11 @@ Foam::volFieldExternalField::volFieldExternalField
     scale_(1)
 {
     // scaleCoeffs: where a Function1 may keep its coefficients
-    checkKeys(dict, {"type", "field", "scale", "scaleCoeffs"});
+    checkKeys
+    (
+        dict, {"type", "field", "scale", "scaleCoeffs", "interpolation"}
+    );
+    interpolation_.update(field_);
     setTime(mesh.time().value());
 }
 

@@ -11,10 +11,16 @@ Description
     volVectorField, e.g. written by setFields or a utility), optionally
     scaled in time: F(x, t) = s(t) F(x).
 
-    At a particle in cell c the field is the cell's linear reconstruction,
-    F(x) = F_c + (x - C_c) . grad(F)_c, exact for a linear field, and
-    grad(F.F) = 2 grad(F)_c . F(x). grad(F) is computed once, when the
-    field is read: nothing is differentiated per particle or iteration.
+    At a particle's iterate x, in the cell c that holds it (the iterate is
+    tracked there, phiSchemeMotion.H), the field is interpolated by the
+    chosen scheme (meshFieldInterpolation.H): linear (the default), the
+    cell's linear reconstruction F(x) = F_c + (x - C_c) . grad(F)_c, exact
+    for a linear field, also in boundary cells; cellPoint, OpenFOAM's
+    interpolationCellPoint, continuous across faces and exact for a linear
+    field on hexes whose boundary values are the field's; or cell, F_c.
+    grad(F.F) = 2 grad(F)_c . F(x) with F(x) so interpolated. grad(F) and
+    the point values are computed once, when the field is read: nothing is
+    differentiated per particle or iteration.
 
 Usage
     \verbatim
@@ -23,6 +29,7 @@ Usage
         type        volField;
         field       B0;                 // reads constant/B0
         scale       constant 1;         // optional Function1 s(t), default 1
+        interpolation linear;           // linear (default) | cellPoint | cell
     }
     \endverbatim
 
@@ -34,6 +41,7 @@ Usage
 #include "externalField.H"
 #include "volFields.H"
 #include "Function1.H"
+#include "meshFieldInterpolation.H"
 
 namespace Foam
 {
@@ -46,16 +54,11 @@ class volFieldExternalField
 
     volTensorField grad_;
 
+    meshFieldInterpolation interpolation_;
+
     autoPtr<Function1<scalar>> scaleFunction_;
 
     scalar scale_;
-
-    vector reconstruct(const vector& x, const label celli) const
-    {
-        return
-            field_[celli]
-          + ((x - field_.mesh().C()[celli]) & grad_[celli]);
-    }
 
 public:
 
@@ -75,18 +78,41 @@ public:
 
     virtual vector value(const vector& x, const label celli) const
     {
-        return scale_*reconstruct(x, celli);
+        return scale_*interpolation_.value(x, celli);
     }
 
     virtual vector gradMagSqr(const vector& x, const label celli) const
     {
-        return 2*sqr(scale_)*(grad_[celli] & reconstruct(x, celli));
+        return gradMagSqrAt(x, celli, nullptr);
+    }
+
+    virtual vector valueAt
+    (
+        const vector& x,
+        const label celli,
+        const particle* at
+    ) const
+    {
+        return scale_*interpolation_.value(x, celli, at);
+    }
+
+    virtual vector gradMagSqrAt
+    (
+        const vector& x,
+        const label celli,
+        const particle* at
+    ) const
+    {
+        return
+            2*sqr(scale_)
+           *(grad_[celli] & interpolation_.value(x, celli, at));
     }
 
     virtual void describe(Ostream& os) const
     {
         os  << name_ << ": cell field " << field_.objectPath()
-            << (scaleFunction_.valid() ? " scaled in time" : "");
+            << (scaleFunction_.valid() ? " scaled in time" : "")
+            << ", interpolation " << interpolation_.name();
     }
 };
 

@@ -46,11 +46,14 @@ void Foam::lorentzParticleForce::add
     const scalar Q = in.p.Q();
     if (E_)
     {
-        F.Fexplicit += Q*toEigen(E_->value(in.x, in.celli));
+        F.Fexplicit += Q*toEigen(E_->valueAt(in.x, in.celli, in.at));
     }
     if (B_)
     {
-        emp::addMagnetic(F, Q, toEigen(B_->value(in.x, in.celli)));
+        emp::addMagnetic
+        (
+            F, Q, toEigen(B_->valueAt(in.x, in.celli, in.at))
+        );
     }
 }
 

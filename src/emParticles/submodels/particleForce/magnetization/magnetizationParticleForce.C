@@ -44,7 +44,7 @@ void Foam::magnetizationParticleForce::add
     F.Fexplicit += emp::magnetizationForce
     (
         in.p.gamma(),
-        toEigen(B_.gradMagSqr(in.x, in.celli))
+        toEigen(B_.gradMagSqrAt(in.x, in.celli, in.at))
     );
 }
 

@@ -73,26 +73,100 @@ void Foam::phiSchemeMotion::setTime(const scalar t)
 }
 
 
+Foam::label Foam::phiSchemeMotion::track
+(
+    const label i,
+    const emp::ParticleState& s,
+    emParticle& probe
+) const
+{
+    // Along the straight line from the step's start, as the cloud's move
+    // will track the accepted end state (setTrackingVelocities): the same
+    // displacement, the same patch rules, so the last iterate's probe
+    // ends where the particle will
+    const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
+    probe.U() = toFoam(s.v);
+    probe.Ustep() = toFoam(s.r - start_[i].r)/dt;
+    probe.stepFraction() = 0;
+    emParticle::trackingData td(cloud_.particles, cloud_.patches, true);
+    probe.move(cloud_.particles, td, dt);
+    return td.patchHits;
+}
+
+
 void Foam::phiSchemeMotion::linearize
 (
     const label i,
     const emp::ParticleState& s,
-    const vector& Uf,
+    const scalar theta,
     emp::LinearizedForce& F,
     emp::LinearizedForce& Fcoupled
 ) const
 {
     const emParticle& p = *particles_[i];
-    const vector x(toFoam(s.r));
-    const vector v(toFoam(s.v));
-    forces_.linearize({p, x, v, p.cell(), Uf}, F, Fcoupled);
+    if (!trackIterates_ || s.r == start_[i].r)
+    {
+        // Nothing depends on where the iterate is, or it is the step's
+        // start, where the particle itself is
+        const bool atStart = trackIterates_;
+        evaluate
+        (
+            i, toFoam(s.r), toFoam(s.v), p.cell(), atStart ? &p : nullptr,
+            theta, F, Fcoupled
+        );
+        return;
+    }
+
+    // A copy tracked to the iterate: its cell, tet and, after a patch (a
+    // rebound's reflection, a cyclic's transform, a stop at a wall or a
+    // processor boundary), its position and velocity
+    emParticle probe(p);
+    if (track(i, s, probe))
+    {
+        evaluate
+        (
+            i, probe.position(), probe.U(), probe.cell(), &probe, theta, F,
+            Fcoupled
+        );
+    }
+    else
+    {
+        evaluate
+        (
+            i, toFoam(s.r), toFoam(s.v), probe.cell(), &probe, theta, F,
+            Fcoupled
+        );
+    }
+}
+
+
+void Foam::phiSchemeMotion::evaluate
+(
+    const label i,
+    const vector& x,
+    const vector& v,
+    const label celli,
+    const particle* at,
+    const scalar theta,
+    emp::LinearizedForce& F,
+    emp::LinearizedForce& Fcoupled
+) const
+{
+    const emParticle& p = *particles_[i];
+    // The mean over the particle: Uf1_ is set from the first solve on
+    const vector Uf =
+        pointwise_[i] ? fluidVelocity_.value(theta, x, celli, at)
+      : theta == 0 ? Uf0_[i]
+      : (1 - theta)*Uf0_[i] + theta*Uf1_[i];
+    const particleForceInput in{p, x, v, celli, Uf, at};
+    forces_.linearize(in, F, Fcoupled);
     if (pairs_.valid())
     {
         F.Fexplicit += pairs_->force(i);
     }
     if (breakdown_.active())
     {
-        breakdown_.record(i, forces_, {p, x, v, p.cell(), Uf}, pairs_.get());
+        breakdown_.record(i, forces_, in, pairs_.get());
     }
 }
 
@@ -127,8 +201,7 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             {
                 continue;
             }
-            const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
-            linearize(i, next_[i], Uf, F1_[i], coupled1_[i]);
+            linearize(i, next_[i], theta, F1_[i], coupled1_[i]);
             const emp::ParticleState trial = controls_.scheme.step
             (
                 s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
@@ -223,11 +296,10 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
     {
         const scalar theta = scalar(sub + 1)/n;
         setTime(t0 + (sub + 1)*h);
-        const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
         emp::ParticleState next = s;
         for (label iter = 0; iter < controls_.maxIterations; ++iter)
         {
-            linearize(i, next, Uf, F1, coupled);
+            linearize(i, next, theta, F1, coupled);
             const emp::ParticleState trial =
                 controls_.scheme.step(s, F0, F1, m, h);
             const scalar change = (trial.v - next.v).norm();
@@ -330,6 +402,13 @@ Foam::phiSchemeMotion::phiSchemeMotion
         cloudProperties, forces_, pairs_.get(), controls_.scheme.phi,
         controls_.subSteps
     ),
+    fluidVelocity_(cloudProperties),
+    usesFluid_(forces_.find("drag") != nullptr),
+    trackIterates_
+    (
+        (usesFluid_ && fluidVelocity_.interpolated())
+     || !cloud.fields.uniformInSpace()
+    ),
     report_(),
     nAccepted_(0),
     stepError_()
@@ -357,6 +436,7 @@ void Foam::phiSchemeMotion::beginStep()
     const Time& time = cloud_.fluid.mesh().time();
     const scalar dt = time.deltaTValue();
     const volVectorField& U0 = cloud_.fluid.U().oldTime();
+    const fvMesh& mesh = cloud_.fluid.mesh();
     const label n = cloud_.particles.size();
 
     particles_.setSize(n);
@@ -365,12 +445,19 @@ void Foam::phiSchemeMotion::beginStep()
     coupled0_.resize(n);
     Uf0_.setSize(n);
     x0_.setSize(n);
+    pointwise_.resize(n);
+    if (usesFluid_ && fluidVelocity_.interpolated())
+    {
+        fluidVelocity_.setOld(U0);
+    }
 
     // One barycentric-to-Cartesian conversion per particle and step
     label i = 0;
     for (const emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
+        pointwise_[i] =
+            usesFluid_ && fluidVelocity_.pointwise(p, mesh.V()[p.cell()]);
         x0_[i] = p.position();
         start_[i] = {toEigen(x0_[i]), toEigen(p.U())};
         ++i;
@@ -390,7 +477,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        linearize(i, start_[i], Uf0_[i], F0_[i], coupled0_[i]);
+        linearize(i, start_[i], 0, F0_[i], coupled0_[i]);
     }
     if (breakdown_.active())
     {
@@ -409,6 +496,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     const label n = particles_.size();
 
     // Fluid velocity over each particle at t + dt (frozen fluid iterate)
+    if (usesFluid_ && fluidVelocity_.interpolated())
+    {
+        fluidVelocity_.setNew(cloud_.fluid.U());
+    }
     Uf1_.setSize(n);
     for (label i = 0; i < n; ++i)
     {
@@ -520,12 +611,22 @@ void Foam::phiSchemeMotion::describe(Ostream& os) const
     {
         os  << ", " << controls_.subSteps << " sub-steps per fluid step";
     }
+    if (trackIterates_)
+    {
+        os  << ", iterates tracked for the fields at their positions";
+    }
 }
 
 
 void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
 {
     forces_.describe(os);
+    if (usesFluid_)
+    {
+        os  << "    ";
+        fluidVelocity_.describe(os);
+        os  << nl;
+    }
     cloud_.fields.describe(os);
     if (pairs_.valid())
     {

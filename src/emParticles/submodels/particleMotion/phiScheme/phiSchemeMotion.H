@@ -45,9 +45,31 @@ Description
     along the step), so the momentum it gains is exactly what the particles
     lose.
 
-    Mesh fields (fluid velocity, volField external fields) are taken at the
-    cell the particle starts the step in; analytic fields at the iterate's
-    own position.
+    Fields at the iterates (doc/numerics.md Sec. 8): each iterate of a
+    (sub)step is tracked, a copy of the particle (a probe, on the stack)
+    moved by OpenFOAM's barycentric tracking from the step's start along
+    the straight line to the iterate, exactly as the cloud will move the
+    particle to its accepted end state (setTrackingVelocities). The
+    fields are evaluated where the probe ends, in its cell: the fluid
+    velocity (fluidVelocityAtParticle.H), volField E and B (their
+    interpolation) and the analytic fields. A probe whose line reaches a
+    patch takes the patch's rule without its bookkeeping
+    (particlePatchInteraction::probe): a rebound reflects its position and
+    velocity, and the forces are evaluated at the reflected state; a
+    cyclic moves it across; at escape and stick walls it stops at the
+    face, where it is evaluated. Fields are thus never evaluated beyond a
+    wall. In parallel a probe that reaches a processor boundary stops
+    there and is evaluated at that last point of this processor (the
+    cloud's move hands the particle over afterwards, as before); a
+    reinsert patch in parallel is treated likewise. The scheme's own
+    iterate (position and velocity) stays on the straight, unreflected
+    line, so that its fixed-point iteration converges as before; the
+    cloud's move applies the reflection to the accepted state. Iterates
+    are tracked only when something depends on where they are: drag with
+    an interpolated fluid velocity, or a field that is not uniform. A
+    probe costs a copy of the particle and one barycentric track per
+    iterate (none for the first iterate, the step's start): no
+    allocation.
 
 Usage
     In constant/<cloud>Properties:
@@ -70,6 +92,7 @@ Usage
         errorSamples    8;          // particles per processor it samples
     }
 
+    fluidVelocity { interpolation cellPoint; }  // fluidVelocityAtParticle.H
     forces { drag { law Chow; } lorentz {} }    // particleForceList.H
     pairInteractions { ... }                    // optional, pairInteraction.H
     writeForces     no;     // yes: each force's field at write times,
@@ -90,6 +113,7 @@ SourceFiles
 #include "stepScheme.H"
 #include "Enum.H"
 #include "forceBreakdown.H"
+#include "fluidVelocityAtParticle.H"
 #include <vector>
 
 namespace Foam
@@ -135,6 +159,15 @@ private:
         //  (writeForces; output only, filled as the forces are evaluated)
         mutable forceBreakdown breakdown_;
 
+        //- The fluid velocity drag sees at an iterate
+        fluidVelocityAtParticle fluidVelocity_;
+
+        //- Is drag named (does any force use the fluid velocity)?
+        const bool usesFluid_;
+
+        //- Are iterates tracked (does anything depend on where they are)?
+        const bool trackIterates_;
+
 
         // State of the step, in cloud order
 
@@ -152,6 +185,10 @@ private:
 
             //- Position of each particle at t (converted once per step)
             List<point> x0_;
+
+            //- Does particle i see the fluid velocity interpolated at its
+            //  iterates (else the mean over its cells)?
+            std::vector<bool> pointwise_;
 
 
         // Work arrays of one sub-solve
@@ -191,13 +228,37 @@ private:
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
 
-        //- The linearized total and coupled force on particle i at the
-        //  state s, seeing the fluid velocity Uf, plus its pair force
+        //- Track the probe, a copy of particle i at the step's start, to
+        //  the iterate s; the number of boundary faces it reached
+        label track
+        (
+            const label i,
+            const emp::ParticleState& s,
+            emParticle& probe
+        ) const;
+
+        //- The linearized total and coupled force on particle i at its
+        //  iterate s (tracked there when trackIterates_) at the fraction
+        //  theta of the step, plus its pair force
         void linearize
         (
             const label i,
             const emp::ParticleState& s,
-            const vector& Uf,
+            const scalar theta,
+            emp::LinearizedForce& F,
+            emp::LinearizedForce& Fcoupled
+        ) const;
+
+        //- The same at the located iterate: position x, velocity v in
+        //  cell celli, 'at' the particle or probe there (or nullptr)
+        void evaluate
+        (
+            const label i,
+            const vector& x,
+            const vector& v,
+            const label celli,
+            const particle* at,
+            const scalar theta,
             emp::LinearizedForce& F,
             emp::LinearizedForce& Fcoupled
         ) const;
