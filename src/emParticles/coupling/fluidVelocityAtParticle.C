@@ -30,11 +30,13 @@ Foam::meshFieldInterpolation::scheme readScheme(const Foam::dictionary& dict)
 
 Foam::fluidVelocityAtParticle::fluidVelocityAtParticle
 (
+    const fvMesh& mesh,
     const dictionary& cloudProperties
 )
 :
-    old_(readScheme(cloudProperties)),
-    new_(old_.type())
+    mesh_(mesh),
+    old_(readScheme(cloudProperties), mesh),
+    new_(old_.type(), mesh)
 {}
 
 

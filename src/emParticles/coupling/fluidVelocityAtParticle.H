@@ -55,6 +55,8 @@ namespace Foam
 
 class fluidVelocityAtParticle
 {
+    const fvMesh& mesh_;
+
     //- The interpolation of U at t and of the fluid iterate at t + dt
     meshFieldInterpolation old_, new_;
 
@@ -63,7 +65,11 @@ public:
 
     //- Construct reading the optional fluidVelocity of the cloud
     //  properties
-    explicit fluidVelocityAtParticle(const dictionary& cloudProperties);
+    fluidVelocityAtParticle
+    (
+        const fvMesh& mesh,
+        const dictionary& cloudProperties
+    );
 
 
     // Member Functions
@@ -95,13 +101,17 @@ public:
             const particle* at
         ) const
         {
-            // At theta = 0 (the step's start) before the first fluid
-            // iterate has been set
+            // The tet located once for both fields; at theta = 0 (the
+            // step's start) the fluid iterate may not be set yet
+            const meshFieldInterpolation::tetWeights tw =
+                new_.type() == meshFieldInterpolation::scheme::cellPoint
+              ? meshFieldInterpolation::locate(mesh_, x, celli, at)
+              : meshFieldInterpolation::tetWeights();
             return
                 theta == 0
-              ? old_.value(x, celli, at)
-              : (1 - theta)*old_.value(x, celli, at)
-              + theta*new_.value(x, celli, at);
+              ? old_.value(x, celli, tw)
+              : (1 - theta)*old_.value(x, celli, tw)
+              + theta*new_.value(x, celli, tw);
         }
 
         //- One line for the log

@@ -19,13 +19,25 @@ Foam::meshFieldInterpolation::schemeNames
 });
 
 
-Foam::meshFieldInterpolation::meshFieldInterpolation(const scheme s)
+Foam::meshFieldInterpolation::meshFieldInterpolation
+(
+    const scheme s,
+    const fvMesh& mesh
+)
 :
     scheme_(s),
     field_(nullptr),
     grad_(),
     pointValues_()
-{}
+{
+    // Built on first use otherwise: inside the first step (at 1e5 cells
+    // several times the particle phase of a step)
+    if (scheme_ == scheme::cellPoint)
+    {
+        (void)volPointInterpolation::New(mesh);
+        (void)mesh.tetBasePtIs();
+    }
+}
 
 
 Foam::meshFieldInterpolation::scheme Foam::meshFieldInterpolation::read
@@ -82,7 +94,6 @@ void Foam::meshFieldInterpolation::update(const volVectorField& F)
         pointValues_ =
             volPointInterpolation::New(F.mesh()).interpolate(F)()
            .primitiveField();
-        (void)F.mesh().tetBasePtIs();
     }
 }
 
@@ -111,11 +122,29 @@ void Foam::meshFieldInterpolation::update
 }
 
 
+Foam::meshFieldInterpolation::tetWeights
+Foam::meshFieldInterpolation::locate
+(
+    const fvMesh& mesh,
+    const vector& x,
+    const label celli,
+    const particle* at
+)
+{
+    if (at)
+    {
+        return {at->coordinates(), at->currentTetIndices().faceTriIs(mesh)};
+    }
+    const cellPointWeight cpw(mesh, x, celli);
+    return {cpw.weights(), cpw.faceVertices()};
+}
+
+
 Foam::vector Foam::meshFieldInterpolation::value
 (
     const vector& x,
     const label celli,
-    const particle* at
+    const tetWeights& tw
 ) const
 {
     const volVectorField& F = *field_;
@@ -131,22 +160,10 @@ Foam::vector Foam::meshFieldInterpolation::value
         }
         case scheme::cellPoint:
         {
-            barycentric w;
-            triFace tri;
-            if (at)
-            {
-                w = at->coordinates();
-                tri = at->currentTetIndices().faceTriIs(F.mesh());
-            }
-            else
-            {
-                const cellPointWeight cpw(F.mesh(), x, celli);
-                w = cpw.weights();
-                tri = cpw.faceVertices();
-            }
+            const barycentric& w = tw.w;
             return
-                w[0]*F[celli] + w[1]*pointValues_[tri[0]]
-              + w[2]*pointValues_[tri[1]] + w[3]*pointValues_[tri[2]];
+                w[0]*F[celli] + w[1]*pointValues_[tw.tri[0]]
+              + w[2]*pointValues_[tw.tri[1]] + w[3]*pointValues_[tw.tri[2]];
         }
     }
     return F[celli];

@@ -83,7 +83,17 @@ private:
 
 public:
 
-    explicit meshFieldInterpolation(const scheme s);
+    //- cellPoint's location of x: the tet's barycentric weights (cell
+    //  centre first) and its three mesh points
+    struct tetWeights
+    {
+        barycentric w;
+        triFace tri;
+    };
+
+    //- Construct for the mesh (cellPoint: its point interpolation and
+    //  tet decomposition are built now, in the set-up)
+    meshFieldInterpolation(const scheme s, const fvMesh& mesh);
 
     //- Read 'interpolation' from dict (deflt when absent)
     static scheme read(const dictionary& dict, const scheme deflt);
@@ -111,6 +121,25 @@ public:
         //  of the interpolation, e.g. U at t after the last step's U)
         void update(const volVectorField& F, const meshFieldInterpolation&);
 
+        //- cellPoint's location of x in celli: the tet of 'at', a
+        //  particle located at x (its barycentric coordinates), or, when
+        //  nullptr, the tet of celli that holds x
+        static tetWeights locate
+        (
+            const fvMesh& mesh,
+            const vector& x,
+            const label celli,
+            const particle* at
+        );
+
+        //- F at x in cell celli; for cellPoint at the location tw of x
+        vector value
+        (
+            const vector& x,
+            const label celli,
+            const tetWeights& tw
+        ) const;
+
         //- F at x in cell celli; 'at', when given, is a particle located
         //  at x in celli (its tet and barycentric coordinates are used)
         vector value
@@ -118,7 +147,13 @@ public:
             const vector& x,
             const label celli,
             const particle* at = nullptr
-        ) const;
+        ) const
+        {
+            return
+                scheme_ == scheme::cellPoint
+              ? value(x, celli, locate(field_->mesh(), x, celli, at))
+              : value(x, celli, tetWeights());
+        }
 };
 
 } // End namespace Foam

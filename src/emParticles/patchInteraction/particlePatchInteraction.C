@@ -449,44 +449,32 @@ bool Foam::particlePatchInteraction::probe
 ) const
 {
     // The geometric rule of the patch only: nothing is counted, deposited
-    // or handed to another processor. A probe that is not reflected or
-    // moved stops at the face (escape, stick; re-insertion in parallel,
-    // whose new position may lie on another processor)
-    const label patchi = p.patch();
-    switch (type_[patchi])
+    // or handed to another processor
+    const interactionType type = type_[p.patch()];
+    if (type == interactionType::none)
     {
-        case interactionType::none:
+        return false;
+    }
+    if (type == interactionType::rebound)
+    {
+        rebound(p);
+        return true;
+    }
+    if (type == interactionType::reinsert && !Pstream::parRun())
+    {
+        point x;
+        const label celli = reinsertCell(p, x);
+        if (celli >= 0)
         {
-            return false;
-        }
-        case interactionType::rebound:
-        {
-            rebound(p);
-            return true;
-        }
-        case interactionType::reinsert:
-        {
-            point x;
-            const label celli =
-                Pstream::parRun() ? -1 : reinsertCell(p, x);
-            if (celli < 0)
-            {
-                keepParticle = false;
-            }
-            else
-            {
-                p.relocate(x, celli);
-            }
-            return true;
-        }
-        case interactionType::escape:
-        case interactionType::stick:
-        {
-            keepParticle = false;
+            p.relocate(x, celli);
             return true;
         }
     }
-    return false;
+
+    // escape, stick, a re-insertion in parallel (its new position may lie
+    // on another processor) or outside the mesh: the probe stops here
+    keepParticle = false;
+    return true;
 }
 
 

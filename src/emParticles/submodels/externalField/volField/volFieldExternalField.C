@@ -48,7 +48,8 @@ Foam::volFieldExternalField::volFieldExternalField
         meshFieldInterpolation::read
         (
             dict, meshFieldInterpolation::scheme::linear
-        )
+        ),
+        mesh
     ),
     scaleFunction_
     (

@@ -94,6 +94,37 @@ Foam::label Foam::phiSchemeMotion::track
 }
 
 
+inline Foam::vector Foam::phiSchemeMotion::meanFluidVelocity
+(
+    const label i,
+    const scalar theta
+) const
+{
+    // Uf1_ is set from the first solve on: not at theta = 0
+    return theta == 0 ? Uf0_[i] : (1 - theta)*Uf0_[i] + theta*Uf1_[i];
+}
+
+
+inline void Foam::phiSchemeMotion::linearizeAt
+(
+    const label i,
+    const particleForceInput& in,
+    emp::LinearizedForce& F,
+    emp::LinearizedForce& Fcoupled
+) const
+{
+    forces_.linearize(in, F, Fcoupled);
+    if (pairs_.valid())
+    {
+        F.Fexplicit += pairs_->force(i);
+    }
+    if (breakdown_.active())
+    {
+        breakdown_.record(i, forces_, in, pairs_.get());
+    }
+}
+
+
 void Foam::phiSchemeMotion::linearize
 (
     const label i,
@@ -104,70 +135,34 @@ void Foam::phiSchemeMotion::linearize
 ) const
 {
     const emParticle& p = *particles_[i];
-    if (!trackIterates_ || s.r == start_[i].r)
+    if (!trackIterates_)
     {
-        // Nothing depends on where the iterate is, or it is the step's
-        // start, where the particle itself is
-        const bool atStart = trackIterates_;
-        evaluate
-        (
-            i, toFoam(s.r), toFoam(s.v), p.cell(), atStart ? &p : nullptr,
-            theta, F, Fcoupled
-        );
+        // Nothing depends on where the iterate is
+        const vector x(toFoam(s.r));
+        const vector v(toFoam(s.v));
+        const vector Uf(meanFluidVelocity(i, theta));
+        linearizeAt(i, {p, x, v, p.cell(), Uf, nullptr}, F, Fcoupled);
         return;
     }
 
-    // A copy tracked to the iterate: its cell, tet and, after a patch (a
-    // rebound's reflection, a cyclic's transform, a stop at a wall or a
-    // processor boundary), its position and velocity
+    // The iterate located: the step's start is where the particle itself
+    // is; any other iterate is where a copy of the particle tracked there
+    // ends (its cell, tet and, after a patch: a rebound's reflection, a
+    // cyclic's transform, a stop at a wall or a processor boundary, its
+    // position and velocity)
     emParticle probe(p);
-    if (track(i, s, probe))
-    {
-        evaluate
-        (
-            i, probe.position(), probe.U(), probe.cell(), &probe, theta, F,
-            Fcoupled
-        );
-    }
-    else
-    {
-        evaluate
-        (
-            i, toFoam(s.r), toFoam(s.v), probe.cell(), &probe, theta, F,
-            Fcoupled
-        );
-    }
-}
-
-
-void Foam::phiSchemeMotion::evaluate
-(
-    const label i,
-    const vector& x,
-    const vector& v,
-    const label celli,
-    const particle* at,
-    const scalar theta,
-    emp::LinearizedForce& F,
-    emp::LinearizedForce& Fcoupled
-) const
-{
-    const emParticle& p = *particles_[i];
-    // The mean over the particle: Uf1_ is set from the first solve on
-    const vector Uf =
-        pointwise_[i] ? fluidVelocity_.value(theta, x, celli, at)
-      : theta == 0 ? Uf0_[i]
-      : (1 - theta)*Uf0_[i] + theta*Uf1_[i];
-    const particleForceInput in{p, x, v, celli, Uf, at};
-    forces_.linearize(in, F, Fcoupled);
-    if (pairs_.valid())
-    {
-        F.Fexplicit += pairs_->force(i);
-    }
-    if (breakdown_.active())
-    {
-        breakdown_.record(i, forces_, in, pairs_.get());
-    }
+    const bool atStart = s.r == start_[i].r;
+    const bool moved = !atStart && track(i, s, probe);
+    const particle& at = atStart ? static_cast<const particle&>(p) : probe;
+    const vector x(moved ? probe.position() : toFoam(s.r));
+    const vector v(moved ? probe.U() : toFoam(s.v));
+    const vector Uf
+    (
+        pointwise_[i]
+      ? fluidVelocity_.value(theta, x, at.cell(), &at)
+      : meanFluidVelocity(i, theta)
+    );
+    linearizeAt(i, {p, x, v, at.cell(), Uf, &at}, F, Fcoupled);
 }
 
 
@@ -402,7 +397,7 @@ Foam::phiSchemeMotion::phiSchemeMotion
         cloudProperties, forces_, pairs_.get(), controls_.scheme.phi,
         controls_.subSteps
     ),
-    fluidVelocity_(cloudProperties),
+    fluidVelocity_(cloud.fluid.mesh(), cloudProperties),
     usesFluid_(forces_.find("drag") != nullptr),
     trackIterates_
     (
@@ -436,7 +431,7 @@ void Foam::phiSchemeMotion::beginStep()
     const Time& time = cloud_.fluid.mesh().time();
     const scalar dt = time.deltaTValue();
     const volVectorField& U0 = cloud_.fluid.U().oldTime();
-    const fvMesh& mesh = cloud_.fluid.mesh();
+    const scalarField& V = cloud_.fluid.mesh().V();
     const label n = cloud_.particles.size();
 
     particles_.setSize(n);
@@ -445,8 +440,9 @@ void Foam::phiSchemeMotion::beginStep()
     coupled0_.resize(n);
     Uf0_.setSize(n);
     x0_.setSize(n);
-    pointwise_.resize(n);
-    if (usesFluid_ && fluidVelocity_.interpolated())
+    pointwise_.assign(n, false);
+    const bool interpolated = usesFluid_ && fluidVelocity_.interpolated();
+    if (interpolated)
     {
         fluidVelocity_.setOld(U0);
     }
@@ -456,8 +452,10 @@ void Foam::phiSchemeMotion::beginStep()
     for (const emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
-        pointwise_[i] =
-            usesFluid_ && fluidVelocity_.pointwise(p, mesh.V()[p.cell()]);
+        if (interpolated)
+        {
+            pointwise_[i] = fluidVelocity_.pointwise(p, V[p.cell()]);
+        }
         x0_[i] = p.position();
         start_[i] = {toEigen(x0_[i]), toEigen(p.U())};
         ++i;

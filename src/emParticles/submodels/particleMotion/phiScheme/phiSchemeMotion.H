@@ -249,16 +249,15 @@ private:
             emp::LinearizedForce& Fcoupled
         ) const;
 
-        //- The same at the located iterate: position x, velocity v in
-        //  cell celli, 'at' the particle or probe there (or nullptr)
-        void evaluate
+        //- The mean fluid velocity over particle i (cell or mean) at the
+        //  fraction theta of the step
+        vector meanFluidVelocity(const label i, const scalar theta) const;
+
+        //- The forces of 'in' on particle i, plus its pair force
+        void linearizeAt
         (
             const label i,
-            const vector& x,
-            const vector& v,
-            const label celli,
-            const particle* at,
-            const scalar theta,
+            const particleForceInput& in,
             emp::LinearizedForce& F,
             emp::LinearizedForce& Fcoupled
         ) const;
