@@ -504,7 +504,7 @@ TEST(particlePhysics, volFieldMatchesAnalyticLinearField)
     // point values are then exact; in cells at an edge or corner of the
     // walls (0, 7, 249) OpenFOAM's point value there averages the face
     // centres next to it, half a cell off the point, so cellPoint is off
-    // there by up to |G| h/2 (h = 0.2, measured 0.02-0.27 of that); cell
+    // there by up to |G| h/2 (h = 0.2, measured 0.11-0.19 of that); cell
     // is the cell's value, off by exactly G (x - C_c): first order
     const Foam::labelHashSet edgeCells{0, 7, 249};
     for (const std::string scheme : {"cellPoint", "cell", "linear"})

@@ -73,7 +73,7 @@ void Foam::phiSchemeMotion::setTime(const scalar t)
 }
 
 
-Foam::label Foam::phiSchemeMotion::track
+Foam::phiSchemeMotion::probeTrack Foam::phiSchemeMotion::track
 (
     const label i,
     const emp::ParticleState& s,
@@ -90,7 +90,7 @@ Foam::label Foam::phiSchemeMotion::track
     probe.stepFraction() = 0;
     emParticle::trackingData td(cloud_.particles, cloud_.patches, true);
     probe.move(cloud_.particles, td, dt);
-    return td.patchHits;
+    return {td.patchHits, td.switchProcessor};
 }
 
 
@@ -152,17 +152,28 @@ void Foam::phiSchemeMotion::linearize
     // position and velocity)
     emParticle probe(p);
     const bool atStart = s.r == start_[i].r;
-    const bool moved = !atStart && track(i, s, probe);
-    const particle& at = atStart ? static_cast<const particle&>(p) : probe;
+    const probeTrack t = atStart ? probeTrack{0, false} : track(i, s, probe);
+
+    // A probe that left this processor through its first boundary face
+    // stopped there: the iterate is evaluated at its own position, the
+    // mesh fields extrapolated from the last cell here (at = nullptr);
+    // analytic fields then see what they see in a serial run
+    const bool beyond = t.leftProcessor && t.patchHits == 1;
+    const bool moved = t.patchHits > 0 && !beyond;
+    const particle* at =
+        atStart ? static_cast<const particle*>(&p)
+      : beyond ? nullptr
+      : &probe;
+    const label celli = atStart ? p.cell() : probe.cell();
     const vector x(moved ? probe.position() : toFoam(s.r));
     const vector v(moved ? probe.U() : toFoam(s.v));
     const vector Uf
     (
         pointwise_[i]
-      ? fluidVelocity_.value(theta, x, at.cell(), &at)
+      ? fluidVelocity_.value(theta, x, celli, at)
       : meanFluidVelocity(i, theta)
     );
-    linearizeAt(i, {p, x, v, at.cell(), Uf, &at}, F, Fcoupled);
+    linearizeAt(i, {p, x, v, celli, Uf, at}, F, Fcoupled);
 }
 
 

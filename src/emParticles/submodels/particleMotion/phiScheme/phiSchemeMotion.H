@@ -59,9 +59,12 @@ Description
     cyclic moves it across; at escape and stick walls it stops at the
     face, where it is evaluated. Fields are thus never evaluated beyond a
     wall. In parallel a probe that reaches a processor boundary stops
-    there and is evaluated at that last point of this processor (the
-    cloud's move hands the particle over afterwards, as before); a
-    reinsert patch in parallel is treated likewise. The scheme's own
+    there (the cloud's move hands the particle over afterwards, as
+    before): if that was its first boundary face the iterate is evaluated
+    at its own position, analytic fields as in a serial run and mesh
+    fields extrapolated from the last cell on this processor; after a
+    wall, at the processor face. A reinsert patch in parallel stops the
+    probe at the face. The scheme's own
     iterate (position and velocity) stays on the straight, unreflected
     line, so that its fixed-point iteration converges as before; the
     cloud's move applies the reflection to the accepted state. Iterates
@@ -228,9 +231,17 @@ private:
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
 
+        //- What a probe's track met: boundary faces reached, and did it
+        //  stop at a processor boundary?
+        struct probeTrack
+        {
+            label patchHits;
+            bool leftProcessor;
+        };
+
         //- Track the probe, a copy of particle i at the step's start, to
-        //  the iterate s; the number of boundary faces it reached
-        label track
+        //  the iterate s
+        probeTrack track
         (
             const label i,
             const emp::ParticleState& s,
