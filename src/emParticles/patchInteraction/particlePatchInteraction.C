@@ -204,24 +204,14 @@ void Foam::particlePatchInteraction::readReinsert
 }
 
 
-bool Foam::particlePatchInteraction::reinsert(emParticle& p)
+Foam::label Foam::particlePatchInteraction::reinsertCell
+(
+    const emParticle& p,
+    point& x
+) const
 {
     const label patchi = p.patch();
-    const point x =
-        p.position() + translation_[patchi] + nudge_*normal_[patchi];
-
-    if (Pstream::parRun())
-    {
-        // The new position may lie on another processor: the particle is
-        // handed over after the move (parallelReinsertion.H)
-        pending_.append
-        ({
-            x, p.U(), p.Ustep(),
-            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
-            p.id(), 1 - p.stepFraction()
-        });
-        return false;
-    }
+    x = p.position() + translation_[patchi] + nudge_*normal_[patchi];
 
     // The cell behind the matching face of the neighbour patch: x lies in
     // it (a box's matching faces), or locate() tracks there from its
@@ -229,10 +219,45 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
     // built on first use (seconds for 1e5 cells), find the cell
     const labelList& image = imageCells_[patchi];
     const label facei = p.face() - mesh_.boundaryMesh()[patchi].start();
-    const label celli =
-        image.size()
-      ? image[facei]
-      : mesh_.cellTree().findInside(x);
+    return image.size() ? image[facei] : mesh_.cellTree().findInside(x);
+}
+
+
+void Foam::particlePatchInteraction::rebound(emParticle& p) const
+{
+    // normal() points out of the domain at the face being hit
+    const vector n = p.normal();
+    const scalar e = e_[p.patch()];
+    for (vector* Up : {&p.U(), &p.Ustep()})
+    {
+        const scalar Un = (*Up & n);
+        if (Un > 0)
+        {
+            *Up -= (1 + e)*Un*n;
+        }
+    }
+}
+
+
+bool Foam::particlePatchInteraction::reinsert(emParticle& p)
+{
+    const label patchi = p.patch();
+    if (Pstream::parRun())
+    {
+        // The new position may lie on another processor: the particle is
+        // handed over after the move (parallelReinsertion.H)
+        pending_.append
+        ({
+            p.position() + translation_[patchi] + nudge_*normal_[patchi],
+            p.U(), p.Ustep(),
+            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
+            p.id(), 1 - p.stepFraction()
+        });
+        return false;
+    }
+
+    point x;
+    const label celli = reinsertCell(p, x);
     if (celli < 0)
     {
         FatalErrorInFunction
@@ -431,17 +456,7 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::rebound:
         {
-            // normal() points out of the domain at the face being hit
-            const vector n = p.normal();
-            const scalar e = e_[patchi];
-            for (vector* Up : {&p.U(), &p.Ustep()})
-            {
-                const scalar Un = (*Up & n);
-                if (Un > 0)
-                {
-                    *Up -= (1 + e)*Un*n;
-                }
-            }
+            rebound(p);
             return true;
         }
         case interactionType::reinsert:
@@ -541,6 +556,42 @@ void Foam::particlePatchInteraction::depositAtSurface
             deposit(allWhere[k].y(), allWhere[k].z(), allMass[k]);
         }
     }
+}
+
+
+bool Foam::particlePatchInteraction::probe
+(
+    emParticle& p,
+    bool& keepParticle
+) const
+{
+    // The geometric rule of the patch only: nothing is counted, deposited
+    // or handed to another processor
+    const interactionType type = type_[p.patch()];
+    if (type == interactionType::none)
+    {
+        return false;
+    }
+    if (type == interactionType::rebound)
+    {
+        rebound(p);
+        return true;
+    }
+    if (type == interactionType::reinsert && !Pstream::parRun())
+    {
+        point x;
+        const label celli = reinsertCell(p, x);
+        if (celli >= 0)
+        {
+            p.relocate(x, celli);
+            return true;
+        }
+    }
+
+    // escape, stick, a re-insertion in parallel (its new position may lie
+    // on another processor) or outside the mesh: the probe stops here
+    keepParticle = false;
+    return true;
 }
 
 

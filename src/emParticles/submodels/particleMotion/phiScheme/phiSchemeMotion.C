@@ -73,31 +73,118 @@ void Foam::phiSchemeMotion::setTime(const scalar t)
 }
 
 
+Foam::phiSchemeMotion::probeTrack Foam::phiSchemeMotion::track
+(
+    const label i,
+    const emp::ParticleState& s,
+    emParticle& probe
+) const
+{
+    // Along the straight line from the step's start, as the cloud's move
+    // will track the accepted end state (setTrackingVelocities): the same
+    // displacement, the same patch rules, so the last iterate's probe
+    // ends where the particle will
+    const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
+    probe.U() = toFoam(s.v);
+    probe.Ustep() = toFoam(s.r - start_[i].r)/dt;
+    probe.stepFraction() = 0;
+    emParticle::trackingData td(cloud_.particles, cloud_.patches, true);
+    probe.move(cloud_.particles, td, dt);
+    return {td.patchHits, td.switchProcessor};
+}
+
+
+inline Foam::vector Foam::phiSchemeMotion::meanFluidVelocity
+(
+    const label i,
+    const scalar theta
+) const
+{
+    // Uf1_ is set from the first solve on: not at theta = 0
+    return theta == 0 ? Uf0_[i] : (1 - theta)*Uf0_[i] + theta*Uf1_[i];
+}
+
+
+inline void Foam::phiSchemeMotion::linearizeAt
+(
+    const label i,
+    const particleForceInput& in,
+    emp::LinearizedForce& F,
+    emp::LinearizedForce& Fcoupled
+) const
+{
+    forces_.linearize(in, F, Fcoupled);
+    if (pairs_.valid())
+    {
+        F.Fexplicit += pairs_->force(i);
+    }
+    if (breakdown_.active())
+    {
+        breakdown_.record(i, forces_, in, pairs_.get());
+    }
+}
+
+
 void Foam::phiSchemeMotion::linearize
 (
     const label i,
     const emp::ParticleState& s,
-    const vector& Uf,
+    const scalar theta,
     emp::LinearizedForce& F,
     emp::LinearizedForce& Fcoupled
 ) const
 {
     const emParticle& p = *particles_[i];
-    const vector x(toFoam(s.r));
-    const vector v(toFoam(s.v));
-    forces_.linearize({p, x, v, p.cell(), Uf}, F, Fcoupled);
-    if (pairs_.valid())
+    // Contact walls at the iterate's own (untracked) state: a centre
+    // behind a contact wall is a failed iterate (wallInteraction.H), which
+    // a probe stopped at the wall would hide
+    const Eigen::Vector3d Fwall
+    (
+        walls_.valid()
+      ? walls_->force(p, s.r, s.v)
+      : Eigen::Vector3d::Zero()
+    );
+    if (!trackIterates_)
     {
-        F.Fexplicit += pairs_->force(i);
+        // Nothing depends on where the iterate is
+        const vector x(toFoam(s.r));
+        const vector v(toFoam(s.v));
+        const vector Uf(meanFluidVelocity(i, theta));
+        linearizeAt(i, {p, x, v, p.cell(), Uf, nullptr}, F, Fcoupled);
+        F.Fexplicit += Fwall;
+        return;
     }
-    if (walls_.valid())
-    {
-        F.Fexplicit += walls_->force(p, s.r, s.v);
-    }
-    if (breakdown_.active())
-    {
-        breakdown_.record(i, forces_, {p, x, v, p.cell(), Uf}, pairs_.get());
-    }
+
+    // The iterate located: the step's start is where the particle itself
+    // is; any other iterate is where a copy of the particle tracked there
+    // ends (its cell, tet and, after a patch: a rebound's reflection, a
+    // cyclic's transform, a stop at a wall or a processor boundary, its
+    // position and velocity)
+    emParticle probe(p);
+    const bool atStart = s.r == start_[i].r;
+    const probeTrack t = atStart ? probeTrack{0, false} : track(i, s, probe);
+
+    // A probe that left this processor through its first boundary face
+    // stopped there: the iterate is evaluated at its own position, the
+    // mesh fields extrapolated from the last cell here (at = nullptr);
+    // analytic fields then see what they see in a serial run
+    const bool beyond = t.leftProcessor && t.patchHits == 1;
+    const bool moved = t.patchHits > 0 && !beyond;
+    const particle* at =
+        atStart ? static_cast<const particle*>(&p)
+      : beyond ? nullptr
+      : &probe;
+    const label celli = atStart ? p.cell() : probe.cell();
+    const vector x(moved ? probe.position() : toFoam(s.r));
+    const vector v(moved ? probe.U() : toFoam(s.v));
+    const vector Uf
+    (
+        pointwise_[i]
+      ? fluidVelocity_.value(theta, x, celli, at)
+      : meanFluidVelocity(i, theta)
+    );
+    linearizeAt(i, {p, x, v, celli, Uf, at}, F, Fcoupled);
+    F.Fexplicit += Fwall;
 }
 
 
@@ -131,8 +218,7 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             {
                 continue;
             }
-            const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
-            linearize(i, next_[i], Uf, F1_[i], coupled1_[i]);
+            linearize(i, next_[i], theta, F1_[i], coupled1_[i]);
             const emp::ParticleState trial = controls_.scheme.step
             (
                 s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
@@ -228,11 +314,10 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
     {
         const scalar theta = scalar(sub + 1)/n;
         setTime(t0 + (sub + 1)*h);
-        const vector Uf = (1 - theta)*Uf0_[i] + theta*Uf1_[i];
         emp::ParticleState next = s;
         for (label iter = 0; iter < controls_.maxIterations; ++iter)
         {
-            linearize(i, next, Uf, F1, coupled);
+            linearize(i, next, theta, F1, coupled);
             const emp::ParticleState trial =
                 controls_.scheme.step(s, F0, F1, m, h);
             const scalar change = (trial.v - next.v).norm();
@@ -339,6 +424,13 @@ Foam::phiSchemeMotion::phiSchemeMotion
         cloudProperties, forces_, pairs_.get(), controls_.scheme.phi,
         controls_.subSteps
     ),
+    fluidVelocity_(cloud.fluid.mesh(), cloudProperties),
+    usesFluid_(forces_.find("drag") != nullptr),
+    trackIterates_
+    (
+        (usesFluid_ && fluidVelocity_.interpolated())
+     || !cloud.fields.uniformInSpace()
+    ),
     report_(),
     nAccepted_(0),
     stepError_()
@@ -374,6 +466,7 @@ void Foam::phiSchemeMotion::beginStep()
     const Time& time = cloud_.fluid.mesh().time();
     const scalar dt = time.deltaTValue();
     const volVectorField& U0 = cloud_.fluid.U().oldTime();
+    const scalarField& V = cloud_.fluid.mesh().V();
     const label n = cloud_.particles.size();
 
     particles_.setSize(n);
@@ -382,12 +475,22 @@ void Foam::phiSchemeMotion::beginStep()
     coupled0_.resize(n);
     Uf0_.setSize(n);
     x0_.setSize(n);
+    pointwise_.assign(n, false);
+    const bool interpolated = usesFluid_ && fluidVelocity_.interpolated();
+    if (interpolated)
+    {
+        fluidVelocity_.setOld(U0);
+    }
 
     // One barycentric-to-Cartesian conversion per particle and step
     label i = 0;
     for (const emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
+        if (interpolated)
+        {
+            pointwise_[i] = fluidVelocity_.pointwise(p, V[p.cell()]);
+        }
         x0_[i] = p.position();
         start_[i] = {toEigen(x0_[i]), toEigen(p.U())};
         ++i;
@@ -411,7 +514,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        linearize(i, start_[i], Uf0_[i], F0_[i], coupled0_[i]);
+        linearize(i, start_[i], 0, F0_[i], coupled0_[i]);
     }
     if (breakdown_.active())
     {
@@ -430,6 +533,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     const label n = particles_.size();
 
     // Fluid velocity over each particle at t + dt (frozen fluid iterate)
+    if (usesFluid_ && fluidVelocity_.interpolated())
+    {
+        fluidVelocity_.setNew(cloud_.fluid.U());
+    }
     Uf1_.setSize(n);
     for (label i = 0; i < n; ++i)
     {
@@ -550,12 +657,22 @@ void Foam::phiSchemeMotion::describe(Ostream& os) const
     {
         os  << ", " << controls_.subSteps << " sub-steps per fluid step";
     }
+    if (trackIterates_)
+    {
+        os  << ", iterates tracked for the fields at their positions";
+    }
 }
 
 
 void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
 {
     forces_.describe(os);
+    if (usesFluid_)
+    {
+        os  << "    ";
+        fluidVelocity_.describe(os);
+        os  << nl;
+    }
     cloud_.fields.describe(os);
     if (pairs_.valid())
     {

@@ -45,9 +45,34 @@ Description
     along the step), so the momentum it gains is exactly what the particles
     lose.
 
-    Mesh fields (fluid velocity, volField external fields) are taken at the
-    cell the particle starts the step in; analytic fields at the iterate's
-    own position.
+    Fields at the iterates (doc/numerics.md Sec. 8): each iterate of a
+    (sub)step is tracked, a copy of the particle (a probe, on the stack)
+    moved by OpenFOAM's barycentric tracking from the step's start along
+    the straight line to the iterate, exactly as the cloud will move the
+    particle to its accepted end state (setTrackingVelocities). The
+    fields are evaluated where the probe ends, in its cell: the fluid
+    velocity (fluidVelocityAtParticle.H), volField E and B (their
+    interpolation) and the analytic fields. A probe whose line reaches a
+    patch takes the patch's rule without its bookkeeping
+    (particlePatchInteraction::probe): a rebound reflects its position and
+    velocity, and the forces are evaluated at the reflected state; a
+    cyclic moves it across; at escape and stick walls it stops at the
+    face, where it is evaluated. Fields are thus never evaluated beyond a
+    wall. In parallel a probe that reaches a processor boundary stops
+    there (the cloud's move hands the particle over afterwards, as
+    before): if that was its first boundary face the iterate is evaluated
+    at its own position, analytic fields as in a serial run and mesh
+    fields extrapolated from the last cell on this processor; after a
+    wall, at the processor face. A reinsert patch in parallel stops the
+    probe at the face. The scheme's own
+    iterate (position and velocity) stays on the straight, unreflected
+    line, so that its fixed-point iteration converges as before; the
+    cloud's move applies the reflection to the accepted state. Iterates
+    are tracked only when something depends on where they are: drag with
+    an interpolated fluid velocity, or a field that is not uniform. A
+    probe costs a copy of the particle and one barycentric track per
+    iterate (none for the first iterate, the step's start): no
+    allocation.
 
     Walls of type contact (wallInteraction.H) add their force at every
     iterate's position and velocity, as the pair forces do; with them
@@ -76,6 +101,7 @@ Usage
         errorSamples    8;          // particles per processor it samples
     }
 
+    fluidVelocity { interpolation cellPoint; }  // fluidVelocityAtParticle.H
     forces { drag { law Chow; } lorentz {} }    // particleForceList.H
     pairInteractions { ... }                    // optional, pairInteraction.H
     writeForces     no;     // yes: each force's field at write times,
@@ -97,6 +123,7 @@ SourceFiles
 #include "stepScheme.H"
 #include "Enum.H"
 #include "forceBreakdown.H"
+#include "fluidVelocityAtParticle.H"
 #include <vector>
 
 namespace Foam
@@ -145,6 +172,15 @@ private:
         //  (writeForces; output only, filled as the forces are evaluated)
         mutable forceBreakdown breakdown_;
 
+        //- The fluid velocity drag sees at an iterate
+        fluidVelocityAtParticle fluidVelocity_;
+
+        //- Is drag named (does any force use the fluid velocity)?
+        const bool usesFluid_;
+
+        //- Are iterates tracked (does anything depend on where they are)?
+        const bool trackIterates_;
+
 
         // State of the step, in cloud order
 
@@ -162,6 +198,10 @@ private:
 
             //- Position of each particle at t (converted once per step)
             List<point> x0_;
+
+            //- Does particle i see the fluid velocity interpolated at its
+            //  iterates (else the mean over its cells)?
+            std::vector<bool> pointwise_;
 
 
         // Work arrays of one sub-solve
@@ -201,13 +241,44 @@ private:
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
 
-        //- The linearized total and coupled force on particle i at the
-        //  state s, seeing the fluid velocity Uf, plus its pair force
+        //- What a probe's track met: boundary faces reached, and did it
+        //  stop at a processor boundary?
+        struct probeTrack
+        {
+            label patchHits;
+            bool leftProcessor;
+        };
+
+        //- Track the probe, a copy of particle i at the step's start, to
+        //  the iterate s
+        probeTrack track
+        (
+            const label i,
+            const emp::ParticleState& s,
+            emParticle& probe
+        ) const;
+
+        //- The linearized total and coupled force on particle i at its
+        //  iterate s (tracked there when trackIterates_) at the fraction
+        //  theta of the step, plus its pair force
         void linearize
         (
             const label i,
             const emp::ParticleState& s,
-            const vector& Uf,
+            const scalar theta,
+            emp::LinearizedForce& F,
+            emp::LinearizedForce& Fcoupled
+        ) const;
+
+        //- The mean fluid velocity over particle i (cell or mean) at the
+        //  fraction theta of the step
+        vector meanFluidVelocity(const label i, const scalar theta) const;
+
+        //- The forces of 'in' on particle i, plus its pair force
+        void linearizeAt
+        (
+            const label i,
+            const particleForceInput& in,
             emp::LinearizedForce& F,
             emp::LinearizedForce& Fcoupled
         ) const;
