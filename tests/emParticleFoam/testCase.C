@@ -196,6 +196,37 @@ std::pair<std::string, std::string> emptest::fvSolutionFile
 }
 
 
+const char* emptest::periodicBlockMesh =
+    "scale 1;\n"
+    "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+    " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+    "blocks (hex (0 1 2 3 4 5 6 7) (10 5 5) simpleGrading (1 1 1));\n"
+    "boundary (\n"
+    " left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }\n"
+    " right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }\n"
+    " front { type cyclic; neighbourPatch back; faces ((0 1 5 4)); }\n"
+    " back { type cyclic; neighbourPatch front; faces ((3 7 6 2)); }\n"
+    " bottom { type cyclic; neighbourPatch top; faces ((0 3 2 1)); }\n"
+    " top { type cyclic; neighbourPatch bottom; faces ((4 5 6 7)); }\n"
+    ");\n";
+
+
+std::pair<std::string, std::string> emptest::periodicField
+(
+    const std::string& cls,
+    const std::string& dims,
+    const std::string& value
+)
+{
+    return
+    {
+        cls,
+        "dimensions " + dims + ";\ninternalField uniform " + value + ";\n"
+        "boundaryField { \".*\" { type cyclic; } }"
+    };
+}
+
+
 std::string emptest::cloudProperties
 (
     const std::string& motion,

@@ -104,6 +104,19 @@ std::pair<std::string, std::string> fvSolutionFile
     const std::string& staggered
 );
 
+//- A blockMeshDict body: the test case's box with cyclic pairs on all
+//  three axes (left/right, front/back, bottom/top)
+extern const char* periodicBlockMesh;
+
+//- A field file {class, body} for the fully periodic box: uniform value,
+//  every patch cyclic
+std::pair<std::string, std::string> periodicField
+(
+    const std::string& cls,
+    const std::string& dims,
+    const std::string& value
+);
+
 //- The emCloudProperties body for the given motion, particles and walls
 std::string cloudProperties
 (

@@ -5,6 +5,281 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleCells.H"
+#include "cyclicPolyPatch.H"
+#include "processorPolyPatch.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(particleCellSearch, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleCellSearch::particleCellSearch(const fvMesh& mesh)
+:
+    MeshObject<fvMesh, TopologicalMeshObject, particleCellSearch>(mesh),
+    coupledCell_(mesh.nCells()),
+    procPatches_(),
+    procBounds_(),
+    sameImage2_(sqr(1e-9*mag(mesh.bounds().span()))),
+    begin_(0)
+{
+    DynamicList<label> procPatches;
+    DynamicList<boundBox> procBounds;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<cyclicPolyPatch>(pp) || isA<processorPolyPatch>(pp))
+        {
+            coupledCell_.set(pp.faceCells());
+        }
+        if (isA<processorPolyPatch>(pp))
+        {
+            procPatches.append(pp.index());
+            procBounds.append
+            (
+                boundBox(mesh.cellCentres(), pp.faceCells(), false)
+            );
+        }
+    }
+    procPatches_.transfer(procPatches);
+    procBounds_.transfer(procBounds);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::particleCellSearch::reset(const point& x) const
+{
+    images_.clear();
+    images_.append(x);
+    visited_.clear();
+    visitedImage_.clear();
+    next_.clear();
+}
+
+
+Foam::label Foam::particleCellSearch::image
+(
+    const point& x,
+    DynamicList<label>& cells
+) const
+{
+    forAll(images_, i)
+    {
+        if (magSqr(images_[i] - x) < sameImage2_)
+        {
+            return i;
+        }
+    }
+    if (images_.size() == 1)
+    {
+        // From now on a cell accepted for one image is not taken again
+        accepted_.clear();
+        accepted_.insert(SubList<label>(cells, cells.size() - begin_, begin_));
+    }
+    images_.append(x);
+    return images_.size() - 1;
+}
+
+
+void Foam::particleCellSearch::visit
+(
+    const label n,
+    const label i,
+    const scalar R2,
+    DynamicList<label>& cells
+) const
+{
+    const bool fresh =
+        i == 0 ? visited_.insert(n) : visitedImage_.insert(labelPair(n, i));
+    if
+    (
+        !fresh
+     || magSqr(mesh().C()[n] - images_[i]) > R2
+     || (images_.size() > 1 && !accepted_.insert(n))
+    )
+    {
+        return;
+    }
+    cells.append(n);
+    next_.append(labelPair(n, i));
+}
+
+
+void Foam::particleCellSearch::crossCoupled
+(
+    const label c,
+    const label i,
+    const scalar R2,
+    DynamicList<label>& cells,
+    DynamicList<processorReach>* reach
+) const
+{
+    const fvMesh& mesh = this->mesh();
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const vectorField& Cf = mesh.faceCentres();
+    for (const label facei : mesh.cells()[c])
+    {
+        if (facei < mesh.nInternalFaces())
+        {
+            continue;
+        }
+        const polyPatch& pp = patches[patches.whichPatch(facei)];
+        const label pf = facei - pp.start();
+        if (isA<processorPolyPatch>(pp))
+        {
+            const processorPolyPatch& proc =
+                refCast<const processorPolyPatch>(pp);
+            if (!reach || !proc.parallel())
+            {
+                continue;
+            }
+            // The centre as the neighbour sees it (shifted by a
+            // processorCyclic; unchanged, to round-off, otherwise)
+            const point x =
+                images_[i] + proc.neighbFaceCentres()[pf] - Cf[facei];
+            if (magSqr(proc.neighbFaceCellCentres()[pf] - x) > R2)
+            {
+                continue;
+            }
+            bool known = false;
+            for (const processorReach& r : *reach)
+            {
+                known = known
+                 || (r.proc == proc.neighbProcNo()
+                  && magSqr(r.x - x) < sameImage2_);
+            }
+            if (!known)
+            {
+                reach->append({proc.neighbProcNo(), x});
+            }
+        }
+        else if (isA<cyclicPolyPatch>(pp))
+        {
+            const cyclicPolyPatch& cyc = refCast<const cyclicPolyPatch>(pp);
+            if (!cyc.parallel())
+            {
+                continue;
+            }
+            const label nbrFacei = cyc.neighbPatch().start() + pf;
+            const point x = images_[i] + Cf[nbrFacei] - Cf[facei];
+            visit(mesh.faceOwner()[nbrFacei], image(x, cells), R2, cells);
+        }
+    }
+}
+
+
+void Foam::particleCellSearch::walk
+(
+    const scalar R2,
+    DynamicList<label>& cells,
+    DynamicList<processorReach>* reach
+) const
+{
+    const labelListList& cellCells = mesh().cellCells();
+    while (next_.size())
+    {
+        front_.swap(next_);
+        next_.clear();
+        for (const labelPair& ci : front_)
+        {
+            const label c = ci.first();
+            for (const label n : cellCells[c])
+            {
+                visit(n, ci.second(), R2, cells);
+            }
+            if (coupledCell_.test(c))
+            {
+                crossCoupled(c, ci.second(), R2, cells, reach);
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleCellSearch::find
+(
+    const point& x,
+    const scalar R,
+    const label celli,
+    DynamicList<label>& cells,
+    DynamicList<processorReach>* reach
+) const
+{
+    cells.clear();
+    if (reach)
+    {
+        reach->clear();
+    }
+    if (smallerThanCell(R, mesh().V()[celli]))
+    {
+        cells.append(celli);
+        return;
+    }
+
+    // Walk outwards while the cells reached have centres inside; the walk
+    // starts from the containing cell even when its own centre is outside
+    const scalar R2 = sqr(R);
+    reset(x);
+    begin_ = 0;
+    if (magSqr(mesh().C()[celli] - x) <= R2)
+    {
+        cells.append(celli);
+    }
+    visited_.insert(celli);
+    next_.append(labelPair(celli, 0));
+    walk(R2, cells, reach);
+
+    if (cells.empty() && !(reach && reach->size()))
+    {
+        cells.append(celli);
+    }
+}
+
+
+void Foam::particleCellSearch::findFromProcessorFaces
+(
+    const UList<point>& images,
+    const scalar R,
+    DynamicList<label>& cells
+) const
+{
+    const scalar R2 = sqr(R);
+    reset(images[0]);
+    begin_ = cells.size();
+    DynamicList<label> seedImages(images.size());
+    for (const point& x : images)
+    {
+        seedImages.append(image(x, cells));
+    }
+
+    // Seeds: the cells behind this processor's processor faces inside an
+    // image (each image's box test first)
+    const labelUList& owner = mesh().faceOwner();
+    forAll(procPatches_, k)
+    {
+        const polyPatch& pp = mesh().boundaryMesh()[procPatches_[k]];
+        for (const label i : seedImages)
+        {
+            if (procBounds_[k].overlaps(images_[i], R2))
+            {
+                forAll(pp, pf)
+                {
+                    visit(owner[pp.start() + pf], i, R2, cells);
+                }
+            }
+        }
+    }
+    walk(R2, cells, nullptr);
+}
+
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
 void Foam::cellsInsideParticle
 (
@@ -15,47 +290,7 @@ void Foam::cellsInsideParticle
     DynamicList<label>& cells
 )
 {
-    const vectorField& C = mesh.C();
-    const labelListList& cellCells = mesh.cellCells();
-    const scalar R2 = sqr(R);
-
-    cells.clear();
-
-    if (smallerThanCell(R, mesh.V()[celli]))
-    {
-        cells.append(celli);
-        return;
-    }
-
-    // Walk outwards while the cells reached have centres inside; the walk
-    // starts from the containing cell even when its own centre is outside
-    if (magSqr(C[celli] - x) <= R2)
-    {
-        cells.append(celli);
-    }
-    DynamicList<label> front(1, celli);
-    labelHashSet visited(front);
-    while (front.size())
-    {
-        DynamicList<label> next;
-        for (const label c : front)
-        {
-            for (const label n : cellCells[c])
-            {
-                if (visited.insert(n) && magSqr(C[n] - x) <= R2)
-                {
-                    cells.append(n);
-                    next.append(n);
-                }
-            }
-        }
-        front.transfer(next);
-    }
-
-    if (cells.empty())
-    {
-        cells.append(celli);
-    }
+    particleCellSearch::New(mesh).find(x, R, celli, cells);
 }
 
 

@@ -32,7 +32,10 @@ Foam::particleFluidExchange::particleFluidExchange
     ),
     cellStart_(),
     cells_(),
-    work_()
+    work_(),
+    reach_(),
+    processorCells_(fluid.mesh()),
+    fRemote_()
 {
     if (twoWay() && fluid_.prescribed())
     {
@@ -51,9 +54,13 @@ void Foam::particleFluidExchange::findCells
 )
 {
     const fvMesh& mesh = fluid_.mesh();
+    const particleCellSearch& search = particleCellSearch::New(mesh);
+    DynamicList<particleCellSearch::processorReach>* reach =
+        Pstream::parRun() ? &reach_ : nullptr;
     const scalarField& V = mesh.V();
     cellStart_.setSize(particles.size() + 1);
     cells_.clear();
+    processorCells_.clear(particles.size());
     label i = 0;
     for (const emParticle& p : particles)
     {
@@ -65,12 +72,23 @@ void Foam::particleFluidExchange::findCells
         }
         else
         {
-            cellsInsideParticle(mesh, x[i], p.R(), celli, work_);
+            search.find(x[i], p.R(), celli, work_, reach);
             cells_.append(work_);
+            if (reach && reach->size())
+            {
+                processorCells_.add(i, p.R(), *reach);
+            }
         }
         ++i;
     }
     cellStart_[i] = cells_.size();
+    processorCells_.exchange();
+}
+
+
+void Foam::particleFluidExchange::shareFluidVelocity(const volVectorField& U)
+{
+    processorCells_.shareSums(U);
 }
 
 
@@ -82,7 +100,8 @@ Foam::vector Foam::particleFluidExchange::meanFluidVelocity
 {
     const label begin = cellStart_[i];
     const label end = cellStart_[i + 1];
-    if (end - begin == 1)
+    const label r = processorCells_.remote(i);
+    if (end - begin == 1 && r < 0)
     {
         return U[cells_[begin]];
     }
@@ -94,6 +113,11 @@ Foam::vector Foam::particleFluidExchange::meanFluidVelocity
         const label c = cells_[k];
         sum += V[c]*U[c];
         Vsum += V[c];
+    }
+    if (r >= 0)
+    {
+        sum += processorCells_.remoteSum(U, r);
+        Vsum += processorCells_.remoteVolume(r);
     }
     return sum/Vsum;
 }
@@ -110,11 +134,13 @@ void Foam::particleFluidExchange::setReverseForce
     f.primitiveFieldRef() = Zero;
     const scalarField& V = fluid_.mesh().V();
     const scalar rho = fluid_.rho();
+    fRemote_.setSize(processorCells_.nRemote());
     for (label i = 0; i + 1 < cellStart_.size(); ++i)
     {
         const label begin = cellStart_[i];
         const label end = cellStart_[i + 1];
-        scalar Vsum = 0;
+        const label r = processorCells_.remote(i);
+        scalar Vsum = r < 0 ? 0 : processorCells_.remoteVolume(r);
         for (label k = begin; k < end; ++k)
         {
             Vsum += V[cells_[k]];
@@ -124,7 +150,12 @@ void Foam::particleFluidExchange::setReverseForce
         {
             f[cells_[k]] += fi;
         }
+        if (r >= 0)
+        {
+            fRemote_[r] = fi;
+        }
     }
+    processorCells_.spread(fRemote_, f.primitiveFieldRef());
     f.correctBoundaryConditions();
 }
 

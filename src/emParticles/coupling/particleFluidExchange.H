@@ -9,10 +9,18 @@ Class
 Description
     What passes between the particles and the fluid mesh (doc/physics.md
     Sec. 4, 6): the cells inside each particle at the step's start
-    (particleCells.H), the mean fluid velocity over them that drag sees,
-    Eq. (6.5), and, with twoWay coupling, the particles' force on the fluid,
-    Eq. (6.6): minus the coupled forces averaged over the step, spread over
-    the same cells per unit volume, into the fluid's particleForce field.
+    (particleCells.H, across cyclic patches; in parallel also those of the
+    neighbour processors, processorParticleCells.H), the mean fluid
+    velocity over them that drag sees, Eq. (6.5), and, with twoWay
+    coupling, the particles' force on the fluid, Eq. (6.6): minus the
+    coupled forces averaged over the step, spread over the same cells per
+    unit volume, into the fluid's particleForce field. On every processor
+    the reverse force summed over all cells equals minus the particles'
+    coupled force, to round-off.
+
+    findCells, shareFluidVelocity and setReverseForce are collective (every
+    processor calls them); meanFluidVelocity(U, i) is not, but in parallel
+    needs shareFluidVelocity(U) called after U last changed.
 
 Usage
     In constant/<cloud>Properties:
@@ -30,6 +38,7 @@ SourceFiles
 #define particleFluidExchange_H
 
 #include "incompressibleFluid.H"
+#include "processorParticleCells.H"
 #include "emParticle.H"
 #include "Cloud.H"
 #include "Enum.H"
@@ -60,8 +69,16 @@ private:
     labelList cellStart_;
     DynamicList<label> cells_;
 
-    //- Work list of the walk over a particle's cells
+    //- Work lists of the walk over a particle's cells
     DynamicList<label> work_;
+    DynamicList<particleCellSearch::processorReach> reach_;
+
+    //- The cells inside this processor's particles on the others, and
+    //  theirs here
+    processorParticleCells processorCells_;
+
+    //- Reverse force per unit mass of the particles with remote cells
+    mutable List<vector> fRemote_;
 
 
 public:
@@ -86,19 +103,24 @@ public:
             return couplingTypeNames[coupling_];
         }
 
-        //- Find the cells inside every particle at the step's start, the
-        //  particles' positions x given (cloud order)
+        //- Collective: find the cells inside every particle at the step's
+        //  start, the particles' positions x given (cloud order)
         void findCells
         (
             const Cloud<emParticle>& particles,
             const UList<point>& x
         );
 
+        //- Collective: the other processors' part of the mean of U over
+        //  the particles reaching them (nothing in serial, or when no
+        //  particle reaches another processor)
+        void shareFluidVelocity(const volVectorField& U);
+
         //- Mean of U over the cells inside particle i, Eq. (6.5)
         vector meanFluidVelocity(const volVectorField& U, const label i) const;
 
-        //- Set the fluid's particleForce to minus the given force on each
-        //  particle (cloud order), Eq. (6.6)
+        //- Collective: set the fluid's particleForce to minus the given
+        //  force on each particle (cloud order), Eq. (6.6)
         void setReverseForce(const std::vector<Eigen::Vector3d>& F) const;
 };
 

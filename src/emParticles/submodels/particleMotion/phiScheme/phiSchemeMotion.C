@@ -387,6 +387,7 @@ void Foam::phiSchemeMotion::beginStep()
         pairs_->beginStep(cloud_.particles);
         pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
+    cloud_.exchange.shareFluidVelocity(U0);
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
@@ -410,6 +411,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 
     // Fluid velocity over each particle at t + dt (frozen fluid iterate)
     Uf1_.setSize(n);
+    cloud_.exchange.shareFluidVelocity(cloud_.fluid.U());
     for (label i = 0; i < n; ++i)
     {
         Uf1_[i] = cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
