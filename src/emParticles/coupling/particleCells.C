@@ -22,6 +22,8 @@ Foam::particleCellSearch::particleCellSearch(const fvMesh& mesh)
 :
     MeshObject<fvMesh, TopologicalMeshObject, particleCellSearch>(mesh),
     coupledCell_(mesh.nCells()),
+    stamp_(mesh.nCells(), 0),
+    walk_(0),
     procPatches_(),
     procBounds_(),
     sameImage2_(sqr(1e-9*mag(mesh.bounds().span()))),
@@ -55,7 +57,11 @@ void Foam::particleCellSearch::reset(const point& x) const
 {
     images_.clear();
     images_.append(x);
-    visited_.clear();
+    if (++walk_ == labelMax)
+    {
+        stamp_ = 0;
+        walk_ = 1;
+    }
     visitedImage_.clear();
     next_.clear();
 }
@@ -93,18 +99,27 @@ void Foam::particleCellSearch::visit
     DynamicList<label>& cells
 ) const
 {
-    const bool fresh =
-        i == 0 ? visited_.insert(n) : visitedImage_.insert(labelPair(n, i));
-    if
-    (
-        !fresh
-     || magSqr(mesh().C()[n] - images_[i]) > R2
-     || (images_.size() > 1 && !accepted_.insert(n))
-    )
+    if (i == 0)
+    {
+        if (stamp_[n] == walk_)
+        {
+            return;
+        }
+        stamp_[n] = walk_;
+    }
+    else if (!visitedImage_.insert(labelPair(n, i)))
     {
         return;
     }
-    cells.append(n);
+    if (magSqr(mesh().C()[n] - images_[i]) > R2)
+    {
+        return;
+    }
+    // Inside: walk on from it in this image; count it once
+    if (images_.size() == 1 || accepted_.insert(n))
+    {
+        cells.append(n);
+    }
     next_.append(labelPair(n, i));
 }
 
@@ -231,7 +246,7 @@ void Foam::particleCellSearch::find
     {
         cells.append(celli);
     }
-    visited_.insert(celli);
+    stamp_[celli] = walk_;
     next_.append(labelPair(celli, 0));
     walk(R2, cells, reach);
 

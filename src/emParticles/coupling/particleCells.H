@@ -92,8 +92,10 @@ private:
     //- Breadth-first fronts: (cell, image)
     mutable DynamicList<labelPair> front_, next_;
 
-    //- Cells tested in image 0, and (cell, image) tested in the others
-    mutable labelHashSet visited_;
+    //- Cells tested in image 0 (stamp_[c] == walk_: no set to clear per
+    //  walk), and (cell, image) tested in the others
+    mutable labelList stamp_;
+    mutable label walk_;
     mutable labelPairHashSet visitedImage_;
 
     //- Cells accepted, kept only once a second image exists (a cell must
@@ -109,8 +111,8 @@ private:
         //- The index of image x, appended if new
         label image(const point& x, DynamicList<label>& cells) const;
 
-        //- Test cell n in image i once; accept it and walk on from it if
-        //  its centre is inside
+        //- Test cell n in image i once; if its centre is inside, walk on
+        //  from it and take it (once over all images)
         void visit
         (
             const label n,
