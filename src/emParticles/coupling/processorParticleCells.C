@@ -7,6 +7,36 @@
 #include "processorParticleCells.H"
 #include "processorPolyPatch.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Per group g in [gs.first(), gs.second()): the sum over its cells
+//  (cells[end[g-1]] ... cells[end[g]-1]) of value(cell)
+template<class Type, class CellValue>
+Foam::List<Type> groupSums
+(
+    const Foam::labelPair& gs,
+    const Foam::UList<Foam::label>& end,
+    const Foam::UList<Foam::label>& cells,
+    const CellValue& value
+)
+{
+    Foam::List<Type> sums(gs.second() - gs.first(), Foam::Zero);
+    for (Foam::label g = gs.first(); g < gs.second(); ++g)
+    {
+        for (Foam::label c = g ? end[g - 1] : 0; c < end[g]; ++c)
+        {
+            sums[g - gs.first()] += value(cells[c]);
+        }
+    }
+    return sums;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::processorParticleCells::processorParticleCells(const fvMesh& mesh)
@@ -166,17 +196,12 @@ void Foam::processorParticleCells::exchange()
     PstreamBuffers volumes(Pstream::commsTypes::nonBlocking);
     forAll(procs_, k)
     {
-        const labelPair gs = groups(k);
-        List<scalar> Vg(gs.second() - gs.first(), scalar(0));
-        for (label g = gs.first(); g < gs.second(); ++g)
-        {
-            for (label c = g ? groupEnd_[g - 1] : 0; c < groupEnd_[g]; ++c)
-            {
-                Vg[g - gs.first()] += V[groupCells_[c]];
-            }
-        }
         UOPstream os(procs_[k], volumes);
-        os  << Vg;
+        os  << groupSums<scalar>
+            (
+                groups(k), groupEnd_, groupCells_,
+                [&V](const label c) { return V[c]; }
+            );
     }
     volumes.finishedSends();
     forAll(procs_, k)
@@ -219,17 +244,12 @@ void Foam::processorParticleCells::shareSums(const volVectorField& U)
     PstreamBuffers sums(Pstream::commsTypes::nonBlocking);
     forAll(procs_, k)
     {
-        const labelPair gs = groups(k);
-        List<vector> VU(gs.second() - gs.first(), Zero);
-        for (label g = gs.first(); g < gs.second(); ++g)
-        {
-            for (label c = g ? groupEnd_[g - 1] : 0; c < groupEnd_[g]; ++c)
-            {
-                VU[g - gs.first()] += V[groupCells_[c]]*U[groupCells_[c]];
-            }
-        }
         UOPstream os(procs_[k], sums);
-        os  << VU;
+        os  << groupSums<vector>
+            (
+                groups(k), groupEnd_, groupCells_,
+                [&V, &U](const label c) { return V[c]*U[c]; }
+            );
     }
     sums.finishedSends();
     remoteU_ = vector::zero;
