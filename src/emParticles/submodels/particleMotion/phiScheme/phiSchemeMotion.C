@@ -511,6 +511,7 @@ void Foam::phiSchemeMotion::beginStep()
         pairs_->beginStep(cloud_.particles);
         pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
+    cloud_.exchange.shareFluidVelocity(U0);
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
@@ -538,6 +539,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         fluidVelocity_.setNew(cloud_.fluid.U());
     }
     Uf1_.setSize(n);
+    cloud_.exchange.shareFluidVelocity(cloud_.fluid.U());
     for (label i = 0; i < n; ++i)
     {
         Uf1_[i] = cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
