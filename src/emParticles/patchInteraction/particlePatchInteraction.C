@@ -466,6 +466,64 @@ Foam::Vector<bool> Foam::particlePatchInteraction::periodicDirections() const
 }
 
 
+Foam::List<Foam::vector>
+Foam::particlePatchInteraction::periodicTranslations() const
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    // Per patch (the patch list is the same on every processor); a cyclic
+    // with no faces here has its translation on another processor
+    List<vector> t(pbm.size(), Zero);
+    labelList found(pbm.size(), 0);
+    forAll(pbm, patchi)
+    {
+        if (type_[patchi] == interactionType::reinsert)
+        {
+            t[patchi] = translation_[patchi];
+            found[patchi] = 1;
+        }
+        else if (isA<cyclicPolyPatch>(pbm[patchi]))
+        {
+            const cyclicPolyPatch& cpp =
+                refCast<const cyclicPolyPatch>(pbm[patchi]);
+            if (cpp.separated() && cpp.separation().size())
+            {
+                t[patchi] = cpp.separation()[0];
+                found[patchi] = 1;
+            }
+        }
+    }
+    // The lowest processor that has it
+    labelList from(pbm.size(), Pstream::nProcs());
+    forAll(found, patchi)
+    {
+        if (found[patchi])
+        {
+            from[patchi] = Pstream::myProcNo();
+        }
+    }
+    Pstream::listCombineGather(from, minEqOp<label>());
+    Pstream::listCombineScatter(from);
+    forAll(t, patchi)
+    {
+        if (from[patchi] != Pstream::myProcNo())
+        {
+            t[patchi] = Zero;
+        }
+    }
+    Pstream::listCombineGather(t, plusEqOp<vector>());
+    Pstream::listCombineScatter(t);
+    DynamicList<vector> translations;
+    forAll(t, patchi)
+    {
+        if (from[patchi] < Pstream::nProcs())
+        {
+            translations.append(t[patchi]);
+        }
+    }
+    return List<vector>(translations);
+}
+
+
 Foam::scalar Foam::particlePatchInteraction::nDeposited() const
 {
     scalar n = 0;

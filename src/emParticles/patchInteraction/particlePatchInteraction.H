@@ -198,6 +198,11 @@ public:
         //  or reinsert patch pair
         Vector<bool> periodicDirections() const;
 
+        //- The translations of the cyclic (translational) and reinsert
+        //  patch pairs, one per patch (both ways), the same on every
+        //  processor
+        List<vector> periodicTranslations() const;
+
         //- Total number of deposited particles (all processors)
         scalar nDeposited() const;
 };

@@ -7,11 +7,14 @@
 #include "pairInteraction.H"
 #include "contactLaw.H"
 #include "eigenVector.H"
-#include "gatherAll.H"
 #include "checkedRead.H"
-#include "volMesh.H"
 #include "scopedTimer.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -63,37 +66,320 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
 }
 
 
-void Foam::pairInteraction::exchange
+namespace
+{
+
+//- Pair visitor for the pairs of this processor's particles (the first
+//  nOwn): the force on an own particle kept, a halo particle's dropped, a
+//  pair of two halo particles (another processor's) not evaluated. With
+//  every particle own it does what emp::PairForceSum does, in its order
+template<class PairForce>
+struct ownPairForceSum
+{
+    const PairForce& force;
+    std::vector<Eigen::Vector3d>& F;
+    const int nOwn;
+
+    void operator()(const int i, const int j, const Eigen::Vector3d& rij)
+    {
+        if (i >= nOwn && j >= nOwn)
+        {
+            return;
+        }
+        const Eigen::Vector3d f = force(i, j, rij);
+        if (i < nOwn)
+        {
+            F[i] += f;
+        }
+        if (j < nOwn)
+        {
+            F[j] -= f;
+        }
+    }
+};
+
+} // End anonymous namespace
+
+
+emp::Box Foam::pairInteraction::searchBox
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const List<vector>& translations
+)
+{
+    // The period of a direction: the length of the translations along it
+    const boundBox& bb = mesh.bounds();
+    vector period(Zero);
+    for (const vector& t : translations)
+    {
+        if (mag(t) == 0)
+        {
+            continue;
+        }
+        const vector a(cmptMag(t));
+        const direction dir =
+            a.x() >= a.y() && a.x() >= a.z() ? 0 : (a.y() >= a.z() ? 1 : 2);
+        if (mag(a) - a[dir] > 1e-9*a[dir])
+        {
+            FatalIOErrorInFunction(dict)
+                << "pairInteractions (" << dict.name() << ") need periodic"
+                << " (cyclic or reinsert) patch pairs translated along a"
+                << " coordinate axis; one is translated by " << t
+                << exit(FatalIOError);
+        }
+        if (period[dir] > 0 && mag(period[dir] - a[dir]) > 1e-9*a[dir])
+        {
+            FatalIOErrorInFunction(dict)
+                << "pairInteractions (" << dict.name() << "): two periodic"
+                << " patch pairs along direction " << label(dir)
+                << " have the periods " << period[dir] << " and " << a[dir]
+                << exit(FatalIOError);
+        }
+        period[dir] = a[dir];
+    }
+    vector upper(bb.max());
+    for (direction dir = 0; dir < 3; ++dir)
+    {
+        periodic_[dir] = period[dir] > 0;
+        if (periodic_[dir])
+        {
+            upper[dir] = bb.min()[dir] + period[dir];
+        }
+    }
+    return emp::Box
+    (
+        toEigen(bb.min()),
+        toEigen(upper),
+        {periodic_.x(), periodic_.y(), periodic_.z()}
+    );
+}
+
+
+bool Foam::pairInteraction::moved
+(
+    const std::vector<emp::ParticleState>& s
+) const
+{
+    bool any = s.size() != xBuilt_.size();
+    const double limit2 = 0.25*sqr(search_->skin());
+    const emp::Box& box = search_->box();
+    for (std::size_t i = 0; i < s.size() && !any; ++i)
+    {
+        any =
+            (s[i].r - xBuilt_[i]).squaredNorm() > limit2
+         && box.separation(xBuilt_[i], s[i].r).squaredNorm() > limit2;
+    }
+    return returnReduce(any, orOp<bool>());
+}
+
+
+void Foam::pairInteraction::sendProperties()
+{
+    const label n = nOwn_;
+    std::vector<double> own(4*n), halo;
+    for (label i = 0; i < n; ++i)
+    {
+        own[4*i] = R_[i];
+        own[4*i + 1] = m_[i];
+        own[4*i + 2] = w_[i];
+        own[4*i + 3] = double(id_[i]);
+    }
+    halo_->send(own, 4, halo);
+    const label nHalo = halo_->size();
+    R_.resize(n + nHalo);
+    m_.resize(n + nHalo);
+    w_.resize(n + nHalo);
+    id_.resize(n + nHalo);
+    for (label k = 0; k < nHalo; ++k)
+    {
+        R_[n + k] = halo[4*k];
+        m_[n + k] = halo[4*k + 1];
+        w_[n + k] = halo[4*k + 2];
+        id_[n + k] = long(halo[4*k + 3]);
+    }
+}
+
+
+void Foam::pairInteraction::sendStates
 (
     const std::vector<emp::ParticleState>& s
 )
 {
-    const label n = label(s.size());
-    if (!Pstream::parRun())
-    {
-        x_.resize(n);
-        v_.resize(n);
-        for (label i = 0; i < n; ++i)
-        {
-            x_[i] = s[i].r;
-            v_[i] = s[i].v;
-        }
-        return;
-    }
-    List<vector> x(n), v(n);
+    const label n = nOwn_;
+    x_.resize(n);
+    v_.resize(n);
     for (label i = 0; i < n; ++i)
     {
-        x[i] = toFoam(s[i].r);
-        v[i] = toFoam(s[i].v);
+        x_[i] = s[i].r;
+        v_[i] = s[i].v;
     }
-    const List<vector> xAll(allGather(x, offset_));
-    const List<vector> vAll(allGather(v, offset_));
-    x_.resize(xAll.size());
-    v_.resize(vAll.size());
-    forAll(xAll, i)
+    if (!halo_.valid())
     {
-        x_[i] = toEigen(xAll[i]);
-        v_[i] = toEigen(vAll[i]);
+        return;
+    }
+    std::vector<double> own(6*n), halo;
+    for (label i = 0; i < n; ++i)
+    {
+        for (int c = 0; c < 3; ++c)
+        {
+            own[6*i + c] = s[i].r[c];
+            own[6*i + 3 + c] = s[i].v[c];
+        }
+    }
+    halo_->send(own, 6, halo);
+    const label nHalo = halo_->size();
+    x_.resize(n + nHalo);
+    v_.resize(n + nHalo);
+    for (label k = 0; k < nHalo; ++k)
+    {
+        x_[n + k] = Eigen::Vector3d(halo[6*k], halo[6*k + 1], halo[6*k + 2]);
+        v_[n + k] =
+            Eigen::Vector3d(halo[6*k + 3], halo[6*k + 4], halo[6*k + 5]);
+    }
+}
+
+
+void Foam::pairInteraction::moveContacts()
+{
+    // A contact is needed where one of its particles is own. It goes to
+    // the processors of its particles that are in the halo here (a
+    // contact is closer than the range: its particles are own or halo
+    // wherever one of them is own); one with neither particle here (both
+    // left this processor, none came into its halo) goes to every
+    // processor
+    std::unordered_map<long, label> index;
+    index.reserve(id_.size());
+    for (std::size_t i = 0; i < id_.size(); ++i)
+    {
+        index.emplace(id_[i], label(i));
+    }
+    auto where = [&](const label id)
+    {
+        const auto it = index.find(id);
+        return it == index.end() ? label(-1) : it->second;
+    };
+    const label nProcs = Pstream::nProcs();
+    label nEverywhere = 0;
+    for (pairLaw& law : laws_)
+    {
+        if (!law.hasHistory())
+        {
+            continue;
+        }
+        const List<labelPair> ids(law.contactIds());
+        boolList keep(ids.size(), false);
+        List<DynamicList<label>> to(nProcs);
+        DynamicList<label> everywhere;
+        forAll(ids, c)
+        {
+            const label a = where(ids[c].first());
+            const label b = where(ids[c].second());
+            keep[c] = (a >= 0 && a < nOwn_) || (b >= 0 && b < nOwn_);
+            if (a < 0 && b < 0)
+            {
+                everywhere.append(c);
+            }
+            for (const label i : {a, b})
+            {
+                if (i >= nOwn_)
+                {
+                    DynamicList<label>& list = to[halo_->from(i - nOwn_)];
+                    if (list.empty() || list.last() != c)
+                    {
+                        list.append(c);
+                    }
+                }
+            }
+        }
+        nEverywhere += everywhere.size();
+        const bool anyEverywhere =
+            returnReduce(everywhere.size() > 0, orOp<bool>());
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q == Pstream::myProcNo())
+            {
+                continue;
+            }
+            if (to[q].size() || anyEverywhere)
+            {
+                to[q].append(everywhere);
+                UOPstream os(q, bufs);
+                law.writeContacts(os, to[q]);
+            }
+        }
+        labelList bytes;
+        bufs.finishedSends(bytes);
+        law.keepContacts(keep);
+        forAll(bytes, q)
+        {
+            if (q != Pstream::myProcNo() && bytes[q])
+            {
+                UIPstream is(q, bufs);
+                law.readContacts(is);
+            }
+        }
+        // What came for every processor: only where a particle is own
+        const List<labelPair> now(law.contactIds());
+        boolList mine(now.size());
+        forAll(now, c)
+        {
+            const label a = where(now[c].first());
+            const label b = where(now[c].second());
+            mine[c] = (a >= 0 && a < nOwn_) || (b >= 0 && b < nOwn_);
+        }
+        law.keepContacts(mine);
+    }
+    contactsEverywhere_ += returnReduce(nEverywhere, sumOp<label>());
+}
+
+
+void Foam::pairInteraction::checkUniqueIds(const word& cloudName) const
+{
+    // Each id to the processor id % nProcs, which looks for it twice
+    const label nProcs = Pstream::nProcs();
+    List<DynamicList<label>> to(nProcs);
+    for (label i = 0; i < nOwn_; ++i)
+    {
+        to[label(std::abs(id_[i]) % nProcs)].append(label(id_[i]));
+    }
+    std::vector<label> ids(to[Pstream::myProcNo()].begin(),
+        to[Pstream::myProcNo()].end());
+    if (Pstream::parRun())
+    {
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        forAll(to, q)
+        {
+            if (q != Pstream::myProcNo() && to[q].size())
+            {
+                UOPstream os(q, bufs);
+                os << to[q];
+            }
+        }
+        labelList bytes;
+        bufs.finishedSends(bytes);
+        forAll(bytes, q)
+        {
+            if (q != Pstream::myProcNo() && bytes[q])
+            {
+                UIPstream is(q, bufs);
+                const labelList theirs(is);
+                ids.insert(ids.end(), theirs.begin(), theirs.end());
+            }
+        }
+    }
+    std::sort(ids.begin(), ids.end());
+    const auto twice = std::adjacent_find(ids.begin(), ids.end());
+    label shared = twice != ids.end() ? *twice : -1;
+    reduce(shared, maxOp<label>());
+    if (shared >= 0)
+    {
+        FatalErrorInFunction
+            << "Two particles of cloud " << cloudName
+            << " have the id " << shared << ": the contact history of"
+            << " the friction law is kept by particle id, which must be"
+            << " unique" << exit(FatalError);
     }
 }
 
@@ -104,7 +390,7 @@ Foam::pairInteraction::pairInteraction
 (
     const fvMesh& mesh,
     const dictionary& dict,
-    const Vector<bool>& periodic,
+    const List<vector>& translations,
     const scalar Rmax,
     const word& cloudName
 )
@@ -112,8 +398,13 @@ Foam::pairInteraction::pairInteraction
     laws_(),
     lawNames_(),
     search_(),
-    periodic_(periodic),
-    offset_(0),
+    periodic_(false, false, false),
+    halo_(),
+    nOwn_(0),
+    idBuilt_(),
+    xBuilt_(),
+    moveContacts_(false),
+    contactsEverywhere_(0),
     recordLaws_(false),
     lawF_(),
     rebuild_(true),
@@ -137,16 +428,6 @@ Foam::pairInteraction::pairInteraction
         historyIO_.reset(new contactHistoryIO(mesh, cloudName, laws_));
     }
 
-    const boundBox& bb = mesh.bounds();
-    if (mag(gSum(mesh.V()) - bb.volume()) > 1e-9*bb.volume())
-    {
-        FatalIOErrorInFunction(dict)
-            << "pairInteractions (" << dict.name() << ") need a mesh that"
-            << " fills an axis-aligned box: the cell volumes sum to "
-            << gSum(mesh.V()) << ", the bounding box " << bb << " holds "
-            << bb.volume() << exit(FatalIOError);
-    }
-
     scalar range = 0;
     for (const pairLaw& law : laws_)
     {
@@ -155,22 +436,12 @@ Foam::pairInteraction::pairInteraction
     const scalar skin = readInRange(dict, "skin", 0, 10, 0.2)*Rmax;
     const label refresh =
         label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
+    const emp::Box box(searchBox(mesh, dict, translations));
     try
     {
         search_.reset
         (
-            new emp::NeighbourSearch
-            (
-                emp::Box
-                (
-                    toEigen(bb.min()),
-                    toEigen(bb.max()),
-                    {periodic.x(), periodic.y(), periodic.z()}
-                ),
-                max(range, SMALL),
-                skin,
-                int(refresh)
-            )
+            new emp::NeighbourSearch(box, max(range, SMALL), skin, int(refresh))
         );
     }
     catch (const std::invalid_argument& err)
@@ -179,6 +450,10 @@ Foam::pairInteraction::pairInteraction
             << "pairInteractions (" << dict.name() << "): " << err.what()
             << exit(FatalIOError);
     }
+    if (Pstream::parRun())
+    {
+        halo_.reset(new pairHalo(box, search_->range() + search_->skin()));
+    }
 }
 
 
@@ -186,7 +461,7 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 (
     const fvMesh& mesh,
     const dictionary& cloudProperties,
-    const Vector<bool>& periodic,
+    const List<vector>& translations,
     const Cloud<emParticle>& particles
 )
 {
@@ -203,7 +478,7 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
     reduce(Rmax, maxOp<scalar>());
     return autoPtr<pairInteraction>::New
     (
-        mesh, *dict, periodic, Rmax, particles.name()
+        mesh, *dict, translations, Rmax, particles.name()
     );
 }
 
@@ -212,9 +487,12 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
-    // Radius, mass and pair weight: fixed over the step, gathered once
-    DynamicList<scalar> R, m, w;
-    DynamicList<label> id;
+    // Radius, mass and pair weight: fixed over the step
+    nOwn_ = particles.size();
+    R_.clear();
+    m_.clear();
+    w_.clear();
+    id_.clear();
     for (const emParticle& p : particles)
     {
         scalar wp = 1;
@@ -222,35 +500,34 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         {
             wp *= law.weight(p.R(), p.mass(), p.Q(), p.c());
         }
-        R.append(p.R());
-        m.append(p.mass());
-        w.append(wp);
-        id.append(p.id());
+        R_.push_back(p.R());
+        m_.push_back(p.mass());
+        w_.push_back(wp);
+        id_.push_back(p.id());
     }
-    const scalarList RAll(allGather(R, offset_));
-    const scalarList mAll(allGather(m, offset_));
-    const scalarList wAll(allGather(w, offset_));
-    R_.assign(RAll.begin(), RAll.end());
-    m_.assign(mAll.begin(), mAll.end());
-    w_.assign(wAll.begin(), wAll.end());
-    const labelList idAll(allGather(id, offset_));
-    id_.assign(idAll.begin(), idAll.end());
-    if (historyIO_.valid())
+
+    // The same particles in the same order on every processor keep the
+    // lists; else (particles changed processor, were added or removed)
+    // they are built again at the next evaluation
+    bool same = id_ == idBuilt_;
+    if (Pstream::parRun())
     {
-        // The contact history is keyed by the ids: they must be unique
-        std::vector<long> sorted(id_);
-        std::sort(sorted.begin(), sorted.end());
-        const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
-        if (twice != sorted.end())
+        same = returnReduce(same, andOp<bool>());
+    }
+    if (!same)
+    {
+        rebuild_ = true;
+        moveContacts_ = halo_.valid() && historyIO_.valid();
+        if (historyIO_.valid())
         {
-            FatalErrorInFunction
-                << "Two particles of cloud " << particles.name()
-                << " have the id " << *twice << ": the contact history of"
-                << " the friction law is kept by particle id, which must be"
-                << " unique" << exit(FatalError);
+            // The contact history is keyed by the ids: they must be unique
+            checkUniqueIds(particles.name());
         }
     }
-    rebuild_ = rebuild_ || Pstream::parRun();
+    if (halo_.valid() && !rebuild_)
+    {
+        sendProperties();
+    }
 }
 
 
@@ -263,31 +540,70 @@ void Foam::pairInteraction::evaluate
 {
     const scopedTimer timer(time_);
 
-    exchange(s);
+    bool build = rebuild_;
+    if (halo_.valid() && !build)
+    {
+        build = moved(s);
+    }
+    if (halo_.valid() && build)
+    {
+        std::vector<Eigen::Vector3d> x(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i)
+        {
+            x[i] = s[i].r;
+        }
+        halo_->build(x);
+        R_.resize(nOwn_);
+        m_.resize(nOwn_);
+        w_.resize(nOwn_);
+        id_.resize(nOwn_);
+        sendProperties();
+        if (moveContacts_)
+        {
+            moveContacts();
+            moveContacts_ = false;
+        }
+    }
+    sendStates(s);
+
     F_.assign(x_.size(), Eigen::Vector3d::Zero());
     for (pairLaw& law : laws_)
     {
         law.setSubStep(h);
         law.beginEvaluation(atStepStart);
     }
-    if (rebuild_)
+    if (build)
     {
         search_->build(x_);
         rebuild_ = false;
+        idBuilt_.assign(id_.begin(), id_.begin() + nOwn_);
+        xBuilt_.resize(nOwn_);
+        for (label i = 0; i < nOwn_; ++i)
+        {
+            xBuilt_[i] = s[i].r;
+        }
     }
     else
     {
         search_->update(x_);
     }
     const pairLawSum all{v_, R_, m_, w_, id_, laws_};
-    search_->accumulatePairForces(x_, all, F_);
+    const int nOwn = int(nOwn_);
+    search_->forEachPair
+    (
+        x_, ownPairForceSum<pairLawSum>{all, F_, nOwn}
+    );
     if (recordLaws_)
     {
         lawF_.resize(laws_.size());
         forAll(laws_, k)
         {
             lawF_[k].assign(x_.size(), Eigen::Vector3d::Zero());
-            search_->accumulatePairForces(x_, pairLawPart{all, k}, lawF_[k]);
+            const pairLawPart part{all, k};
+            search_->forEachPair
+            (
+                x_, ownPairForceSum<pairLawPart>{part, lawF_[k], nOwn}
+            );
         }
     }
 }
@@ -344,6 +660,38 @@ void Foam::pairInteraction::describe(Ostream& os) const
     os  << nl << "        neighbour search range " << search_->range()
         << " skin " << search_->skin() << ", periodic (" << periodic_.x()
         << ' ' << periodic_.y() << ' ' << periodic_.z() << ")";
+    const emp::Box& box = search_->box();
+    for (direction dir = 0; dir < 3; ++dir)
+    {
+        if (periodic_[dir])
+        {
+            os  << ", period " << box.length()[dir] << " in direction "
+                << label(dir);
+        }
+    }
+    if (halo_.valid())
+    {
+        os  << nl << "        in parallel: the pairs of each processor's own"
+            << " particles, the others' within range + skin sent (halo)";
+    }
+}
+
+
+void Foam::pairInteraction::info(Ostream& os) const
+{
+    if (!halo_.valid())
+    {
+        return;
+    }
+    const pairHalo::sizes& h = halo_->lastSizes();
+    os  << ", pair halo: " << halo_->nBuilds() << " builds, the last sent "
+        << h.totalSent << " particles (at most " << h.maxSent
+        << " by a processor, to at most " << h.maxNeighbours
+        << " processors)";
+    if (historyIO_.valid())
+    {
+        os  << ", " << contactsEverywhere_ << " contacts sent to all";
+    }
 }
 
 

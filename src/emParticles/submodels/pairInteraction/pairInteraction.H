@@ -17,11 +17,21 @@ Description
     field (pairLawSum); the search's loop visits every pair once and adds
     +F to i and -F to j.
 
-    Needs an axis-aligned box mesh; a direction is periodic for the pairs
-    when a cyclic or reinsert patch pair spans it. In parallel every
-    processor evaluates the pairs over all particles (gathered), so pairs
-    across processor boundaries are found exactly once, as in serial; this
-    costs an all-to-all exchange per evaluation.
+    Any mesh: the neighbour search bins the mesh's bounding box. A
+    direction is periodic for the pairs when a cyclic (translational) or
+    reinsert patch pair is translated along it, with the translation's
+    length as the period (which may be shorter than the bounding box, as
+    for a sheared block); a translation off the coordinate axes is refused.
+
+    In parallel each processor evaluates the pairs of its own particles
+    over its own and its halo particles (pairHalo.H): the particles of
+    other processors within range + skin of its own, through periodic
+    faces too. A pair across a processor boundary is evaluated on both
+    sides, each keeping the force on its own particle (the two are
+    opposite to round-off). The halo's positions and velocities are sent
+    at every evaluation; its membership is rebuilt, with the neighbour
+    list, when a particle has moved more than skin/2 since the last build
+    or when particles changed processor (their order changed).
 
     Laws with a contact history (tangentialSpring): the motion tells the
     pair interaction when an evaluation is at a step's start state, when a
@@ -68,6 +78,7 @@ SourceFiles
 #include "neighbourSearch.H"
 #include "particleUpdate.H"
 #include "contactHistoryIO.H"
+#include "pairHalo.H"
 #include <vector>
 
 namespace Foam
@@ -161,14 +172,30 @@ class pairInteraction
 
         autoPtr<emp::NeighbourSearch> search_;
 
-        const Vector<bool> periodic_;
+        Vector<bool> periodic_;
 
-        //- All particles of all processors, this processor's from offset_;
-        //  radius, mass and pair weight gathered once per step
+        //- In parallel: the other processors' particles this one needs
+        autoPtr<pairHalo> halo_;
+
+        //- This processor's particles (the first nOwn_), then the halo's;
+        //  radius, mass and pair weight taken once per step
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
-        label offset_;
+        label nOwn_;
+
+        //- The own particles' ids and positions at the last build of the
+        //  lists (halo and neighbour list)
+        std::vector<long> idBuilt_;
+        std::vector<Eigen::Vector3d> xBuilt_;
+
+        //- Particles changed processor since the last build: move the
+        //  contact history at the next build
+        bool moveContacts_;
+
+        //- Contacts sent to every processor so far (neither particle own
+        //  or in the halo where they were held)
+        label contactsEverywhere_;
 
         //- Each law's own force of the last evaluation, when recorded
         bool recordLaws_;
@@ -190,21 +217,46 @@ class pairInteraction
 
         void readLaws(const dictionary& dict);
 
-        //- Every processor's particles at the states s, into x_ and v_
-        void exchange(const std::vector<emp::ParticleState>& s);
+        //- The search box of the mesh's bounds and the periodic
+        //  translations (setting periodic_)
+        emp::Box searchBox
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const List<vector>& translations
+        );
+
+        //- Has an own particle moved more than skin/2 since the last
+        //  build? (all processors)
+        bool moved(const std::vector<emp::ParticleState>& s) const;
+
+        //- In parallel: the halo's radius, mass, weight and id after the
+        //  own particles'
+        void sendProperties();
+
+        //- The states s of the own particles and the halo's, into x_, v_
+        void sendStates(const std::vector<emp::ParticleState>& s);
+
+        //- Move the contacts of the laws with a history to the processors
+        //  of their particles (after particles changed processor)
+        void moveContacts();
+
+        //- Stop when two particles share an id (the history's key)
+        void checkUniqueIds(const word& cloudName) const;
 
 
 public:
 
-    //- Construct from the pairInteractions dictionary for a box mesh with
-    //  the given periodic directions and particles of radius at most Rmax;
-    //  a contact history is read from the cloud's folder of the current
+    //- Construct from the pairInteractions dictionary for a mesh with
+    //  the given periodic translations (particlePatchInteraction::
+    //  periodicTranslations()) and particles of radius at most Rmax; a
+    //  contact history is read from the cloud's folder of the current
     //  time if there is one
     pairInteraction
     (
         const fvMesh& mesh,
         const dictionary& dict,
-        const Vector<bool>& periodic,
+        const List<vector>& translations,
         const scalar Rmax,
         const word& cloudName
     );
@@ -214,7 +266,7 @@ public:
     (
         const fvMesh& mesh,
         const dictionary& cloudProperties,
-        const Vector<bool>& periodic,
+        const List<vector>& translations,
         const Cloud<emParticle>& particles
     );
 
@@ -247,7 +299,7 @@ public:
         //- Pair force on this processor's particle i, of the last evaluation
         const Eigen::Vector3d& force(const label i) const
         {
-            return F_[offset_ + i];
+            return F_[i];
         }
 
         //- The laws' keywords (contact, friction, nearField), in
@@ -268,13 +320,23 @@ public:
         //  last evaluation while recordLaws is on
         const Eigen::Vector3d& lawForce(const label k, const label i) const
         {
-            return lawF_[k][offset_ + i];
+            return lawF_[k][i];
         }
 
         //- Wall time of the evaluations since the last call [s]
         scalar takeTime();
 
+        //- The halo (nullptr in a serial run)
+        const pairHalo* halo() const
+        {
+            return halo_.get();
+        }
+
         void describe(Ostream& os) const;
+
+        //- Appended to the cloud's step summary in parallel: the halo's
+        //  sizes at its last build (nothing in a serial run)
+        void info(Ostream& os) const;
 };
 
 } // End namespace Foam

@@ -39,6 +39,8 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "pairForces.H"
+#include "labelPair.H"
+#include "boolList.H"
 
 namespace Foam
 {
@@ -159,6 +161,36 @@ public:
 
             //- One line for the log about the history (nothing if none)
             virtual void describeHistory(Ostream& os) const
+            {}
+
+            // Moving contacts between processors (pairInteraction, when
+            // particles changed processor): at a step's start, on the
+            // committed history
+
+            //- The particle ids of each committed contact, in the order
+            //  writeContacts() counts them
+            virtual List<labelPair> contactIds() const
+            {
+                return List<labelPair>();
+            }
+
+            //- Write the committed contacts 'which' (indices into
+            //  contactIds()) for readContacts()
+            virtual void writeContacts
+            (
+                Ostream& os,
+                const labelUList& which
+            ) const
+            {}
+
+            //- Add the contacts written by writeContacts(); a contact
+            //  already held is kept
+            virtual void readContacts(Istream& is)
+            {}
+
+            //- Keep only the committed contacts marked, and solve on from
+            //  them (the working history becomes the committed one)
+            virtual void keepContacts(const boolUList& keep)
             {}
 
         //- One line for the log

@@ -321,7 +321,7 @@ Foam::phiSchemeMotion::phiSchemeMotion
         (
             cloud.fluid.mesh(),
             cloudProperties,
-            cloud.patches.periodicDirections(),
+            cloud.patches.periodicTranslations(),
             cloud.particles
         )
     ),
@@ -552,6 +552,10 @@ void Foam::phiSchemeMotion::info(Ostream& os) const
     // report_ is already reduced: this prints what the accepted solve did
     os  << ", iterations <= " << report_.iterations << ", omega h <= "
         << report_.omegaH << ", h/tau_p <= " << report_.hOverTau;
+    if (pairs_.valid())
+    {
+        pairs_->info(os);
+    }
 }
 
 

@@ -11,6 +11,8 @@
 #include "vectorList.H"
 #include "boolList.H"
 #include "addToRunTimeSelectionTable.H"
+#include <iterator>
+#include <vector>
 
 namespace Foam
 {
@@ -158,6 +160,68 @@ void Foam::tangentialSpringPairLaw::readHistory(const dictionary& dict)
 void Foam::tangentialSpringPairLaw::describeHistory(Ostream& os) const
 {
     os  << committed_.size() << " contacts in the tangential spring history";
+}
+
+
+Foam::List<Foam::labelPair> Foam::tangentialSpringPairLaw::contactIds() const
+{
+    List<labelPair> ids(committed_.size());
+    label i = 0;
+    for (const auto& c : committed_)
+    {
+        ids[i++] = labelPair(label(c.first.first), label(c.first.second));
+    }
+    return ids;
+}
+
+
+void Foam::tangentialSpringPairLaw::writeContacts
+(
+    Ostream& os,
+    const labelUList& which
+) const
+{
+    // The map's iterators in contactIds() order, then the chosen ones
+    std::vector<historyMap::const_iterator> at;
+    at.reserve(committed_.size());
+    for (auto it = committed_.cbegin(); it != committed_.cend(); ++it)
+    {
+        at.push_back(it);
+    }
+    os  << which.size();
+    for (const label k : which)
+    {
+        const auto& c = *at[k];
+        os  << label(c.first.first) << label(c.first.second)
+            << toFoam(c.second.xi) << toFoam(c.second.vt)
+            << label(c.second.sliding);
+    }
+}
+
+
+void Foam::tangentialSpringPairLaw::readContacts(Istream& is)
+{
+    label n;
+    is  >> n;
+    for (label k = 0; k < n; ++k)
+    {
+        label a, b, sliding;
+        vector xi, vt;
+        is  >> a >> b >> xi >> vt >> sliding;
+        committed_.insert({key(a, b), {toEigen(xi), toEigen(vt), bool(sliding)}});
+    }
+}
+
+
+void Foam::tangentialSpringPairLaw::keepContacts(const boolUList& keep)
+{
+    label k = 0;
+    for (auto it = committed_.begin(); it != committed_.end(); ++k)
+    {
+        it = keep[k] ? std::next(it) : committed_.erase(it);
+    }
+    working_ = committed_;
+    trial_.clear();
 }
 
 

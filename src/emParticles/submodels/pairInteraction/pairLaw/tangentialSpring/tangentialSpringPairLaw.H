@@ -25,11 +25,15 @@ Description
     evaluation advances the working history by the sub-step (trial); an
     accepted sub-step keeps the trial of its last evaluation, an accepted
     step commits, and a solve that starts over (a fluid iterate, a restart
-    with a smaller dt) starts from the committed history. Every processor
-    evaluates every pair (pairInteraction.H), so each holds the whole
-    history. It is written with each write time to
-    <time>/uniform/lagrangian/<cloud>/contactHistory (17 digits) and read
-    back on a restart.
+    with a smaller dt) starts from the committed history. In parallel a
+    processor evaluates the pairs of its own particles (pairInteraction.H,
+    pairHalo.H) and holds the contacts of its own particles: a contact
+    across a processor boundary is held on both sides. When particles
+    change processor the pair interaction moves the contacts to their
+    particles' new processors (contactIds, writeContacts, readContacts,
+    keepContacts). It is written with each write time to
+    <time>/uniform/lagrangian/<cloud>/contactHistory (17 digits; in
+    parallel each processor's own) and read back on a restart.
 
 Usage
     In pairInteractions of constant/<cloud>Properties:
@@ -139,6 +143,14 @@ public:
     virtual void readHistory(const dictionary& dict);
 
     virtual void describeHistory(Ostream& os) const;
+
+    virtual List<labelPair> contactIds() const;
+
+    virtual void writeContacts(Ostream& os, const labelUList& which) const;
+
+    virtual void readContacts(Istream& is);
+
+    virtual void keepContacts(const boolUList& keep);
 
     //- The committed history (for tests)
     const historyMap& history() const

@@ -1,0 +1,330 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "pairHalo.H"
+#include "gatherAll.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+std::array<long, 3> Foam::pairHalo::binOf(const Eigen::Vector3d& x) const
+{
+    const Eigen::Vector3d t = box_.local(x);
+    std::array<long, 3> c;
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        const double s =
+            box_.periodic(dir) ? t[dir] - std::floor(t[dir]) : t[dir];
+        const double n = double(nBins_[dir]);
+        c[dir] = long(std::min(std::max(s*n, 0.0), n - 1));
+    }
+    return c;
+}
+
+
+bool Foam::pairHalo::touches
+(
+    const std::array<long, 3>& c,
+    const std::vector<long>& sortedBins
+) const
+{
+    long k[3][3];
+    int nk[3];
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        const long n = nBins_[dir];
+        nk[dir] = 0;
+        for (long offset = -1; offset <= 1; ++offset)
+        {
+            const long b = c[dir] + offset;
+            if (b >= 0 && b < n)
+            {
+                k[dir][nk[dir]++] = b;
+            }
+            else if (box_.periodic(dir))
+            {
+                k[dir][nk[dir]++] = (b + n) % n;
+            }
+        }
+    }
+    for (int z = 0; z < nk[2]; ++z)
+    {
+        for (int y = 0; y < nk[1]; ++y)
+        {
+            for (int x = 0; x < nk[0]; ++x)
+            {
+                const long b = binIndex({k[0][x], k[1][y], k[2][z]});
+                if
+                (
+                    std::binary_search(sortedBins.begin(), sortedBins.end(), b)
+                )
+                {
+                    return true;
+                }
+            }
+        }
+    }
+    return false;
+}
+
+
+double Foam::pairHalo::gap
+(
+    const int dir,
+    const double y,
+    const double lo,
+    const double hi
+) const
+{
+    if (!box_.periodic(dir))
+    {
+        return std::max(std::max(lo - y, y - hi), 0.0);
+    }
+    // The image of y in [lo, lo + L), and the one below it
+    const double L = box_.length()[dir];
+    const double u = (y - lo) - L*std::floor((y - lo)/L);
+    return std::max(std::min(u - (hi - lo), L - u), 0.0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::pairHalo::pairHalo(const emp::Box& box, const double cut)
+:
+    box_(box),
+    cut_(cut),
+    nBins_{{1, 1, 1}},
+    send_(Pstream::nProcs()),
+    haloProc_(),
+    nBuilds_(0),
+    sizes_{0, 0, 0}
+{
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        // At least cut wide; at most 2^20 per direction (wider bins only
+        // make the test coarser)
+        const double fit = std::floor(box.length()[dir]/cut);
+        nBins_[dir] = long(std::min(std::max(fit, 1.0), 1048576.0));
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    const label n = label(x.size());
+
+    // 1. Every processor's box of its own particles: (n > 0, lower, upper)
+    scalarList mine(7, 0.0);
+    if (n)
+    {
+        Eigen::Vector3d lo = x[0], hi = x[0];
+        for (const Eigen::Vector3d& xi : x)
+        {
+            lo = lo.cwiseMin(xi);
+            hi = hi.cwiseMax(xi);
+        }
+        mine[0] = 1;
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            mine[1 + dir] = lo[dir];
+            mine[4 + dir] = hi[dir];
+        }
+    }
+    label offset;
+    const scalarList boxes(allGather(mine, offset));
+
+    const double cut2 = cut_*cut_;
+    auto nearBox = [&](const Eigen::Vector3d& y, const label q)
+    {
+        double d2 = 0;
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            const double g =
+                gap(dir, y[dir], boxes[7*q + 1 + dir], boxes[7*q + 4 + dir]);
+            d2 += g*g;
+        }
+        return d2 < cut2;
+    };
+
+    // 2. Candidates: boxes closer than cut (the Minkowski gap); to each,
+    // the bins of this processor's particles within cut of its box
+    List<std::vector<label>> near(nProcs);
+    PstreamBuffers binBufs(Pstream::commsTypes::nonBlocking);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == me || !n || boxes[7*q] == 0)
+        {
+            continue;
+        }
+        // The same test on both processors: box a against box b grown by
+        // a's width, a the lower-numbered
+        const label a = min(q, me), b = max(q, me);
+        double d2 = 0;
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            const double wa = boxes[7*a + 4 + dir] - boxes[7*a + 1 + dir];
+            const double g = gap
+            (
+                dir,
+                boxes[7*a + 1 + dir],
+                boxes[7*b + 1 + dir] - wa,
+                boxes[7*b + 4 + dir]
+            );
+            d2 += g*g;
+        }
+        if (!(d2 < cut2))
+        {
+            continue;
+        }
+        std::vector<long> bins;
+        for (label i = 0; i < n; ++i)
+        {
+            if (nearBox(x[i], q))
+            {
+                near[q].push_back(i);
+                bins.push_back(binIndex(binOf(x[i])));
+            }
+        }
+        std::sort(bins.begin(), bins.end());
+        bins.erase(std::unique(bins.begin(), bins.end()), bins.end());
+        // Bin indices beyond label: send them as doubles (exact to 2^53)
+        scalarList binValues(bins.size());
+        forAll(binValues, k)
+        {
+            binValues[k] = double(bins[k]);
+        }
+        UOPstream os(q, binBufs);
+        os << binValues;
+    }
+    labelList binBytes;
+    binBufs.finishedSends(binBytes);
+
+    // 3. Send a candidate particle where a bin around it holds particles
+    // of the receiver within cut of this processor's box
+    for (label q = 0; q < nProcs; ++q)
+    {
+        send_[q].clear();
+        if (q == me || !binBytes[q])
+        {
+            continue;
+        }
+        UIPstream is(q, binBufs);
+        const scalarList binValues(is);
+        std::vector<long> theirs(binValues.size());
+        forAll(binValues, k)
+        {
+            theirs[k] = long(binValues[k]);
+        }
+        DynamicList<label> list;
+        for (const label i : near[q])
+        {
+            if (touches(binOf(x[i]), theirs))
+            {
+                list.append(i);
+            }
+        }
+        send_[q].transfer(list);
+    }
+
+    // The halo's order: by sending processor
+    PstreamBuffers countBufs(Pstream::commsTypes::nonBlocking);
+    label nSent = 0, nNeighbours = 0;
+    forAll(send_, q)
+    {
+        if (send_[q].size())
+        {
+            UOPstream os(q, countBufs);
+            os << send_[q].size();
+            nSent += send_[q].size();
+            ++nNeighbours;
+        }
+    }
+    labelList countBytes;
+    countBufs.finishedSends(countBytes);
+    DynamicList<label> haloProc;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q != me && countBytes[q])
+        {
+            UIPstream is(q, countBufs);
+            label count;
+            is >> count;
+            for (label k = 0; k < count; ++k)
+            {
+                haloProc.append(q);
+            }
+        }
+    }
+    haloProc_.transfer(haloProc);
+
+    sizes_.maxSent = returnReduce(nSent, maxOp<label>());
+    sizes_.totalSent = returnReduce(nSent, sumOp<label>());
+    sizes_.maxNeighbours = returnReduce(nNeighbours, maxOp<label>());
+    ++nBuilds_;
+}
+
+
+void Foam::pairHalo::send
+(
+    const std::vector<double>& own,
+    const label nComp,
+    std::vector<double>& halo
+) const
+{
+    const label me = Pstream::myProcNo();
+    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+    forAll(send_, q)
+    {
+        const labelList& list = send_[q];
+        if (list.empty())
+        {
+            continue;
+        }
+        scalarList values(list.size()*nComp);
+        label k = 0;
+        for (const label i : list)
+        {
+            for (label c = 0; c < nComp; ++c)
+            {
+                values[k++] = own[i*nComp + c];
+            }
+        }
+        UOPstream os(q, bufs);
+        os << values;
+    }
+    labelList bytes;
+    bufs.finishedSends(bytes);
+
+    halo.clear();
+    halo.reserve(haloProc_.size()*nComp);
+    forAll(bytes, q)
+    {
+        if (q != me && bytes[q])
+        {
+            UIPstream is(q, bufs);
+            const scalarList values(is);
+            halo.insert(halo.end(), values.begin(), values.end());
+        }
+    }
+    if (label(halo.size()) != haloProc_.size()*nComp)
+    {
+        FatalErrorInFunction
+            << "Received " << halo.size() << " values for "
+            << haloProc_.size() << " halo particles of " << nComp
+            << " each" << exit(FatalError);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::pairHalo
+
+Description
+    The halo of the pair interactions in a parallel run (doc/numerics.md
+    Sec. 7): which of this processor's particles the other processors need
+    for the pairs of their own particles, and the exchange of those
+    particles' data. Each processor then evaluates the pairs of its own
+    particles only; a pair across a processor boundary is evaluated on both
+    sides, each side keeping the force on its own particle.
+
+    Membership (build, collective). With cut = range + skin:
+      1. every processor's bounding box of its own particles is gathered
+         (6 numbers per processor);
+      2. processors p and q whose boxes come closer than cut (periodic
+         images included) are candidates of each other; p sends q the bins
+         of a global bin grid (bins over the search box, at least cut wide,
+         wrapped in the periodic directions) that hold p's particles within
+         cut of q's box;
+      3. p sends its particle i to q when i lies within cut of q's box and
+         one of the 27 bins around i's bin is among the bins q sent.
+    Both tests are necessary for i to be within cut of a particle of q, so
+    no pair closer than cut is missed; the second keeps a processor whose
+    box is large (a non-convex scotch domain) from receiving every
+    particle in its box. A particle crossing a periodic face needs nothing
+    extra: it is sent with its own position and the pair loop takes the
+    minimum image (emp::Box::separation).
+
+    Exchange: send() streams a fixed number of doubles per particle along
+    the lists of the last build; the halo is ordered by the processor it
+    came from, each in that processor's order, and keeps this order until
+    the next build. Memory and messages are O(N/P + halo) per processor,
+    apart from the box gather (O(P)) and the message sizes of
+    PstreamBuffers (an all-to-all of P numbers per exchange).
+
+    Serial runs need no halo: pairInteraction does not construct one.
+
+SourceFiles
+    pairHalo.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pairHalo_H
+#define pairHalo_H
+
+#include "neighbourSearch.H"
+#include "labelList.H"
+#include "scalarList.H"
+#include <array>
+#include <vector>
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class pairHalo Declaration
+\*---------------------------------------------------------------------------*/
+
+class pairHalo
+{
+public:
+
+    //- Sizes of the last build, reduced over the processors
+    struct sizes
+    {
+        //- Largest number of particles one processor sent
+        label maxSent;
+
+        //- Particles sent by all processors together
+        label totalSent;
+
+        //- Largest number of processors one processor sent to
+        label maxNeighbours;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- The search box (periodic directions, bin wrap)
+        const emp::Box box_;
+
+        //- Interaction range + skin
+        const double cut_;
+
+        //- Bins of the global grid per direction (each at least cut wide)
+        std::array<long, 3> nBins_;
+
+        //- Per processor: this processor's particles sent there
+        List<labelList> send_;
+
+        //- Processor each halo particle came from, in halo order
+        labelList haloProc_;
+
+        label nBuilds_;
+
+        sizes sizes_;
+
+
+    // Private Member Functions
+
+        //- Bin coordinates of position x (wrapped in periodic directions,
+        //  clamped to the grid in the others)
+        std::array<long, 3> binOf(const Eigen::Vector3d& x) const;
+
+        long binIndex(const std::array<long, 3>& c) const
+        {
+            return c[0] + nBins_[0]*(c[1] + nBins_[1]*c[2]);
+        }
+
+        //- Does one of the 27 bins around c appear in the sorted list?
+        bool touches
+        (
+            const std::array<long, 3>& c,
+            const std::vector<long>& sortedBins
+        ) const;
+
+        //- Distance along direction dir from coordinate y to the interval
+        //  [lo, hi] (over the periodic images of y when periodic)
+        double gap(const int dir, const double y, const double lo,
+            const double hi) const;
+
+
+public:
+
+    //- Construct for the search box and the cut (range + skin)
+    pairHalo(const emp::Box& box, const double cut);
+
+
+    // Member Functions
+
+        //- Decide which of this processor's particles (positions x) go to
+        //  which processor; collective
+        void build(const std::vector<Eigen::Vector3d>& x);
+
+        //- Send nComp doubles per particle (own: this processor's
+        //  particles, particle i at [i*nComp, (i+1)*nComp)) along the
+        //  lists of the last build; the halo's in halo order; collective
+        void send
+        (
+            const std::vector<double>& own,
+            const label nComp,
+            std::vector<double>& halo
+        ) const;
+
+        //- Number of halo particles (received at the last build)
+        label size() const
+        {
+            return haloProc_.size();
+        }
+
+        //- The processor halo particle k came from
+        label from(const label k) const
+        {
+            return haloProc_[k];
+        }
+
+        //- Number of builds so far
+        label nBuilds() const
+        {
+            return nBuilds_;
+        }
+
+        //- Sizes of the last build
+        const sizes& lastSizes() const
+        {
+            return sizes_;
+        }
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
