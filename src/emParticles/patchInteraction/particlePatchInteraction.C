@@ -470,11 +470,13 @@ Foam::List<Foam::vector>
 Foam::particlePatchInteraction::periodicTranslations() const
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-    // Per patch (the patch list is the same on every processor); a cyclic
-    // with no faces here has its translation on another processor
-    List<vector> t(pbm.size(), Zero);
-    labelList found(pbm.size(), 0);
-    forAll(pbm, patchi)
+    // Per patch of the undecomposed mesh (the same on every processor,
+    // before the processor patches); a cyclic with no faces here has its
+    // translation on another processor
+    const label nPatches = pbm.nNonProcessor();
+    List<vector> t(nPatches, Zero);
+    labelList found(nPatches, 0);
+    for (label patchi = 0; patchi < nPatches; ++patchi)
     {
         if (type_[patchi] == interactionType::reinsert)
         {
@@ -493,7 +495,7 @@ Foam::particlePatchInteraction::periodicTranslations() const
         }
     }
     // The lowest processor that has it
-    labelList from(pbm.size(), Pstream::nProcs());
+    labelList from(nPatches, Pstream::nProcs());
     forAll(found, patchi)
     {
         if (found[patchi])

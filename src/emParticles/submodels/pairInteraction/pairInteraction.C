@@ -138,11 +138,19 @@ emp::Box Foam::pairInteraction::searchBox
         }
         period[dir] = a[dir];
     }
+    // A box mesh's own bounds where its length is the period (as before
+    // pairs were possible on any mesh: the same bins, the same pair order)
     vector upper(bb.max());
     for (direction dir = 0; dir < 3; ++dir)
     {
         periodic_[dir] = period[dir] > 0;
-        if (periodic_[dir])
+        period_[dir] = period[dir];
+        if
+        (
+            periodic_[dir]
+         && mag(bb.max()[dir] - bb.min()[dir] - period[dir])
+          > 1e-9*period[dir]
+        )
         {
             upper[dir] = bb.min()[dir] + period[dir];
         }
@@ -399,6 +407,7 @@ Foam::pairInteraction::pairInteraction
     lawNames_(),
     search_(),
     periodic_(false, false, false),
+    period_(Zero),
     halo_(),
     nOwn_(0),
     idBuilt_(),
@@ -660,12 +669,11 @@ void Foam::pairInteraction::describe(Ostream& os) const
     os  << nl << "        neighbour search range " << search_->range()
         << " skin " << search_->skin() << ", periodic (" << periodic_.x()
         << ' ' << periodic_.y() << ' ' << periodic_.z() << ")";
-    const emp::Box& box = search_->box();
     for (direction dir = 0; dir < 3; ++dir)
     {
         if (periodic_[dir])
         {
-            os  << ", period " << box.length()[dir] << " in direction "
+            os  << ", period " << period_[dir] << " in direction "
                 << label(dir);
         }
     }

@@ -174,6 +174,9 @@ class pairInteraction
 
         Vector<bool> periodic_;
 
+        //- The period of each periodic direction (0 in the others)
+        vector period_;
+
         //- In parallel: the other processors' particles this one needs
         autoPtr<pairHalo> halo_;
 

@@ -1,0 +1,395 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The pair halo (pairHalo.H) and pairs on any mesh (pairInteraction.H).
+
+    haloEqualsSerial: a pair-dominated scene (120 particles, contact,
+    tangential-spring friction with its history, near-field attraction;
+    no drag, no fields) on 2 ranks decomposed (2 1 1) and (1 2 1) and on
+    4 ranks decomposed (2 2 1) and at random (each cell to a random
+    processor: every processor's particles all over the box, crossing
+    processors every few steps; Debian's OpenFOAM has no scotch). Each
+    run's trajectories (every 10 steps, by id; 12 digits) equal the
+    serial run's to 1e-10, its time series (velocity range and momentum,
+    every step, 17 digits) to 1e-12; the x momentum (cyclic in x, walls
+    rebound normally) stays at its start to 1e-12 in every run, so the
+    pair forces sum to zero across processors; each simple decomposition
+    sends fewer halo particles than gathering every particle on every
+    processor would, N (P - 1).
+
+    shearedMeshEqualsBox: the same particles on a sheared block (x from
+    0.5 y to 2 + 0.5 y, cyclic in x by the translation (2 0 0): the
+    bounding box is 2.5 long in x) and on the 2 x 1 x 1 box: a pair that
+    meets across the box's cyclic pair, one that meets across the sheared
+    block's (found only with the period 2, not the box's 2.5) and a
+    near-field pair. The trajectories, x taken modulo 2, are equal to
+    round-off (the 12 digits of trajectories.dat), serial and on 2 ranks.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+using namespace emptest;
+
+namespace
+{
+
+//- Rows t id x y z Ux Uy Uz of the trajectories, keyed by (step, id)
+std::map<std::pair<long, int>, std::vector<double>> trajectories
+(
+    const Foam::fileName& dir,
+    const double dt
+)
+{
+    std::map<std::pair<long, int>, std::vector<double>> rows;
+    std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream ls(line);
+        double t;
+        int id;
+        ls >> t >> id;
+        std::vector<double> v(6);
+        for (double& c : v)
+        {
+            ls >> c;
+        }
+        rows[{std::lround(t/dt), id}] = v;
+    }
+    return rows;
+}
+
+
+//- Largest difference of positions (x modulo 'period' when > 0) and
+//  velocities over the rows of a, which b must all have
+double largestDifference
+(
+    const std::map<std::pair<long, int>, std::vector<double>>& a,
+    const std::map<std::pair<long, int>, std::vector<double>>& b,
+    const double period = 0
+)
+{
+    double worst = 0;
+    for (const auto& row : a)
+    {
+        const auto it = b.find(row.first);
+        if (it == b.end())
+        {
+            ADD_FAILURE() << "no row for step " << row.first.first << " id "
+                << row.first.second;
+            return 1e300;
+        }
+        for (int c = 0; c < 6; ++c)
+        {
+            double d = row.second[c] - it->second[c];
+            if (c == 0 && period > 0)
+            {
+                d -= period*std::round(d/period);
+            }
+            worst = std::max(worst, std::abs(d));
+        }
+    }
+    return worst;
+}
+
+
+//- The solver's last 'pair halo' report: the total sent at the last build
+long haloSent(const std::string& log)
+{
+    const std::string key = "the last sent ";
+    const std::size_t at = log.rfind(key);
+    return at == std::string::npos
+        ? -1 : std::stol(log.substr(at + key.size()));
+}
+
+
+//- 120 particles on a jittered 10 x 4 x 3 lattice in the 2 x 1 x 1 box,
+//  radius 0.06, random velocities up to 0.3 (a fixed linear congruential
+//  sequence)
+std::string latticeParticles()
+{
+    unsigned long state = 12345;
+    auto uniform = [&state]()
+    {
+        state = (6364136223846793005UL*state + 1442695040888963407UL);
+        return double((state >> 11) & ((1UL << 53) - 1))/double(1UL << 53);
+    };
+    std::ostringstream os;
+    os.precision(17);
+    for (int k = 0; k < 3; ++k)
+    {
+        for (int j = 0; j < 4; ++j)
+        {
+            for (int i = 0; i < 10; ++i)
+            {
+                const double x = 0.1 + 0.2*i + 0.06*(uniform() - 0.5);
+                const double y = 0.2 + 0.2*j + 0.06*(uniform() - 0.5);
+                const double z = 0.25 + 0.25*k + 0.06*(uniform() - 0.5);
+                const double u = 0.6*(uniform() - 0.5);
+                const double v = 0.6*(uniform() - 0.5);
+                const double w = 0.6*(uniform() - 0.5);
+                os  << "{ position (" << x << ' ' << y << ' ' << z
+                    << "); U (" << u << ' ' << v << ' ' << w << "); }\n";
+            }
+        }
+    }
+    return os.str();
+}
+
+
+const std::string pairLaws =
+    "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
+    " friction { model tangentialSpring; kt 300; etat 0.5; muS 0.4;"
+    " muD 0.3; }"
+    " nearField { basis mass; a1 0.025; beta1 2; a2 3.6e-4; beta2 4;"
+    " cutoff 0.18; } }\n";
+
+} // End anonymous namespace
+
+
+TEST(pairHalo, haloEqualsSerial)
+{
+    const double dt = 1e-3;
+    std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom startTime; startTime 0;\n"
+            "stopAt endTime; endTime 0.4; deltaT 1e-3;\n"
+            "writeControl runTime; writeInterval 0.4; writeFormat ascii;\n"
+            "writePrecision 17; timeFormat general; timePrecision 10;\n"
+            "runTimeModifiable false; logInterval 100;\n"}},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type slip; } }"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                latticeParticles(),
+                "walls { type rebound; e 1; }",
+                "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-13; maxIterations 100; }\n"
+            "forces {}\n"
+            "trajectories { interval 10; }\n"
+          + pairLaws}}
+    };
+    testCase serial("haloSerial", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    const auto a = trajectories(serial.dir(), dt);
+    ASSERT_EQ(a.size(), 120u*41u);
+
+    // x momentum of the time series (column 22) against its start
+    const auto momentumDrift = [](const Foam::fileName& dir)
+    {
+        const auto rows = timeSeries(dir);
+        double drift = 0, scale = 0;
+        for (const auto& r : rows)
+        {
+            drift = std::max(drift, std::abs(r[21] - rows.front()[21]));
+            scale = std::max(scale, std::abs(r[22]) + std::abs(r[23]));
+        }
+        return std::make_pair(drift, scale);
+    };
+    const auto serialDrift = momentumDrift(serial.dir());
+    std::cout << "    serial: x momentum drift " << serialDrift.first
+        << " (y + z momentum up to " << serialDrift.second << ")\n";
+    EXPECT_LT(serialDrift.first, 1e-12);
+
+    // The scene did what it is for: contacts with a history
+    const std::string serialLog = fileText(serial.dir()/"log.test");
+    const std::string hist = fileText
+    (
+        serial.dir()/"0.4/uniform/lagrangian/emCloud/contactHistory"
+    );
+    EXPECT_EQ(hist.find("ids             0()"), std::string::npos) << hist;
+
+    const std::vector<std::pair<int, std::string>> decompositions
+    {
+        {2, "method simple; simpleCoeffs { n (2 1 1); delta 0.001; }"},
+        {2, "method simple; simpleCoeffs { n (1 2 1); delta 0.001; }"},
+        {4, "method simple; simpleCoeffs { n (2 2 1); delta 0.001; }"},
+        {4, "method random;"}
+    };
+    int run = 0;
+    for (const auto& d : decompositions)
+    {
+        files["system/decomposeParDict"] =
+        {
+            "dictionary",
+            "numberOfSubdomains " + std::to_string(d.first) + "; " + d.second
+        };
+        testCase parallel("haloRanks" + std::to_string(run++), files);
+        ASSERT_EQ(runParallel(parallel.dir(), d.first), 0)
+            << fileText(parallel.dir()/"log.test");
+        const auto b = trajectories(parallel.dir(), dt);
+        ASSERT_EQ(a.size(), b.size());
+        const double worst = largestDifference(a, b);
+        // The time series (17 digits): velocity range and momentum
+        const auto sa = timeSeries(serial.dir());
+        const auto sb = timeSeries(parallel.dir());
+        ASSERT_EQ(sa.size(), sb.size());
+        double worstSeries = 0;
+        for (std::size_t r = 0; r < sa.size(); ++r)
+        {
+            for (const int c : {8, 9, 10, 11, 12, 13, 21, 22, 23})
+            {
+                worstSeries =
+                    std::max(worstSeries, std::abs(sa[r][c] - sb[r][c]));
+            }
+        }
+        const auto drift = momentumDrift(parallel.dir());
+        const std::string log = fileText(parallel.dir()/"log.test");
+        const long sent = haloSent(log);
+        std::cout << "    " << d.first << " ranks, " << d.second
+            << ": trajectories differ by " << worst << ", time series by "
+            << worstSeries << ", x momentum drift "
+            << drift.first << ", halo of the last build " << sent
+            << " particles (gathering all: " << 120*(d.first - 1) << ")\n";
+        // trajectories.dat holds 12 significant digits
+        EXPECT_LT(worst, 1e-10) << d.second;
+        EXPECT_LT(worstSeries, 1e-12) << d.second;
+        EXPECT_LT(drift.first, 1e-12) << d.second;
+        EXPECT_GT(sent, 0) << log;
+        if (d.second.find("simple") != std::string::npos)
+        {
+            EXPECT_LT(sent, 120*(d.first - 1)) << log;
+        }
+    }
+}
+
+
+TEST(pairHalo, shearedMeshEqualsBox)
+{
+    const double dt = 1e-3;
+    const std::string sheared =
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2.5 1 0) (0.5 1 0)"
+        " (0 0 1) (2 0 1) (2.5 1 1) (0.5 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 5 5) simpleGrading (1 1 1));\n"
+        "boundary (\n"
+        " left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }\n"
+        " right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }\n"
+        " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
+        " (4 5 6 7)); }\n"
+        ");\n";
+    // Three pairs, in the box's coordinates: one that meets across the
+    // box's cyclic pair (x = 0/2), one that meets across the sheared
+    // block's (x = 0.5 y + 0/2), one attracted by the near field; on the
+    // sheared block a particle left of x = 0.5 y sits at x + 2, the same
+    // point of the periodic domain. The walls (y, z = 0, 1) are the same
+    const auto particles = [](const bool onSheared)
+    {
+        const double p[6][6] =
+        {
+            {1.94, 0.6, 0.5, 0.2, 0.05, 0},
+            {0.07, 0.62, 0.5, -0.2, 0, 0.03},
+            {0.33, 0.8, 0.4, 0.2, 0, 0},
+            {0.47, 0.81, 0.42, -0.2, 0.01, 0},
+            {1.0, 0.3, 0.5, 0.02, 0, 0},
+            {1.16, 0.31, 0.52, -0.02, 0, 0}
+        };
+        std::ostringstream os;
+        os.precision(17);
+        for (const auto& q : p)
+        {
+            const double x = onSheared && q[0] < 0.5*q[1] ? q[0] + 2 : q[0];
+            os  << "{ position (" << x << ' ' << q[1] << ' ' << q[2]
+                << "); U (" << q[3] << ' ' << q[4] << ' ' << q[5] << "); }\n";
+        }
+        return os.str();
+    };
+    const auto files = [&](const bool onSheared)
+    {
+        return std::map<std::string, std::pair<std::string, std::string>>
+        {
+            {"system/controlDict", {"dictionary",
+                "application emParticleFoam; startFrom startTime;"
+                " startTime 0;\nstopAt endTime; endTime 0.5; deltaT 1e-3;\n"
+                "writeControl runTime; writeInterval 0.5; writeFormat ascii;"
+                "\nwritePrecision 17; timeFormat general; timePrecision 10;\n"
+                "runTimeModifiable false; logInterval 100;\n"}},
+            {"system/decomposeParDict", {"dictionary",
+                "numberOfSubdomains 2; method simple;"
+                " simpleCoeffs { n (2 1 1); delta 0.001; }"}},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-2; rho 1000; flow prescribed;"}},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);"
+                "\nboundaryField { left { type cyclic; } right { type cyclic; }"
+                " walls { type slip; } }"}},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    particles(onSheared),
+                    "walls { type rebound; e 1; }",
+                    "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
+                )
+              + "integration { phi 0.5; tolerance 1e-13;"
+                " maxIterations 100; }\n"
+                "forces {}\n"
+                "trajectories { interval 10; }\n"
+              + pairLaws}}
+        };
+    };
+    testCase box("shearBox", files(false));
+    auto shearedFiles = files(true);
+    shearedFiles["system/blockMeshDict"] = {"dictionary", sheared};
+    testCase shear("shearBlock", shearedFiles);
+    testCase shearParallel("shearBlockRanks", shearedFiles);
+
+    ASSERT_EQ(runInCase(box.dir(), "emParticleFoam"), 0)
+        << fileText(box.dir()/"log.test");
+    ASSERT_EQ(runInCase(shear.dir(), "emParticleFoam"), 0)
+        << fileText(shear.dir()/"log.test");
+    ASSERT_EQ(runParallel(shearParallel.dir(), 2), 0)
+        << fileText(shearParallel.dir()/"log.test");
+    const std::string log = fileText(shear.dir()/"log.test");
+    // The period is the cyclic's translation (from its face centres)
+    const std::size_t at = log.find(", period ");
+    ASSERT_NE(at, std::string::npos) << log;
+    EXPECT_NEAR(std::stod(log.substr(at + 9)), 2, 1e-12) << log;
+    EXPECT_NE(log.find("in direction 0", at), std::string::npos) << log;
+
+    const auto a = trajectories(box.dir(), dt);
+    const auto b = trajectories(shear.dir(), dt);
+    const auto c = trajectories(shearParallel.dir(), dt);
+    ASSERT_EQ(a.size(), 6u*51u);
+    ASSERT_EQ(b.size(), a.size());
+    ASSERT_EQ(c.size(), a.size());
+    const double serialWorst = largestDifference(a, b, 2);
+    const double parallelWorst = largestDifference(a, c, 2);
+    std::cout << "    sheared block vs box: trajectories differ by "
+        << serialWorst << " (serial), " << parallelWorst << " (2 ranks)\n";
+    // trajectories.dat holds 12 significant digits: 1e-11 at x ~ 2
+    EXPECT_LT(serialWorst, 1e-10);
+    EXPECT_LT(parallelWorst, 1e-10);
+
+    // The pairs did act: both colliding pairs turned back, the near-field
+    // pair moved off its initial velocities
+    const auto last = a.rbegin()->first.first;
+    EXPECT_LT(a.at({last, 0})[3], 0) << "particle 0 still moves +x";
+    EXPECT_LT(a.at({last, 2})[3], 0) << "particle 2 still moves +x";
+    EXPECT_GT(std::abs(a.at({last, 4})[3] - 0.02), 1e-3);
+}
+
+
+// ************************************************************************* //
