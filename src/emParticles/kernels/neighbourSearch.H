@@ -20,7 +20,8 @@ Description
     periodic face has not moved.
 
     Cells. The cell size is at least range + skin (larger for dilute
-    systems, to keep about one cell per particle at most), so a pair
+    systems, to keep about one cell per particle at most, over the box or
+    the volume setSpreadVolume() gives), so a pair
     partner lies in the same or one of the 26 neighbouring cells. Each
     cell is paired with itself and with those of its neighbours that come
     before it in cell order (13 inside the box, where it is the half shell
@@ -252,6 +253,10 @@ class NeighbourSearch
         double skin_;
         int refreshInterval_;
 
+        //- Volume the particles spread over, for the dilute cell size
+        //  (0: the box's)
+        double spreadVolume_;
+
 
     // Cell list of the last build
 
@@ -294,10 +299,12 @@ class NeighbourSearch
         void sizeCells(const int n)
         {
             const Eigen::Vector3d& L = box_.length();
+            const double V =
+                spreadVolume_ > 0 ? std::min(spreadVolume_, L.prod()) : L.prod();
             const double h = std::max
             (
                 range_ + skin_,
-                std::cbrt(L.prod()/std::max(n, 1))
+                std::cbrt(V/std::max(n, 1))
             );
 
             double total = 1;
@@ -544,6 +551,7 @@ public:
             range_(range),
             skin_(skin),
             refreshInterval_(refreshInterval),
+            spreadVolume_(0),
             nCells_{{1, 1, 1}},
             nBuilds_(0),
             updatesSinceBuild_(0)
@@ -574,6 +582,16 @@ public:
 
 
     // Member functions
+
+        //- The volume the particles spread over (0: the box's), for the
+        //  cell size of dilute systems at the next builds: the particles
+        //  of one processor of a decomposed run fill only its part of the
+        //  box, and cells sized for the whole box would hold P times as
+        //  many of them
+        void setSpreadVolume(const double V)
+        {
+            spreadVolume_ = V;
+        }
 
         //- Build the cell and pair lists for positions x
         void build(const std::vector<Eigen::Vector3d>& x)

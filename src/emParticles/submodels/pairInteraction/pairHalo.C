@@ -275,54 +275,13 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
 }
 
 
-void Foam::pairHalo::send
-(
-    const std::vector<double>& own,
-    const label nComp,
-    std::vector<double>& halo
-) const
+void Foam::pairHalo::checkReceived(const label n, const label nComp) const
 {
-    const label me = Pstream::myProcNo();
-    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-    forAll(send_, q)
-    {
-        const labelList& list = send_[q];
-        if (list.empty())
-        {
-            continue;
-        }
-        scalarList values(list.size()*nComp);
-        label k = 0;
-        for (const label i : list)
-        {
-            for (label c = 0; c < nComp; ++c)
-            {
-                values[k++] = own[i*nComp + c];
-            }
-        }
-        UOPstream os(q, bufs);
-        os << values;
-    }
-    labelList bytes;
-    bufs.finishedSends(bytes);
-
-    halo.clear();
-    halo.reserve(haloProc_.size()*nComp);
-    forAll(bytes, q)
-    {
-        if (q != me && bytes[q])
-        {
-            UIPstream is(q, bufs);
-            const scalarList values(is);
-            halo.insert(halo.end(), values.begin(), values.end());
-        }
-    }
-    if (label(halo.size()) != haloProc_.size()*nComp)
+    if (n != haloProc_.size()*nComp)
     {
         FatalErrorInFunction
-            << "Received " << halo.size() << " values for "
-            << haloProc_.size() << " halo particles of " << nComp
-            << " each" << exit(FatalError);
+            << "Received " << n << " values for " << haloProc_.size()
+            << " halo particles of " << nComp << " each" << exit(FatalError);
     }
 }
 

@@ -51,6 +51,9 @@ SourceFiles
 #include "neighbourSearch.H"
 #include "labelList.H"
 #include "scalarList.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include <array>
 #include <vector>
 
@@ -121,6 +124,9 @@ private:
             const std::vector<long>& sortedBins
         ) const;
 
+        //- Stop unless n values of nComp each per halo particle came
+        void checkReceived(const label n, const label nComp) const;
+
         //- Distance along direction dir from coordinate y to the interval
         //  [lo, hi] (over the periodic images of y when periodic)
         double gap(const int dir, const double y, const double lo,
@@ -139,13 +145,14 @@ public:
         //  which processor; collective
         void build(const std::vector<Eigen::Vector3d>& x);
 
-        //- Send nComp doubles per particle (own: this processor's
-        //  particles, particle i at [i*nComp, (i+1)*nComp)) along the
-        //  lists of the last build; the halo's in halo order; collective
+        //- Send nComp doubles per particle along the lists of the last
+        //  build, pack(i, p) writing particle i's to p[0, nComp); the
+        //  halo's into 'halo' in halo order; collective
+        template<class Pack>
         void send
         (
-            const std::vector<double>& own,
             const label nComp,
+            const Pack& pack,
             std::vector<double>& halo
         ) const;
 
@@ -175,6 +182,50 @@ public:
 };
 
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Member Templates  * * * * * * * * * * * * * //
+
+template<class Pack>
+void Foam::pairHalo::send
+(
+    const label nComp,
+    const Pack& pack,
+    std::vector<double>& halo
+) const
+{
+    const label me = Pstream::myProcNo();
+    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+    forAll(send_, q)
+    {
+        const labelList& list = send_[q];
+        if (list.empty())
+        {
+            continue;
+        }
+        scalarList values(list.size()*nComp);
+        forAll(list, k)
+        {
+            pack(list[k], values.begin() + k*nComp);
+        }
+        UOPstream os(q, bufs);
+        os << values;
+    }
+    labelList bytes;
+    bufs.finishedSends(bytes);
+
+    halo.clear();
+    forAll(bytes, q)
+    {
+        if (q != me && bytes[q])
+        {
+            UIPstream is(q, bufs);
+            const scalarList values(is);
+            halo.insert(halo.end(), values.begin(), values.end());
+        }
+    }
+    checkReceived(label(halo.size()), nComp);
+}
 
 #endif
 

@@ -185,15 +185,18 @@ bool Foam::pairInteraction::moved
 void Foam::pairInteraction::sendProperties()
 {
     const label n = nOwn_;
-    std::vector<double> own(4*n), halo;
-    for (label i = 0; i < n; ++i)
-    {
-        own[4*i] = R_[i];
-        own[4*i + 1] = m_[i];
-        own[4*i + 2] = w_[i];
-        own[4*i + 3] = double(id_[i]);
-    }
-    halo_->send(own, 4, halo);
+    halo_->send
+    (
+        4,
+        [this](const label i, double* p)
+        {
+            p[0] = R_[i];
+            p[1] = m_[i];
+            p[2] = w_[i];
+            p[3] = double(id_[i]);
+        },
+        haloBuf_
+    );
     const label nHalo = halo_->size();
     R_.resize(n + nHalo);
     m_.resize(n + nHalo);
@@ -201,10 +204,10 @@ void Foam::pairInteraction::sendProperties()
     id_.resize(n + nHalo);
     for (label k = 0; k < nHalo; ++k)
     {
-        R_[n + k] = halo[4*k];
-        m_[n + k] = halo[4*k + 1];
-        w_[n + k] = halo[4*k + 2];
-        id_[n + k] = long(halo[4*k + 3]);
+        R_[n + k] = haloBuf_[4*k];
+        m_[n + k] = haloBuf_[4*k + 1];
+        w_[n + k] = haloBuf_[4*k + 2];
+        id_[n + k] = long(haloBuf_[4*k + 3]);
     }
 }
 
@@ -226,24 +229,27 @@ void Foam::pairInteraction::sendStates
     {
         return;
     }
-    std::vector<double> own(6*n), halo;
-    for (label i = 0; i < n; ++i)
-    {
-        for (int c = 0; c < 3; ++c)
+    halo_->send
+    (
+        6,
+        [&s](const label i, double* p)
         {
-            own[6*i + c] = s[i].r[c];
-            own[6*i + 3 + c] = s[i].v[c];
-        }
-    }
-    halo_->send(own, 6, halo);
+            for (int c = 0; c < 3; ++c)
+            {
+                p[c] = s[i].r[c];
+                p[3 + c] = s[i].v[c];
+            }
+        },
+        haloBuf_
+    );
     const label nHalo = halo_->size();
     x_.resize(n + nHalo);
     v_.resize(n + nHalo);
     for (label k = 0; k < nHalo; ++k)
     {
-        x_[n + k] = Eigen::Vector3d(halo[6*k], halo[6*k + 1], halo[6*k + 2]);
-        v_[n + k] =
-            Eigen::Vector3d(halo[6*k + 3], halo[6*k + 4], halo[6*k + 5]);
+        const double* p = haloBuf_.data() + 6*k;
+        x_[n + k] = Eigen::Vector3d(p[0], p[1], p[2]);
+        v_[n + k] = Eigen::Vector3d(p[3], p[4], p[5]);
     }
 }
 
@@ -414,6 +420,7 @@ Foam::pairInteraction::pairInteraction
     xBuilt_(),
     moveContacts_(false),
     contactsEverywhere_(0),
+    haloBuf_(),
     recordLaws_(false),
     lawF_(),
     rebuild_(true),
@@ -583,6 +590,22 @@ void Foam::pairInteraction::evaluate
     }
     if (build)
     {
+        if (halo_.valid() && nOwn_ > 0)
+        {
+            // Cells for the part of the box this processor's particles
+            // fill (its own box), not for the whole box
+            Eigen::Vector3d lo = x_[0], hi = x_[0];
+            for (label i = 0; i < nOwn_; ++i)
+            {
+                lo = lo.cwiseMin(x_[i]);
+                hi = hi.cwiseMax(x_[i]);
+            }
+            const double c = search_->range() + search_->skin();
+            search_->setSpreadVolume
+            (
+                (hi - lo + Eigen::Vector3d::Constant(c)).prod()
+            );
+        }
         search_->build(x_);
         rebuild_ = false;
         idBuilt_.assign(id_.begin(), id_.begin() + nOwn_);

@@ -200,6 +200,9 @@ class pairInteraction
         //  or in the halo where they were held)
         label contactsEverywhere_;
 
+        //- What the halo receives (kept: no allocation per evaluation)
+        std::vector<double> haloBuf_;
+
         //- Each law's own force of the last evaluation, when recorded
         bool recordLaws_;
         std::vector<std::vector<Eigen::Vector3d>> lawF_;
