@@ -42,37 +42,6 @@ using namespace emptest;
 namespace
 {
 
-//- Rows t id x y z Ux Uy Uz of the trajectories, keyed by (step, id)
-std::map<std::pair<long, int>, std::vector<double>> trajectories
-(
-    const Foam::fileName& dir,
-    const double dt
-)
-{
-    std::map<std::pair<long, int>, std::vector<double>> rows;
-    std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
-    std::string line;
-    while (std::getline(is, line))
-    {
-        if (line.empty() || line[0] == '#')
-        {
-            continue;
-        }
-        std::istringstream ls(line);
-        double t;
-        int id;
-        ls >> t >> id;
-        std::vector<double> v(6);
-        for (double& c : v)
-        {
-            ls >> c;
-        }
-        rows[{std::lround(t/dt), id}] = v;
-    }
-    return rows;
-}
-
-
 //- Largest difference of positions (x modulo 'period' when > 0) and
 //  velocities over the rows of a, which b must all have
 double largestDifference
@@ -165,12 +134,7 @@ TEST(pairHalo, haloEqualsSerial)
     const double dt = 1e-3;
     std::map<std::string, std::pair<std::string, std::string>> files
     {
-        {"system/controlDict", {"dictionary",
-            "application emParticleFoam; startFrom startTime; startTime 0;\n"
-            "stopAt endTime; endTime 0.4; deltaT 1e-3;\n"
-            "writeControl runTime; writeInterval 0.4; writeFormat ascii;\n"
-            "writePrecision 17; timeFormat general; timePrecision 10;\n"
-            "runTimeModifiable false; logInterval 100;\n"}},
+        {"system/controlDict", controlDictFile("0.4", "1e-3")},
         {"constant/transportProperties", {"dictionary",
             "nu 1e-2; rho 1000; flow prescribed;"}},
         {"0/U", {"volVectorField",
@@ -320,12 +284,7 @@ TEST(pairHalo, shearedMeshEqualsBox)
     {
         return std::map<std::string, std::pair<std::string, std::string>>
         {
-            {"system/controlDict", {"dictionary",
-                "application emParticleFoam; startFrom startTime;"
-                " startTime 0;\nstopAt endTime; endTime 0.5; deltaT 1e-3;\n"
-                "writeControl runTime; writeInterval 0.5; writeFormat ascii;"
-                "\nwritePrecision 17; timeFormat general; timePrecision 10;\n"
-                "runTimeModifiable false; logInterval 100;\n"}},
+            {"system/controlDict", controlDictFile("0.5", "1e-3")},
             {"system/decomposeParDict", {"dictionary",
                 "numberOfSubdomains 2; method simple;"
                 " simpleCoeffs { n (2 1 1); delta 0.001; }"}},

@@ -281,33 +281,9 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
         0
     ) << fileText(parallel.dir()/"log.test");
 
-    // Rows t id x y z Ux Uy Uz, keyed by (step, id)
-    const auto read = [](const Foam::fileName& dir)
-    {
-        std::map<std::pair<long, int>, std::vector<double>> rows;
-        std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
-        std::string line;
-        while (std::getline(is, line))
-        {
-            if (line.empty() || line[0] == '#')
-            {
-                continue;
-            }
-            std::istringstream ls(line);
-            double t;
-            int id;
-            ls >> t >> id;
-            std::vector<double> v(6);
-            for (double& c : v)
-            {
-                ls >> c;
-            }
-            rows[{std::lround(t*100), id}] = v;
-        }
-        return rows;
-    };
-    const auto a = read(serial.dir());
-    const auto b = read(parallel.dir());
+    // Rows every 10 steps of 0.01 s, keyed by (step, id)
+    const auto a = trajectories(serial.dir(), 0.01);
+    const auto b = trajectories(parallel.dir(), 0.01);
     ASSERT_EQ(a.size(), 4u*31u);
     ASSERT_EQ(a.size(), b.size());
     double worst = 0;

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "testCase.H"
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,36 @@ int emptest::runParallel(const Foam::fileName& dir, const int nProcs)
         " --oversubscribe -np " + std::to_string(nProcs)
       + " emParticleFoam -parallel"
     );
+}
+
+
+std::map<std::pair<long, int>, std::vector<double>> emptest::trajectories
+(
+    const Foam::fileName& dir,
+    const double dt
+)
+{
+    std::map<std::pair<long, int>, std::vector<double>> rows;
+    std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream ls(line);
+        double t;
+        int id;
+        ls >> t >> id;
+        std::vector<double> v(6);
+        for (double& c : v)
+        {
+            ls >> c;
+        }
+        rows[{std::lround(t/dt), id}] = v;
+    }
+    return rows;
 }
 
 

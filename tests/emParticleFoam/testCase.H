@@ -53,6 +53,15 @@ int runParallel(const Foam::fileName& dir, const int nProcs);
 //- The rows of the solver's postProcessing/emParticleFoam/0/timeSeries.dat
 std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir);
 
+//- The rows t id x y z Ux Uy Uz of the cloud's trajectories function
+//  object (postProcessing/emCloud/0/trajectories.dat) as (x y z Ux Uy Uz),
+//  keyed by (step, id), the step being t/dt rounded
+std::map<std::pair<long, int>, std::vector<double>> trajectories
+(
+    const Foam::fileName& dir,
+    const double dt
+);
+
 //- The whole text of a file (empty if it cannot be read)
 std::string fileText(const Foam::fileName& path);
 
