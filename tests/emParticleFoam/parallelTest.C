@@ -100,10 +100,11 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 // The tangential spring's contact history in parallel: an oblique
 // collision across the processor boundary (x1 = 1) and one across the
 // cyclic pair (x1 = 0 / 2, on the two processors), both in contact at
-// the write times 0.03 and 0.06 (contact from 0.01 s to about 0.075 s). Every
-// processor evaluates every pair and keeps the whole history: each
-// processor's written history equals the serial one to 1e-12 of its
-// largest value, and the time series match to 1e-12 as above.
+// the write times 0.03 and 0.06 (contact from 0.01 s to about 0.075 s). Each
+// processor keeps the contacts of its own particles (pairHalo.H), and
+// both contacts span the two processors: each processor's written history
+// equals the serial one to 1e-12 of its largest value, and the time series
+// match to 1e-12 as above.
 TEST(parallel, tangentialSpringHistoryEqualsSerial)
 {
     const std::map<std::string, std::pair<std::string, std::string>> files
