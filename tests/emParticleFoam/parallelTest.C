@@ -100,10 +100,11 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 // The tangential spring's contact history in parallel: an oblique
 // collision across the processor boundary (x1 = 1) and one across the
 // cyclic pair (x1 = 0 / 2, on the two processors), both in contact at
-// the write times 0.03 and 0.06 (contact from 0.01 s to about 0.075 s). Every
-// processor evaluates every pair and keeps the whole history: each
-// processor's written history equals the serial one to 1e-12 of its
-// largest value, and the time series match to 1e-12 as above.
+// the write times 0.03 and 0.06 (contact from 0.01 s to about 0.075 s). Each
+// processor keeps the contacts of its own particles (pairHalo.H), and
+// both contacts span the two processors: each processor's written history
+// equals the serial one to 1e-12 of its largest value, and the time series
+// match to 1e-12 as above.
 TEST(parallel, tangentialSpringHistoryEqualsSerial)
 {
     const std::map<std::string, std::pair<std::string, std::string>> files
@@ -281,33 +282,9 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
         0
     ) << fileText(parallel.dir()/"log.test");
 
-    // Rows t id x y z Ux Uy Uz, keyed by (step, id)
-    const auto read = [](const Foam::fileName& dir)
-    {
-        std::map<std::pair<long, int>, std::vector<double>> rows;
-        std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
-        std::string line;
-        while (std::getline(is, line))
-        {
-            if (line.empty() || line[0] == '#')
-            {
-                continue;
-            }
-            std::istringstream ls(line);
-            double t;
-            int id;
-            ls >> t >> id;
-            std::vector<double> v(6);
-            for (double& c : v)
-            {
-                ls >> c;
-            }
-            rows[{std::lround(t*100), id}] = v;
-        }
-        return rows;
-    };
-    const auto a = read(serial.dir());
-    const auto b = read(parallel.dir());
+    // Rows every 10 steps of 0.01 s, keyed by (step, id)
+    const auto a = trajectories(serial.dir(), 0.01);
+    const auto b = trajectories(parallel.dir(), 0.01);
     ASSERT_EQ(a.size(), 4u*31u);
     ASSERT_EQ(a.size(), b.size());
     double worst = 0;
