@@ -20,6 +20,7 @@
 #include "HashSet.H"
 #include "eigenVector.H"
 #include "gatherAll.H"
+#include "largestRadius.H"
 #include "labelVector.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -493,13 +494,10 @@ void Foam::particlePatchInteraction::depositAtSurface
     }
     if (!stickFaces_.valid())
     {
-        scalar Rmax = 0;
-        for (const emParticle& p : particles)
-        {
-            Rmax = max(Rmax, p.R());
-        }
-        reduce(Rmax, maxOp<scalar>());
-        stickFaces_.reset(new wallFaces(mesh_, stickAtSurface_, Rmax));
+        stickFaces_.reset
+        (
+            new wallFaces(mesh_, stickAtSurface_, largestRadius(particles))
+        );
     }
 
     // Each deposit as (processor, patch, face, mass), for the processor

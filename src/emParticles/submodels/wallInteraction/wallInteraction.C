@@ -7,6 +7,7 @@
 #include "wallInteraction.H"
 #include "eigenVector.H"
 #include "checkedRead.H"
+#include "largestRadius.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -93,13 +94,10 @@ Foam::autoPtr<Foam::wallInteraction> Foam::wallInteraction::New
     {
         return nullptr;
     }
-    scalar Rmax = 0;
-    for (const emParticle& p : particles)
-    {
-        Rmax = max(Rmax, p.R());
-    }
-    reduce(Rmax, maxOp<scalar>());
-    return autoPtr<wallInteraction>::New(mesh, patches, max(Rmax, SMALL));
+    return autoPtr<wallInteraction>::New
+    (
+        mesh, patches, max(largestRadius(particles), SMALL)
+    );
 }
 
 
