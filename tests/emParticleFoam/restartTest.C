@@ -411,12 +411,23 @@ TEST(restart, tangentialSpringHistoryRestartsExactly)
         const std::string solver = solverCommand(nProcs);
         runBoth(a, b, nProcs);
         ASSERT_FALSE(HasFatalFailure());
-        const Foam::fileName sub(nProcs == 1 ? "" : "processor0");
         const Foam::fileName history
         (
             "uniform/lagrangian/emCloud/contactHistory"
         );
-        const int n = nContacts(b.dir()/sub/"0.2"/history);
+        // Each processor keeps the contacts of its own particles: the
+        // contacts of all of them
+        int n = 0;
+        for
+        (
+            const std::string proc
+          : nProcs == 1
+          ? std::vector<std::string>{""}
+          : std::vector<std::string>{"processor0", "processor1"}
+        )
+        {
+            n += std::max(nContacts(b.dir()/proc/"0.2"/history), 0);
+        }
         std::cout << "    " << nProcs << " rank(s): " << n
             << " contacts in the history at 0.2\n";
         ASSERT_GT(n, 0) << "no contact at the restart time: a weak test";
