@@ -228,40 +228,36 @@ const Foam::polyMesh& Foam::checkCloudMesh
     const scalar L = max(mag(mesh.bounds().span()), VSMALL);
 
     // Which entry differs: sums over processors agree to round-off
+    const scalar tol = 1e-9*L;
+    auto differs = [&](const word& key) -> bool
+    {
+        if (key == "nCells")
+        {
+            return written->get<label>(key) != here.get<label>(key);
+        }
+        if (key == "bounds")
+        {
+            const boundBox a(written->get<boundBox>(key));
+            const boundBox b(here.get<boundBox>(key));
+            return mag(a.min() - b.min()) + mag(a.max() - b.max()) > tol;
+        }
+        if (key == "meanCellCentre")
+        {
+            return mag(written->get<vector>(key) - here.get<vector>(key)) > tol;
+        }
+        return mag(written->get<scalar>(key) - here.get<scalar>(key)) > tol;
+    };
     word entry;
-    if (written->get<label>("nCells") != here.get<label>("nCells"))
+    for
+    (
+        const word key
+      : {"nCells", "bounds", "meanCellCentre", "cellCentreSpread"}
+    )
     {
-        entry = "nCells";
-    }
-    else
-    {
-        const boundBox a(written->get<boundBox>("bounds"));
-        const boundBox b(here.get<boundBox>("bounds"));
-        if (mag(a.min() - b.min()) + mag(a.max() - b.max()) > 1e-9*L)
+        if (differs(key))
         {
-            entry = "bounds";
-        }
-        else if
-        (
-            mag
-            (
-                written->get<vector>("meanCellCentre")
-              - here.get<vector>("meanCellCentre")
-            ) > 1e-9*L
-        )
-        {
-            entry = "meanCellCentre";
-        }
-        else if
-        (
-            mag
-            (
-                written->get<scalar>("cellCentreSpread")
-              - here.get<scalar>("cellCentreSpread")
-            ) > 1e-9*L
-        )
-        {
-            entry = "cellCentreSpread";
+            entry = key;
+            break;
         }
     }
     if (!entry.empty())
