@@ -193,6 +193,8 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
     const label n = particles_.size();
     const scalar theta = scalar(sub + 1)/controls_.subSteps;
     const bool withPairs = pairs_.valid();
+    const std::vector<emp::ParticleState>& s0 = subStart(sub);
+    const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
 
     // Fixed-point iteration over the nonlinear forces: per particle without
     // pair forces, over the whole cloud with them. Per particle: its
@@ -221,9 +223,9 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             linearize(i, next_[i], theta, F1_[i], coupled1_[i]);
             const emp::ParticleState trial = controls_.scheme.step
             (
-                s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
+                s0[i], F0[i], F1_[i], particles_[i]->mass(), h
             );
-            const scalar scale = max(trial.v.norm(), s_[i].v.norm());
+            const scalar scale = max(trial.v.norm(), s0[i].v.norm());
             const scalar change = (trial.v - next_[i].v).norm();
             converged[i] =
                 (iter > 1 || !walls_.valid())
@@ -368,19 +370,30 @@ void Foam::phiSchemeMotion::estimateError()
 }
 
 
-void Foam::phiSchemeMotion::closeSubStep(const scalar h)
+void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
 {
     const label nSub = controls_.subSteps;
-    forAll(particles_, i)
+    const label n = particles_.size();
+    const std::vector<emp::ParticleState>& s0 = subStart(sub);
+    const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
+    const std::vector<emp::LinearizedForce>& P0 =
+        sub == 0 ? coupled0_ : coupled0sub_;
+    for (label i = 0; i < n; ++i)
     {
         stepCoupled_[i] += controls_.scheme.meanForce
         (
-            s_[i], next_[i], F0sub_[i], F1_[i], coupled0sub_[i],
-            coupled1_[i], particles_[i]->mass(), h
+            s0[i], next_[i], F0[i], F1_[i], P0[i], coupled1_[i],
+            particles_[i]->mass(), h
         )/nSub;
-        F0sub_[i] = F1_[i];
-        coupled0sub_[i] = coupled1_[i];
-        s_[i] = next_[i];
+    }
+
+    // The next sub-step starts here (none after the last: the step's end
+    // is next_)
+    if (sub + 1 < nSub)
+    {
+        s_.assign(next_.begin(), next_.end());
+        F0sub_.assign(F1_.begin(), F1_.end());
+        coupled0sub_.assign(coupled1_.begin(), coupled1_.end());
     }
     if (pairs_.valid())
     {
@@ -474,7 +487,9 @@ void Foam::phiSchemeMotion::beginStep()
     F0_.resize(n);
     coupled0_.resize(n);
     Uf0_.setSize(n);
-    x0_.setSize(n);
+    // Positions at t, for the cells inside the particles only (freed
+    // before the solve, whose arrays set the peak memory)
+    List<point> x0(n);
     pointwise_.assign(n, false);
     const bool interpolated = usesFluid_ && fluidVelocity_.interpolated();
     if (interpolated)
@@ -491,13 +506,14 @@ void Foam::phiSchemeMotion::beginStep()
         {
             pointwise_[i] = fluidVelocity_.pointwise(p, V[p.cell()]);
         }
-        x0_[i] = p.position();
-        start_[i] = {toEigen(x0_[i]), toEigen(p.U())};
+        x0[i] = p.position();
+        start_[i] = {toEigen(x0[i]), toEigen(p.U())};
         ++i;
     }
     end_ = start_;
     breakdown_.beginStep(n, time.writeTime());
-    cloud_.exchange.findCells(cloud_.particles, x0_);
+    cloud_.exchange.findCells(cloud_.particles, x0);
+    x0.clear();
 
     // Old-time force F(t) of every particle, Eq. (5.11)
     setTime(time.value() - dt);
@@ -545,14 +561,11 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         Uf1_[i] = cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
     }
 
-    s_ = start_;
-    next_ = start_;
+    next_.assign(start_.begin(), start_.end());
     if (pairs_.valid())
     {
         pairs_->restoreStepStart();
     }
-    F0sub_ = F0_;
-    coupled0sub_ = coupled0_;
     F1_.resize(n);
     coupled1_.resize(n);
     stepCoupled_.assign(n, Eigen::Vector3d::Zero());
@@ -572,20 +585,21 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     {
         setTime(t0 + (sub + 1)*h);
         iterateSubStep(sub, h);
-        closeSubStep(h);
+        closeSubStep(sub, h);
         if (breakdown_.active())
         {
-            breakdown_.closeSubStep(s_);
+            breakdown_.closeSubStep(next_);
         }
     }
 
-    // Change from the previous iterate (iterate 0: the state at t)
+    // Change from the previous iterate (iterate 0: the state at t); the
+    // step's end is next_, which the next solve starts again from start_
     for (label i = 0; i < n; ++i)
     {
-        report_.change += (s_[i].v - end_[i].v).norm();
-        report_.magnitude += s_[i].v.norm();
+        report_.change += (next_[i].v - end_[i].v).norm();
+        report_.magnitude += next_[i].v.norm();
     }
-    end_ = s_;
+    std::swap(end_, next_);
 
     if (cloud_.exchange.twoWay())
     {

@@ -196,9 +196,6 @@ private:
             //- Mean fluid velocity over each particle at t
             List<vector> Uf0_;
 
-            //- Position of each particle at t (converted once per step)
-            List<point> x0_;
-
             //- Does particle i see the fluid velocity interpolated at its
             //  iterates (else the mean over its cells)?
             std::vector<bool> pointwise_;
@@ -206,10 +203,14 @@ private:
 
         // Work arrays of one sub-solve
 
-            //- State at the sub-step's start and its current iterate
+            //- State at the start of sub-steps after the first (the first
+            //  starts from start_: with one sub-step these stay empty) and
+            //  the current iterate (after the last sub-step: the step's
+            //  end)
             std::vector<emp::ParticleState> s_, next_;
 
-            //- Total and coupled force at the sub-step's start, linearized
+            //- Total and coupled force at the start of sub-steps after the
+            //  first, linearized (the first's are F0_ and coupled0_)
             std::vector<emp::LinearizedForce> F0sub_, coupled0sub_;
 
             //- Linearized total and coupled force of the current iterate
@@ -302,7 +303,22 @@ private:
 
         //- Close the sub-step of size h: its coupled force into the step
         //  mean, the force at its end as F(t) of the next
-        void closeSubStep(const scalar h);
+        void closeSubStep(const label sub, const scalar h);
+
+        //- State and linearized total force at the start of sub-step sub
+        const std::vector<emp::ParticleState>& subStart(const label sub)
+        const
+        {
+            return sub == 0 ? start_ : s_;
+        }
+
+        const std::vector<emp::LinearizedForce>& subStartForce
+        (
+            const label sub
+        ) const
+        {
+            return sub == 0 ? F0_ : F0sub_;
+        }
 
 
 public:
