@@ -9,7 +9,8 @@ Description
     time 0 (output cloud) and the initialParticles list (output
     includeFile) hold the same particles and give the same run to the last
     byte of the time series and the trajectories; the cloud decomposed by
-    decomposePar runs on 2 ranks as in serial; bad entries of
+    decomposePar runs on 2 ranks as in serial, and so does the cloud
+    emPlaceParticles -parallel places on the decomposed case; bad entries of
     emPlaceParticlesDict and of initialParticles stop emPlaceParticles
     before it writes anything. The checks of the cloud the solver reads
     are rows of malformedInputsTest.C.
@@ -261,6 +262,70 @@ TEST(placedCloud, decomposedCloudRunsAsSerial)
                 << "row " << i << ", column " << j;
         }
     }
+}
+
+
+// emPlaceParticles -parallel on the decomposed case places the serial
+// particles (same trial count, same run to round-off) and divides them
+// over the processors; includeFile is refused in parallel before anything
+// is written. Fails if a processor's refusal of a centre the other holds
+// drops it, or a centre on the processor face is placed twice.
+TEST(placedCloud, parallelPlacementPlacesTheSerialParticles)
+{
+    testCase serial("placedBySerial", files("cloud"));
+    testCase parallel("placedByParallel", files("cloud"));
+    const std::string mpirun =
+        "mpirun --allow-run-as-root --oversubscribe -np 2 ";
+    ASSERT_EQ(runInCase(serial.dir(),
+        "emPlaceParticles > log.place 2>&1 && emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runInCase(parallel.dir(),
+        "decomposePar > log.decomposePar 2>&1 && " + mpirun
+      + "emPlaceParticles -parallel > log.place 2>&1 && " + mpirun
+      + "emParticleFoam -parallel"), 0)
+        << fileText(parallel.dir()/"log.place")
+        << fileText(parallel.dir()/"log.test");
+
+    const auto placedLine = [](const std::string& log)
+    {
+        const std::size_t at = log.find("Placed ");
+        return at == std::string::npos
+            ? std::string() : log.substr(at, log.find('\n', at) - at);
+    };
+    const std::string line = placedLine(fileText(serial.dir()/"log.place"));
+    EXPECT_NE(line.find("Placed 40 particles in"), std::string::npos) << line;
+    EXPECT_EQ(placedLine(fileText(parallel.dir()/"log.place")), line);
+    const std::string log = fileText(parallel.dir()/"log.test");
+    EXPECT_NE(log.find("read the initial cloud of 40 particles"),
+        std::string::npos) << log;
+    for (const char* proc : {"processor0", "processor1"})
+    {
+        EXPECT_NE(fileText(parallel.dir()/proc/"0/uniform/lagrangian/emCloud"
+            "/cloudState").find("emPlaceParticles;"),
+            std::string::npos) << proc;
+    }
+
+    const auto a = timeSeries(serial.dir());
+    const auto b = timeSeries(parallel.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a[i].size(), b[i].size());
+        for (std::size_t j = 0; j < a[i].size(); ++j)
+        {
+            EXPECT_NEAR(a[i][j], b[i][j], 1e-12*(1 + std::abs(a[i][j])))
+                << "row " << i << ", column " << j;
+        }
+    }
+
+    // includeFile in parallel: refused, nothing written
+    testCase list("placedByParallelList", files("includeFile"));
+    EXPECT_NE(runInCase(list.dir(), "decomposePar > log.decomposePar 2>&1 && "
+        + mpirun + "emPlaceParticles -parallel"), 0);
+    EXPECT_NE(fileText(list.dir()/"log.test").find("valid is cloud"),
+        std::string::npos) << fileText(list.dir()/"log.test");
+    EXPECT_TRUE(fileText(list.dir()/"constant/emCloudPositions").empty());
 }
 
 

@@ -360,6 +360,79 @@ TEST(randomPacking, predicateIsHonoured)
 }
 
 
+// The batched packing (emPlaceParticles in parallel) is the sequential
+// one to the bit: centres, radii, trial count, with a predicate that
+// refuses often (a sphere in the box, polydisperse radii, a periodic
+// direction) and batches from 1 (every refusal undoes nothing) to more
+// than the whole packing; an unreachable packing fails with the same
+// message. Fails if an undone trial leaves a particle in the cell list,
+// or the sequence resumes from the wrong random state or attempt.
+TEST(randomPacking, batchedPackingIsTheSequentialOne)
+{
+    const emp::Box box({0, 0, 0}, {12, 12, 12}, {{true, false, false}});
+    const Eigen::Vector3d c(6, 6, 6);
+    const auto inside = [&](const Eigen::Vector3d& x)
+    {
+        return (x - c).norm() < 5.5;
+    };
+    const auto insideAll = [&](const std::vector<Eigen::Vector3d>& xs)
+    {
+        std::vector<bool> kept;
+        for (const Eigen::Vector3d& x : xs)
+        {
+            kept.push_back(inside(x));
+        }
+        return kept;
+    };
+    const emp::RadiusDistribution radius =
+        emp::RadiusDistribution::uniform(0.3, 0.6);
+    const emp::Packing serial = emp::randomPacking
+    (
+        box, 300, radius, emp::PackingControls(3), inside
+    );
+    ASSERT_EQ(serial.x.size(), 300u);
+    ASSERT_GT(serial.attempts, 400);  // many trials refused or too close
+    for (const std::size_t batch : {1, 7, 64, 1000})
+    {
+        const emp::Packing p = emp::randomPackingInBatches
+        (
+            box, 300, radius, emp::PackingControls(3), insideAll, batch
+        );
+        ASSERT_EQ(p.x.size(), serial.x.size()) << "batch " << batch;
+        EXPECT_EQ(p.attempts, serial.attempts) << "batch " << batch;
+        EXPECT_EQ(p.volumeFraction, serial.volumeFraction);
+        for (std::size_t i = 0; i < p.x.size(); ++i)
+        {
+            ASSERT_EQ(p.x[i], serial.x[i]) << "batch " << batch << ", " << i;
+            ASSERT_EQ(p.R[i], serial.R[i]) << "batch " << batch << ", " << i;
+        }
+    }
+
+    // Too many for the sphere: both stop at the same particle, same words
+    emp::PackingControls controls(3);
+    controls.maxAttempts = 200;
+    std::string sequential, batched;
+    try
+    {
+        emp::randomPacking(box, 3000, radius, controls, inside);
+    }
+    catch (const std::runtime_error& e)
+    {
+        sequential = e.what();
+    }
+    try
+    {
+        emp::randomPackingInBatches(box, 3000, radius, controls, insideAll, 50);
+    }
+    catch (const std::runtime_error& e)
+    {
+        batched = e.what();
+    }
+    ASSERT_FALSE(sequential.empty());
+    EXPECT_EQ(batched, sequential);
+}
+
+
 // Few tiny particles in a large box and in a thin slab: the cell list
 // stays at about one cell per particle, and the packing is still exact.
 TEST(randomPacking, dilutePackingsKeepFewCells)

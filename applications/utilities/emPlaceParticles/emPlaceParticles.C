@@ -48,10 +48,21 @@ Description
     and lies at least R from the region's faces in the non-periodic
     directions. Volume fractions refer to the mesh volume inside the
     region (cells' bounding boxes clipped to the region: exact for
-    axis-aligned hexahedra). The utility runs serial only; every bad entry
-    fails with a FatalIOError naming the file, the entry and the valid
-    range, before anything is written, and so does a packing that cannot
-    be reached (see randomPacking.H).
+    axis-aligned hexahedra). Every bad entry fails with a FatalIOError
+    naming the file, the entry and the valid range, before anything is
+    written, and so does a packing that cannot be reached (see
+    randomPacking.H).
+
+    In parallel (emPlaceParticles -parallel on a decomposed case, output
+    cloud only) every processor runs the same random sequence; the trial
+    centres are decided a batch at a time (randomPackingInBatches), each
+    processor looking up only the centres inside its own bounding box, so
+    the cell search, most of the serial time, is divided over the
+    processors. The particles placed are the serial run's (the same
+    centres, radii and trial count); a centre on a face between two
+    processors goes to the lower-numbered one. Each processor writes its
+    own particles in the order of its own cells, the ids counting over
+    the processors in turn, so the ids differ from a serial placement's.
 
 Usage
     system/emPlaceParticlesDict:
@@ -302,7 +313,7 @@ scalar meshVolumeIn(const polyMesh& mesh, const boundBox& region)
         }
         total += V[celli]*min(fraction, scalar(1));
     }
-    return total;
+    return returnReduce(total, sumOp<scalar>());
 }
 
 
@@ -402,6 +413,13 @@ struct placementInput
             FatalIOErrorInFunction(dict)
                 << "Entry 'output' in " << dict.name() << " is '" << output
                 << "', valid are cloud and includeFile" << exit(FatalIOError);
+        }
+        if (output != "cloud" && Pstream::parRun())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'output' in " << dict.name() << " is '" << output
+                << "': in parallel emPlaceParticles writes the cloud only,"
+                << " valid is cloud" << exit(FatalIOError);
         }
         return output == "cloud";
     }
@@ -537,7 +555,8 @@ void writeCloud
     const placementInput& in,
     const cloudDefaults& defaults,
     const emp::Packing& p,
-    const labelList& cellOf
+    const labelList& cellOf,
+    const label firstId
 )
 {
     const Time& runTime = mesh.time();
@@ -567,7 +586,8 @@ void writeCloud
             new emParticle
             (
                 mesh, toFoam(p.x[i]), cellOf[i], in.U,
-                props.R, props.rho, props.Q, props.gamma, props.c, label(i)
+                props.R, props.rho, props.Q, props.gamma, props.c,
+                firstId + label(i)
             )
         );
     }
@@ -585,6 +605,72 @@ void writeCloud
     writeCloudState(cloud, cloudWriterPlacement);
 }
 
+//- Collective: for each trial centre, is it in a cell of some processor's
+//  mesh? Each processor looks up only the centres inside its own bounding
+//  box; a centre two processors hold goes to the lower-numbered one. For
+//  the centres kept up to the first refused (those the packing keeps)
+//  cellOf gets the cell here, or -1 where another processor holds it
+std::vector<bool> keptInParallel
+(
+    const polyMesh& mesh,
+    const std::vector<Eigen::Vector3d>& xs,
+    DynamicList<label>& cellOf
+)
+{
+    const label me = Pstream::myProcNo();
+    const label none = Pstream::nProcs();
+    const boundBox local(mesh.points(), false);
+    labelList owner(xs.size(), none);
+    labelList cell(xs.size(), -1);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+    {
+        const point x(toFoam(xs[i]));
+        if (local.contains(x))
+        {
+            cell[i] = mesh.findCell(x);
+            if (cell[i] >= 0)
+            {
+                owner[i] = me;
+            }
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    std::vector<bool> kept(xs.size());
+    bool allKept = true;
+    for (std::size_t i = 0; i < xs.size(); ++i)
+    {
+        kept[i] = owner[i] < none;
+        allKept = allKept && kept[i];
+        if (allKept)
+        {
+            cellOf.append(owner[i] == me ? cell[i] : -1);
+        }
+    }
+    return kept;
+}
+
+
+//- Keep the particles of this processor (cellOf >= 0), in packing order
+void keepOwn(emp::Packing& p, DynamicList<label>& cellOf)
+{
+    label n = 0;
+    forAll(cellOf, i)
+    {
+        if (cellOf[i] >= 0)
+        {
+            p.x[n] = p.x[i];
+            p.R[n] = p.R[i];
+            cellOf[n] = cellOf[i];
+            ++n;
+        }
+    }
+    p.x.resize(n);
+    p.R.resize(n);
+    cellOf.setSize(n);
+}
+
 } // End namespace
 
 
@@ -598,7 +684,6 @@ int main(int argc, char *argv[])
         " constant/emCloudPositions, or the cloud of the start time (output"
         " cloud), from system/emPlaceParticlesDict"
     );
-    argList::noParallel();
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -637,19 +722,34 @@ int main(int argc, char *argv[])
     DynamicList<label> cellOf(in.n);
     try
     {
-        packing = emp::randomPacking
-        (
-            in.box(), in.n, in.radius, in.controls,
-            [&mesh, &cellOf](const Eigen::Vector3d& x)
-            {
-                const label celli = mesh.findCell(toFoam(x));
-                if (celli >= 0)
+        if (Pstream::parRun())
+        {
+            packing = emp::randomPackingInBatches
+            (
+                in.box(), in.n, in.radius, in.controls,
+                [&mesh, &cellOf](const std::vector<Eigen::Vector3d>& xs)
                 {
-                    cellOf.append(celli);
+                    return keptInParallel(mesh, xs, cellOf);
                 }
-                return celli >= 0;
-            }
-        );
+            );
+            keepOwn(packing, cellOf);
+        }
+        else
+        {
+            packing = emp::randomPacking
+            (
+                in.box(), in.n, in.radius, in.controls,
+                [&mesh, &cellOf](const Eigen::Vector3d& x)
+                {
+                    const label celli = mesh.findCell(toFoam(x));
+                    if (celli >= 0)
+                    {
+                        cellOf.append(celli);
+                    }
+                    return celli >= 0;
+                }
+            );
+        }
     }
     catch (const std::runtime_error& e)
     {
@@ -685,10 +785,22 @@ int main(int argc, char *argv[])
         }
     }
 
+    // Ids count over the processors in turn
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = packing.x.size();
+    Pstream::listCombineGather(counts, plusEqOp<label>());
+    Pstream::listCombineScatter(counts);
+    label firstId = 0;
+    for (label proc = 0; proc < Pstream::myProcNo(); ++proc)
+    {
+        firstId += counts[proc];
+    }
+    const label nPlaced = sum(counts);
+
     fileName path(runTime.constantPath()/"emCloudPositions");
     if (in.cloud)
     {
-        writeCloud(mesh, in, *defaults, packing, cellOf);
+        writeCloud(mesh, in, *defaults, packing, cellOf, firstId);
         path = runTime.timePath()/cloud::prefix/in.cloudName;
     }
     else
@@ -696,14 +808,18 @@ int main(int argc, char *argv[])
         writePositions(path, in, packing);
     }
 
-    Info<< "Placed " << packing.x.size() << " particles in "
+    Info<< "Placed " << nPlaced << " particles in "
         << packing.attempts << " trials: volume fraction "
         << packing.volumeFraction << ", seed " << in.controls.seed << nl
         << "Wrote " << path.c_str()
         << (in.cloud ? " (" : "")
         << (in.cloud ? IOstream::formatNames[runTime.writeFormat()] : word())
-        << (in.cloud ? ")" : "")
-        << nl << nl << "End" << nl << endl;
+        << (in.cloud ? ")" : "") << nl;
+    if (Pstream::parRun())
+    {
+        Info<< "Particles per processor: " << counts << nl;
+    }
+    Info<< nl << "End" << nl << endl;
 
     return 0;
 }

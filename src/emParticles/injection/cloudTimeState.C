@@ -291,7 +291,8 @@ void Foam::checkCloudCount(const Cloud<emParticle>& cloud)
     const label n = state.get<label>("nParticles");
 
     // emPlaceParticles counts the whole cloud (serial, copied by decomposePar
-    // to every processor), a run the particles of each processor
+    // to every processor, or in parallel), a run the particles of each
+    // processor
     const bool whole =
         state.getOrDefault<word>("writtenBy", cloudWriterSolver)
      == cloudWriterPlacement;
@@ -316,7 +317,15 @@ void Foam::writeCloudState
 )
 {
     IOdictionary state(stateIO(cloud, IOobject::NO_READ));
-    state.add("nParticles", cloud.size());
+    // emPlaceParticles counts the whole cloud, in parallel too (as the
+    // marker decomposePar copies of a serial placement), a run its own
+    state.add
+    (
+        "nParticles",
+        writtenBy == cloudWriterPlacement
+      ? returnReduce(cloud.size(), sumOp<label>())
+      : cloud.size()
+    );
     state.add("writtenBy", writtenBy);
     state.add("mesh", meshSignature(cloud.pMesh()));
     state.regIOobject::writeObject

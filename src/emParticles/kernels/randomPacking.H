@@ -436,6 +436,16 @@ public:
         head_[cell] = i;
     }
 
+    //- Remove the particle inserted last, which was inserted at x
+    void removeLast(const Eigen::Vector3d& x)
+    {
+        const Eigen::Vector3d t = box_.local(x);
+        const int cell = coordinate(t, 0)
+            + nCells_[0]*(coordinate(t, 1) + nCells_[1]*coordinate(t, 2));
+        head_[cell] = next_.back();
+        next_.pop_back();
+    }
+
     //- Whether test(j) holds for a particle j in the 27 cells around x
     //  (all particles within range of x are among them)
     template<class Test>
@@ -624,6 +634,40 @@ bool addParticle
 }
 
 
+//- The start of a packing of n particles: the input checked, the radii
+//  drawn from gen (largest first), the region volume V, an empty packing
+inline Packing startPacking
+(
+    const Box& box,
+    const int n,
+    const RadiusDistribution& radius,
+    const PackingControls& controls,
+    std::mt19937_64& gen,
+    std::vector<double>& radii,
+    double& V
+)
+{
+    checkPackingInput(box, n, radius.Rmax(), controls);
+
+    radii.resize(n);
+    for (double& R : radii)
+    {
+        R = radius.sample(gen);
+    }
+    std::sort(radii.begin(), radii.end(), std::greater<double>());
+
+    V = controls.regionVolume > 0 ? controls.regionVolume : box.length().prod();
+
+    Packing p;
+    p.requestedFraction = sphereVolume(radii)/V;
+    p.volumeFraction = 0;
+    p.attempts = 0;
+    p.x.reserve(n);
+    p.R.reserve(n);
+    return p;
+}
+
+
 //- Place n particles of radii drawn from radius in box, centres kept by
 //  accept(x) (see Description)
 template<class Accept>
@@ -636,25 +680,10 @@ Packing randomPacking
     Accept accept
 )
 {
-    checkPackingInput(box, n, radius.Rmax(), controls);
-
     std::mt19937_64 gen(controls.seed);
-    std::vector<double> radii(n);
-    for (double& R : radii)
-    {
-        R = radius.sample(gen);
-    }
-    std::sort(radii.begin(), radii.end(), std::greater<double>());
-
-    const double V =
-        controls.regionVolume > 0 ? controls.regionVolume : box.length().prod();
-
-    Packing p;
-    p.requestedFraction = sphereVolume(radii)/V;
-    p.volumeFraction = 0;
-    p.attempts = 0;
-    p.x.reserve(n);
-    p.R.reserve(n);
+    std::vector<double> radii;
+    double V;
+    Packing p = startPacking(box, n, radius, controls, gen, radii, V);
 
     PackingCells cells(box, 2*radii[0] + controls.minGap, n);
     for (const double R : radii)
@@ -670,6 +699,141 @@ Packing randomPacking
                 packingFailure(p, n, R, controls.maxAttempts, nRejected)
             );
         }
+    }
+    p.volumeFraction = sphereVolume(p.R)/V;
+    return p;
+}
+
+
+//- randomPacking with the centres kept decided a batch at a time:
+//  keptAll(xs) returns for each trial centre of xs whether it is kept. In
+//  parallel it is a collective call (does any processor's mesh hold the
+//  centre?), and every processor runs this function alike, calling it with
+//  the same centres. A batch places up to batchSize particles as if every
+//  trial free of overlaps were kept; the first centre keptAll refuses is
+//  undone with every particle after it, and the sequence resumes from the
+//  random state after that trial. The packing (centres, radii, attempts,
+//  the failure message) equals randomPacking's with accept(x) =
+//  keptAll({x})[0], to the bit.
+template<class KeptAll>
+Packing randomPackingInBatches
+(
+    const Box& box,
+    const int n,
+    const RadiusDistribution& radius,
+    const PackingControls& controls,
+    KeptAll keptAll,
+    const std::size_t batchSize = 1024
+)
+{
+    std::mt19937_64 gen(controls.seed);
+    std::vector<double> radii;
+    double V;
+    Packing p = startPacking(box, n, radius, controls, gen, radii, V);
+    PackingCells cells(box, 2*radii[0] + controls.minGap, n);
+
+    // Where a trial of the batch left the sequence: the random state after
+    // it, its attempt number, the refusals of its particle before it and
+    // the packing's attempts before its particle
+    struct trial
+    {
+        std::mt19937_64 gen;
+        long attempt;
+        long nRejected;
+        long attemptsBefore;
+    };
+    std::vector<trial> trials;
+    std::vector<Eigen::Vector3d> xs;
+    trials.reserve(batchSize);
+    xs.reserve(batchSize);
+
+    std::size_t k = 0;          // the particle being placed
+    long firstAttempt = 1;      // its next attempt
+    long nRejected = 0;         // its trials refused so far
+    while (k < radii.size() || !xs.empty())
+    {
+        bool exhausted = false;
+        while (k < radii.size() && xs.size() < batchSize)
+        {
+            const double R = radii[k];
+            bool placed = false;
+            for
+            (
+                long attempt = firstAttempt;
+                attempt <= controls.maxAttempts && !placed;
+                ++attempt
+            )
+            {
+                const Eigen::Vector3d x = trialCentre(box, R, gen);
+                const bool tooClose = cells.any
+                (
+                    x,
+                    [&](const int j)
+                    {
+                        const double d = R + p.R[j] + controls.minGap;
+                        return box.separation(x, p.x[j]).squaredNorm() < d*d;
+                    }
+                );
+                if (!tooClose)
+                {
+                    trials.push_back({gen, attempt, nRejected, p.attempts});
+                    xs.push_back(x);
+                    cells.insert(static_cast<int>(p.x.size()), x);
+                    p.x.push_back(x);
+                    p.R.push_back(R);
+                    p.attempts += attempt;
+                    placed = true;
+                }
+            }
+            if (!placed)
+            {
+                exhausted = true;
+                break;
+            }
+            ++k;
+            firstAttempt = 1;
+            nRejected = 0;
+        }
+
+        const std::vector<bool> kept =
+            xs.empty() ? std::vector<bool>() : keptAll(xs);
+        const std::size_t j =
+            std::find(kept.begin(), kept.end(), false) - kept.begin();
+        if (j == xs.size())
+        {
+            xs.clear();
+            trials.clear();
+            if (exhausted)
+            {
+                // as randomPacking: the particle's maxAttempts trials
+                p.attempts += controls.maxAttempts;
+                p.volumeFraction = sphereVolume(p.R)/V;
+                throw std::runtime_error
+                (
+                    packingFailure
+                    (
+                        p, n, radii[k], controls.maxAttempts, nRejected
+                    )
+                );
+            }
+            continue;
+        }
+
+        // Centre j refused: it and the particles after it are undone
+        const std::size_t first = p.x.size() - xs.size();
+        while (p.x.size() > first + j)
+        {
+            cells.removeLast(p.x.back());
+            p.x.pop_back();
+            p.R.pop_back();
+        }
+        k = first + j;
+        gen = trials[j].gen;
+        firstAttempt = trials[j].attempt + 1;
+        nRejected = trials[j].nRejected + 1;
+        p.attempts = trials[j].attemptsBefore;
+        xs.clear();
+        trials.clear();
     }
     p.volumeFraction = sphereVolume(p.R)/V;
     return p;
