@@ -120,6 +120,17 @@ public:
             return false;
         }
 
+        //- Is the linearization the same at every velocity (the force
+        //  affine in v with coefficients independent of v, as Q v x B or
+        //  beta (u - v) at a constant beta)? Then the phi-scheme's linear
+        //  solve is exact in v, and with nothing depending on the
+        //  iterate's position a second iterate repeats the first bit for
+        //  bit (phiSchemeMotion.C). The default is the safe answer
+        virtual bool velocityIndependentLinearization() const
+        {
+            return false;
+        }
+
         //- Add this force to the linearized force F
         virtual void add
         (

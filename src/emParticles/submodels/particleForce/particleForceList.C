@@ -61,6 +61,19 @@ const Foam::particleForce* Foam::particleForceList::find
 }
 
 
+bool Foam::particleForceList::velocityIndependentLinearization() const
+{
+    for (const particleForce& f : forces_)
+    {
+        if (!f.velocityIndependentLinearization())
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 void Foam::particleForceList::setTime(const scalar t)
 {
     for (particleForce& f : forces_)

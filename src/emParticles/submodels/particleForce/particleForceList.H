@@ -71,6 +71,10 @@ public:
         //- The force of the given type name, or nullptr if not named
         const particleForce* find(const word& name) const;
 
+        //- Is every force's linearization independent of the velocity
+        //  (particleForce::velocityIndependentLinearization)?
+        bool velocityIndependentLinearization() const;
+
         void setTime(const scalar t);
 
         //- The linearized total force F and its coupled part Fcoupled at

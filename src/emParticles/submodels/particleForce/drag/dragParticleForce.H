@@ -84,6 +84,13 @@ public:
         return true;
     }
 
+    //- Stokes drag: beta = 6 pi mu R whatever the slip (dragLaw.H: C_D
+    //  Re = 24 exactly); Chow's and a constant C_D's depend on the slip
+    virtual bool velocityIndependentLinearization() const
+    {
+        return law_.type() == emp::DragLawType::Stokes;
+    }
+
     virtual void add
     (
         const particleForceInput& in,

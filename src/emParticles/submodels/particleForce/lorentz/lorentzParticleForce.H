@@ -60,6 +60,12 @@ public:
         const dictionary& dict
     );
 
+    //- Q E explicit and Q v x B implicit: no coefficient depends on v
+    virtual bool velocityIndependentLinearization() const
+    {
+        return true;
+    }
+
     virtual void add
     (
         const particleForceInput& in,

@@ -56,6 +56,12 @@ public:
         const dictionary& dict
     );
 
+    //- A function of the position only, Eq. (3.15)
+    virtual bool velocityIndependentLinearization() const
+    {
+        return true;
+    }
+
     virtual void add
     (
         const particleForceInput& in,

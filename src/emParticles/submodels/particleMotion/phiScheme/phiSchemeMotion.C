@@ -218,7 +218,10 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             {
                 continue;
             }
-            linearize(i, next_[i], theta, F1_[i], coupled1_[i]);
+            linearize
+            (
+                i, next_[i], theta, F1_[i], coupledOf(coupled1_, i)
+            );
             const emp::ParticleState trial = controls_.scheme.step
             (
                 s_[i], F0sub_[i], F1_[i], particles_[i]->mass(), h
@@ -236,6 +239,15 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             lastChange_[i] = relative;
             iterations_[i] = iter;
             next_[i] = trial;
+            if (iter == 1 && firstIterateExact_ && !converged[i])
+            {
+                // The second iterate would take the same forces, return
+                // this state again and converge with a change of 0: it is
+                // counted, not computed
+                converged[i] = true;
+                lastChange_[i] = 0;
+                iterations_[i] = 2;
+            }
             if (!converged[i])
             {
                 ++nUnconverged;
@@ -373,13 +385,16 @@ void Foam::phiSchemeMotion::closeSubStep(const scalar h)
     const label nSub = controls_.subSteps;
     forAll(particles_, i)
     {
-        stepCoupled_[i] += controls_.scheme.meanForce
-        (
-            s_[i], next_[i], F0sub_[i], F1_[i], coupled0sub_[i],
-            coupled1_[i], particles_[i]->mass(), h
-        )/nSub;
+        if (twoWay_)
+        {
+            stepCoupled_[i] += controls_.scheme.meanForce
+            (
+                s_[i], next_[i], F0sub_[i], F1_[i], coupled0sub_[i],
+                coupled1_[i], particles_[i]->mass(), h
+            )/nSub;
+            coupled0sub_[i] = coupled1_[i];
+        }
         F0sub_[i] = F1_[i];
-        coupled0sub_[i] = coupled1_[i];
         s_[i] = next_[i];
     }
     if (pairs_.valid())
@@ -431,6 +446,13 @@ Foam::phiSchemeMotion::phiSchemeMotion
         (usesFluid_ && fluidVelocity_.interpolated())
      || !cloud.fields.uniformInSpace()
     ),
+    firstIterateExact_
+    (
+        !trackIterates_ && !pairs_.valid() && !walls_.valid()
+     && forces_.velocityIndependentLinearization()
+    ),
+    twoWay_(cloud.exchange.twoWay()),
+    discardedCoupled_(emp::noForce()),
     report_(),
     nAccepted_(0),
     stepError_()
@@ -472,7 +494,7 @@ void Foam::phiSchemeMotion::beginStep()
     particles_.setSize(n);
     start_.resize(n);
     F0_.resize(n);
-    coupled0_.resize(n);
+    coupled0_.resize(twoWay_ ? n : 0);
     Uf0_.setSize(n);
     x0_.setSize(n);
     pointwise_.assign(n, false);
@@ -515,7 +537,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        linearize(i, start_[i], 0, F0_[i], coupled0_[i]);
+        linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
     }
     if (breakdown_.active())
     {
@@ -554,8 +576,8 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     F0sub_ = F0_;
     coupled0sub_ = coupled0_;
     F1_.resize(n);
-    coupled1_.resize(n);
-    stepCoupled_.assign(n, Eigen::Vector3d::Zero());
+    coupled1_.resize(twoWay_ ? n : 0);
+    stepCoupled_.assign(twoWay_ ? n : 0, Eigen::Vector3d::Zero());
     report_ = iterationChange();
     if (walls_.valid())
     {

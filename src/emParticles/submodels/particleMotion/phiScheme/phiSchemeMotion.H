@@ -181,6 +181,21 @@ private:
         //- Are iterates tracked (does anything depend on where they are)?
         const bool trackIterates_;
 
+        //- Is a particle's first iterate already its fixed point? So when
+        //  its forces depend neither on the iterate's position (nothing
+        //  tracked, no pair forces, no contact walls) nor on its velocity
+        //  (particleForceList::velocityIndependentLinearization): the
+        //  second iterate would take the same forces and repeat the first
+        //  bit for bit
+        const bool firstIterateExact_;
+
+        //- Does the fluid receive the coupled forces (twoWay)? Else their
+        //  per-particle lists stay empty and nothing is averaged
+        const bool twoWay_;
+
+        //- Where the coupled force of a one-way run is put (not used)
+        mutable emp::LinearizedForce discardedCoupled_;
+
 
         // State of the step, in cloud order
 
@@ -240,6 +255,17 @@ private:
 
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
+
+        //- Particle i's entry of a list of coupled forces; one-way: the
+        //  discarded one (the lists are empty)
+        emp::LinearizedForce& coupledOf
+        (
+            std::vector<emp::LinearizedForce>& list,
+            const label i
+        ) const
+        {
+            return twoWay_ ? list[i] : discardedCoupled_;
+        }
 
         //- What a probe's track met: boundary faces reached, and did it
         //  stop at a processor boundary?
