@@ -443,6 +443,88 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
 }
 
 
+// A force that declares its linearization independent of the velocity
+// (particleForce::velocityIndependentLinearization) lets the phi-scheme
+// take its first iterate as the fixed point, without a second one: so its
+// linearization at two different velocities must be the same bit for bit.
+// Stokes drag, Lorentz and magnetization in uniform fields declare it;
+// Chow's drag does not, and at Re = 60 and 20 its beta differs (the test
+// can tell a force whose linearization does depend on v).
+TEST(particlePhysics, velocityIndependentLinearizationIsExact)
+{
+    const std::string particle = "{ position (1.03 0.41 0.37); U (0 0 0); }";
+    const std::string defaults =
+        "radius 1e-3; density 5000; specificCharge 1; gamma 2e-3;"
+        " species 1;";
+    const auto linearizeAt =
+        [](const Foam::emParticleCloud& cloud, const Foam::word& name,
+           const Foam::vector& v)
+        {
+            const Foam::emParticle& p = only(cloud);
+            const Foam::vector x = p.position(), Uf(0.2, 0, 0);
+            emp::LinearizedForce F = emp::noForce();
+            cloud.forcePtr(name)->add({p, x, v, p.cell(), Uf, nullptr}, F);
+            return F;
+        };
+    const Foam::vector v1(Foam::Zero), v2(0.3, -0.2, 0.1);
+
+    testCase tc
+    (
+        "velocityIndependent",
+        {
+            {"constant/transportProperties", prescribedFlow("1e-5")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                particle,
+                "drag { law Stokes; } lorentz {} magnetization {}",
+                "electricField { type uniform; value constant (0 0 1); }\n"
+                "magneticField { type uniform; value constant (0.3 -2 7); }",
+                "0.5",
+                defaults
+            )}
+        }
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    for (const Foam::word name : {"drag", "lorentz", "magnetization"})
+    {
+        ASSERT_TRUE
+        (
+            cloud.forcePtr(name)->velocityIndependentLinearization()
+        ) << name;
+        const emp::LinearizedForce F1 = linearizeAt(cloud, name, v1);
+        const emp::LinearizedForce F2 = linearizeAt(cloud, name, v2);
+        EXPECT_EQ(F1.Q, F2.Q) << name;
+        EXPECT_EQ(F1.beta, F2.beta) << name;
+        EXPECT_EQ(F1.B, F2.B) << name;
+        EXPECT_EQ(F1.u, F2.u) << name;
+        EXPECT_EQ(F1.Fexplicit, F2.Fexplicit) << name;
+    }
+    EXPECT_GT(linearizeAt(cloud, "drag", v1).beta, 0);
+    EXPECT_GT(linearizeAt(cloud, "lorentz", v1).B.norm(), 0);
+
+    testCase tcChow
+    (
+        "velocityDependent",
+        {
+            {"constant/transportProperties", prescribedFlow("1e-5")},
+            {"constant/emCloudProperties", dynamicCloud
+            (
+                particle, "drag { law Chow; }", "", "0.5", defaults
+            )}
+        }
+    );
+    foamCase cChow(tcChow.dir());
+    Foam::emParticleCloud chow(cChow.fluid);
+    EXPECT_FALSE(chow.forcePtr("drag")->velocityIndependentLinearization());
+    EXPECT_NE
+    (
+        linearizeAt(chow, "drag", v1).beta,
+        linearizeAt(chow, "drag", v2).beta
+    );
+}
+
+
 // A volField external field sampled from a linear field reproduces the
 // analytic linearGradient field and its grad(B.B) anywhere in a cell, to
 // round-off (1e-11 relative): the cell reconstruction is exact for linear
