@@ -17,7 +17,10 @@ Description
 
     per particle a fixed-point iteration over the nonlinear forces with the
     linear part (Q v x B, drag's beta v) solved exactly, so any omega h is
-    stable; or, with scheme exponential, the exponential step of
+    stable (a first iterate whose forces cannot change at the next one,
+    nothing depending on the iterate's position or velocity, is taken as
+    the fixed point and counted as two iterates: doc/numerics.md Sec. 2);
+    or, with scheme exponential, the exponential step of
     kernels/exponentialUpdate.H (doc/numerics.md Sec. 7), which integrates
     that linear part exactly in time and the rest as a force linear in
     time over the step: exact for v x B and linear drag in fixed fields,
