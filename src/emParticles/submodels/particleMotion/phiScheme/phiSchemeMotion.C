@@ -220,7 +220,10 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             {
                 continue;
             }
-            linearize(i, next_[i], theta, F1_[i], coupled1_[i]);
+            linearize
+            (
+                i, next_[i], theta, F1_[i], coupledOf(coupled1_, i)
+            );
             const emp::ParticleState trial = controls_.scheme.step
             (
                 s0[i], F0[i], F1_[i], particles_[i]->mass(), h
@@ -238,6 +241,15 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
             lastChange_[i] = relative;
             iterations_[i] = iter;
             next_[i] = trial;
+            if (iter == 1 && firstIterateExact_ && !converged[i])
+            {
+                // The second iterate would take the same forces, return
+                // this state again and converge with a change of 0: it is
+                // counted, not computed
+                converged[i] = true;
+                lastChange_[i] = 0;
+                iterations_[i] = 2;
+            }
             if (!converged[i])
             {
                 ++nUnconverged;
@@ -378,13 +390,18 @@ void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
     const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
     const std::vector<emp::LinearizedForce>& P0 =
         sub == 0 ? coupled0_ : coupled0sub_;
-    for (label i = 0; i < n; ++i)
+    // One-way: nothing is averaged for the fluid (the coupled lists are
+    // empty)
+    if (twoWay_)
     {
-        stepCoupled_[i] += controls_.scheme.meanForce
-        (
-            s0[i], next_[i], F0[i], F1_[i], P0[i], coupled1_[i],
-            particles_[i]->mass(), h
-        )/nSub;
+        for (label i = 0; i < n; ++i)
+        {
+            stepCoupled_[i] += controls_.scheme.meanForce
+            (
+                s0[i], next_[i], F0[i], F1_[i], P0[i], coupled1_[i],
+                particles_[i]->mass(), h
+            )/nSub;
+        }
     }
 
     // The next sub-step starts here (none after the last: the step's end
@@ -444,6 +461,13 @@ Foam::phiSchemeMotion::phiSchemeMotion
         (usesFluid_ && fluidVelocity_.interpolated())
      || !cloud.fields.uniformInSpace()
     ),
+    firstIterateExact_
+    (
+        !trackIterates_ && !pairs_.valid() && !walls_.valid()
+     && forces_.velocityIndependentLinearization()
+    ),
+    twoWay_(cloud.exchange.twoWay()),
+    discardedCoupled_(emp::noForce()),
     report_(),
     nAccepted_(0),
     stepError_()
@@ -485,7 +509,7 @@ void Foam::phiSchemeMotion::beginStep()
     particles_.setSize(n);
     start_.resize(n);
     F0_.resize(n);
-    coupled0_.resize(n);
+    coupled0_.resize(twoWay_ ? n : 0);
     Uf0_.setSize(n);
     // Positions at t, for the cells inside the particles only (freed
     // before the solve, whose arrays set the peak memory)
@@ -531,7 +555,7 @@ void Foam::phiSchemeMotion::beginStep()
     for (i = 0; i < n; ++i)
     {
         Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        linearize(i, start_[i], 0, F0_[i], coupled0_[i]);
+        linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
     }
     if (breakdown_.active())
     {
@@ -567,8 +591,8 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         pairs_->restoreStepStart();
     }
     F1_.resize(n);
-    coupled1_.resize(n);
-    stepCoupled_.assign(n, Eigen::Vector3d::Zero());
+    coupled1_.resize(twoWay_ ? n : 0);
+    stepCoupled_.assign(twoWay_ ? n : 0, Eigen::Vector3d::Zero());
     report_ = iterationChange();
     if (walls_.valid())
     {

@@ -17,7 +17,10 @@ Description
 
     per particle a fixed-point iteration over the nonlinear forces with the
     linear part (Q v x B, drag's beta v) solved exactly, so any omega h is
-    stable; or, with scheme exponential, the exponential step of
+    stable (a first iterate whose forces cannot change at the next one,
+    nothing depending on the iterate's position or velocity, is taken as
+    the fixed point and counted as two iterates: doc/numerics.md Sec. 2);
+    or, with scheme exponential, the exponential step of
     kernels/exponentialUpdate.H (doc/numerics.md Sec. 7), which integrates
     that linear part exactly in time and the rest as a force linear in
     time over the step: exact for v x B and linear drag in fixed fields,
@@ -181,6 +184,21 @@ private:
         //- Are iterates tracked (does anything depend on where they are)?
         const bool trackIterates_;
 
+        //- Is a particle's first iterate already its fixed point? So when
+        //  its forces depend neither on the iterate's position (nothing
+        //  tracked, no pair forces, no contact walls) nor on its velocity
+        //  (particleForceList::velocityIndependentLinearization): the
+        //  second iterate would take the same forces and repeat the first
+        //  bit for bit
+        const bool firstIterateExact_;
+
+        //- Does the fluid receive the coupled forces (twoWay)? Else their
+        //  per-particle lists stay empty and nothing is averaged
+        const bool twoWay_;
+
+        //- Where the coupled force of a one-way run is put (not used)
+        mutable emp::LinearizedForce discardedCoupled_;
+
 
         // State of the step, in cloud order
 
@@ -241,6 +259,17 @@ private:
 
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
+
+        //- Particle i's entry of a list of coupled forces; one-way: the
+        //  discarded one (the lists are empty)
+        emp::LinearizedForce& coupledOf
+        (
+            std::vector<emp::LinearizedForce>& list,
+            const label i
+        ) const
+        {
+            return twoWay_ ? list[i] : discardedCoupled_;
+        }
 
         //- What a probe's track met: boundary faces reached, and did it
         //  stop at a processor boundary?
