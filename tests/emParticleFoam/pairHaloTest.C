@@ -20,6 +20,12 @@ Description
     sends fewer halo particles than gathering every particle on every
     processor would, N (P - 1).
 
+    migrationKeepsLists: the same particles drifting at 5 m/s along x
+    (cyclic), skin 2 R: on 4 ranks decomposed (4 1 1) and at random,
+    particles change processor at most steps. The trajectories equal the
+    serial run's to 1e-10 and the pair lists are built as often as in the
+    serial run (after skin/2 of motion), not at each change of processor.
+
     shearedMeshEqualsBox: the same particles on a sheared block (x from
     0.5 y to 2 + 0.5 y, cyclic in x by the translation (2 0 0): the
     bounding box is 2.5 long in x) and on the 2 x 1 x 1 box: a pair that
@@ -87,8 +93,8 @@ long haloSent(const std::string& log)
 
 //- 120 particles on a jittered 10 x 4 x 3 lattice in the 2 x 1 x 1 box,
 //  radius 0.06, random velocities up to 0.3 (a fixed linear congruential
-//  sequence)
-std::string latticeParticles()
+//  sequence) plus a drift along x
+std::string latticeParticles(const double drift = 0)
 {
     unsigned long state = 12345;
     auto uniform = [&state]()
@@ -107,7 +113,7 @@ std::string latticeParticles()
                 const double x = 0.1 + 0.2*i + 0.06*(uniform() - 0.5);
                 const double y = 0.2 + 0.2*j + 0.06*(uniform() - 0.5);
                 const double z = 0.25 + 0.25*k + 0.06*(uniform() - 0.5);
-                const double u = 0.6*(uniform() - 0.5);
+                const double u = drift + 0.6*(uniform() - 0.5);
                 const double v = 0.6*(uniform() - 0.5);
                 const double w = 0.6*(uniform() - 0.5);
                 os  << "{ position (" << x << ' ' << y << ' ' << z
@@ -352,3 +358,91 @@ TEST(pairHalo, shearedMeshEqualsBox)
 
 
 // ************************************************************************* //
+
+
+namespace
+{
+
+//- The solver's last 'pair lists: n builds' and 'changed at m steps'
+std::pair<long, long> listBuilds(const std::string& log)
+{
+    const std::string key = "pair lists: ";
+    const std::size_t at = log.rfind(key);
+    if (at == std::string::npos)
+    {
+        return {-1, -1};
+    }
+    const std::string changed = "own particles changed at ";
+    const std::size_t c = log.find(changed, at);
+    return
+    {
+        std::stol(log.substr(at + key.size())),
+        c == std::string::npos ? -1 : std::stol(log.substr(c + changed.size()))
+    };
+}
+
+} // End anonymous namespace
+
+
+TEST(pairHalo, migrationKeepsLists)
+{
+    const double dt = 1e-3;
+    std::map<std::string, std::pair<std::string, std::string>> files
+    {
+        {"system/controlDict", controlDictFile("0.2", "1e-3")},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000; flow prescribed;"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
+            "boundaryField { left { type cyclic; } right { type cyclic; }"
+            " walls { type slip; } }"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "dynamic",
+                latticeParticles(5),
+                "walls { type rebound; e 1; }",
+                "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
+            )
+          + "integration { phi 0.5; tolerance 1e-13; maxIterations 100; }\n"
+            "forces {}\n"
+            "trajectories { interval 10; }\n"
+          + pairLaws.substr(0, pairLaws.rfind('}')) + " skin 2; }\n"}}
+    };
+    testCase serial("migrateSerial", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    const auto a = trajectories(serial.dir(), dt);
+    ASSERT_EQ(a.size(), 120u*21u);
+    const auto serialBuilds = listBuilds(fileText(serial.dir()/"log.test"));
+    // 5 m/s for 0.2 s against skin/2 = 0.06: at least 16 builds
+    std::cout << "    serial: " << serialBuilds.first << " builds\n";
+    EXPECT_GE(serialBuilds.first, 16);
+
+    const std::vector<std::string> decompositions
+    {
+        "method simple; simpleCoeffs { n (4 1 1); delta 0.001; }",
+        "method random;"
+    };
+    int run = 0;
+    for (const std::string& d : decompositions)
+    {
+        files["system/decomposeParDict"] =
+            {"dictionary", "numberOfSubdomains 4; " + d};
+        testCase parallel("migrateRanks" + std::to_string(run++), files);
+        ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
+            << fileText(parallel.dir()/"log.test");
+        const auto b = trajectories(parallel.dir(), dt);
+        ASSERT_EQ(a.size(), b.size());
+        const double worst = largestDifference(a, b);
+        const std::string log = fileText(parallel.dir()/"log.test");
+        const auto builds = listBuilds(log);
+        std::cout << "    4 ranks, " << d << ": trajectories differ by "
+            << worst << ", " << builds.first << " builds, particles changed"
+            << " processor at " << builds.second << " of 200 steps\n";
+        EXPECT_LT(worst, 1e-10) << d;
+        EXPECT_EQ(builds.first, serialBuilds.first) << d;
+        // The scene did what it is for: migration at most steps
+        EXPECT_GT(builds.second, 100) << log;
+    }
+}

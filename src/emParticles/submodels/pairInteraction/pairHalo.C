@@ -96,16 +96,30 @@ double Foam::pairHalo::gap
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::pairHalo::pairHalo(const emp::Box& box, const double cut)
+Foam::pairHalo::pairHalo
+(
+    const emp::Box& box,
+    const double cut,
+    const boundBox& domain
+)
 :
     box_(box),
     cut_(cut),
     nBins_{{1, 1, 1}},
     send_(Pstream::nProcs()),
     haloProc_(),
+    domains_(),
     nBuilds_(0),
     sizes_{0, 0, 0}
 {
+    scalarList mine(6);
+    for (direction dir = 0; dir < 3; ++dir)
+    {
+        mine[dir] = domain.min()[dir];
+        mine[3 + dir] = domain.max()[dir];
+    }
+    label offset;
+    domains_ = allGather(mine, offset);
     for (int dir = 0; dir < 3; ++dir)
     {
         // At least cut wide; at most 2^20 per direction (wider bins only
@@ -118,18 +132,23 @@ Foam::pairHalo::pairHalo(const emp::Box& box, const double cut)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
+void Foam::pairHalo::build
+(
+    const std::vector<Eigen::Vector3d>& anchors,
+    const std::vector<Eigen::Vector3d>& x
+)
 {
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
     const label n = label(x.size());
+    const label nAnchors = label(anchors.size());
 
-    // 1. Every processor's box of its own particles: (n > 0, lower, upper)
+    // 1. Every processor's box of its anchors: (any, lower, upper)
     scalarList mine(7, 0.0);
-    if (n)
+    if (nAnchors)
     {
-        Eigen::Vector3d lo = x[0], hi = x[0];
-        for (const Eigen::Vector3d& xi : x)
+        Eigen::Vector3d lo = anchors[0], hi = anchors[0];
+        for (const Eigen::Vector3d& xi : anchors)
         {
             lo = lo.cwiseMin(xi);
             hi = hi.cwiseMax(xi);
@@ -158,12 +177,12 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
     };
 
     // 2. Candidates: boxes closer than cut (the Minkowski gap); to each,
-    // the bins of this processor's particles within cut of its box
+    // the bins of this processor's anchors within cut of its box
     List<std::vector<label>> near(nProcs);
     PstreamBuffers binBufs(Pstream::commsTypes::nonBlocking);
     for (label q = 0; q < nProcs; ++q)
     {
-        if (q == me || !n || boxes[7*q] == 0)
+        if (q == me || !nAnchors || boxes[7*q] == 0)
         {
             continue;
         }
@@ -187,13 +206,19 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
         {
             continue;
         }
-        std::vector<long> bins;
         for (label i = 0; i < n; ++i)
         {
             if (nearBox(x[i], q))
             {
                 near[q].push_back(i);
-                bins.push_back(binIndex(binOf(x[i])));
+            }
+        }
+        std::vector<long> bins;
+        for (const Eigen::Vector3d& a : anchors)
+        {
+            if (nearBox(a, q))
+            {
+                bins.push_back(binIndex(binOf(a)));
             }
         }
         std::sort(bins.begin(), bins.end());
@@ -210,8 +235,8 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
     labelList binBytes;
     binBufs.finishedSends(binBytes);
 
-    // 3. Send a candidate particle where a bin around it holds particles
-    // of the receiver within cut of this processor's box
+    // 3. Send a candidate particle where a bin around it holds anchors of
+    // the receiver within cut of this processor's box
     for (label q = 0; q < nProcs; ++q)
     {
         send_[q].clear();
@@ -237,17 +262,34 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
         send_[q].transfer(list);
     }
 
-    // The halo's order: by sending processor
-    PstreamBuffers countBufs(Pstream::commsTypes::nonBlocking);
+    orderHalo();
     label nSent = 0, nNeighbours = 0;
+    forAll(send_, q)
+    {
+        if (send_[q].size())
+        {
+            nSent += send_[q].size();
+            ++nNeighbours;
+        }
+    }
+    sizes_.maxSent = returnReduce(nSent, maxOp<label>());
+    sizes_.totalSent = returnReduce(nSent, sumOp<label>());
+    sizes_.maxNeighbours = returnReduce(nNeighbours, maxOp<label>());
+    ++nBuilds_;
+}
+
+
+void Foam::pairHalo::orderHalo()
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    PstreamBuffers countBufs(Pstream::commsTypes::nonBlocking);
     forAll(send_, q)
     {
         if (send_[q].size())
         {
             UOPstream os(q, countBufs);
             os << send_[q].size();
-            nSent += send_[q].size();
-            ++nNeighbours;
         }
     }
     labelList countBytes;
@@ -267,11 +309,38 @@ void Foam::pairHalo::build(const std::vector<Eigen::Vector3d>& x)
         }
     }
     haloProc_.transfer(haloProc);
+}
 
-    sizes_.maxSent = returnReduce(nSent, maxOp<label>());
-    sizes_.totalSent = returnReduce(nSent, sumOp<label>());
-    sizes_.maxNeighbours = returnReduce(nNeighbours, maxOp<label>());
-    ++nBuilds_;
+
+void Foam::pairHalo::findMigrants
+(
+    const std::vector<Eigen::Vector3d>& x,
+    const double d
+)
+{
+    const label me = Pstream::myProcNo();
+    forAll(send_, q)
+    {
+        DynamicList<label> list;
+        for (label i = 0; q != me && i < label(x.size()); ++i)
+        {
+            double d2 = 0;
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double g = gap
+                (
+                    dir, x[i][dir], domains_[6*q + dir], domains_[6*q + 3 + dir]
+                );
+                d2 += g*g;
+            }
+            if (d2 < d*d)
+            {
+                list.append(i);
+            }
+        }
+        send_[q].transfer(list);
+    }
+    orderHalo();
 }
 
 

@@ -14,17 +14,20 @@ Description
     particles only; a pair across a processor boundary is evaluated on both
     sides, each side keeping the force on its own particle.
 
-    Membership (build, collective). With cut = range + skin:
-      1. every processor's bounding box of its own particles is gathered
-         (6 numbers per processor);
+    Membership (build, collective). With cut = range + skin, each
+    processor names its anchors, the points it needs every particle within
+    cut of (its own particles; pairUniverse.H adds the ones it may own
+    before the next build), and:
+      1. every processor's bounding box of its anchors is gathered
+         (7 numbers per processor);
       2. processors p and q whose boxes come closer than cut (periodic
          images included) are candidates of each other; p sends q the bins
          of a global bin grid (bins over the search box, at least cut wide,
-         wrapped in the periodic directions) that hold p's particles within
+         wrapped in the periodic directions) that hold p's anchors within
          cut of q's box;
       3. p sends its particle i to q when i lies within cut of q's box and
          one of the 27 bins around i's bin is among the bins q sent.
-    Both tests are necessary for i to be within cut of a particle of q, so
+    Both tests are necessary for i to be within cut of an anchor of q, so
     no pair closer than cut is missed; the second keeps a processor whose
     box is large (a non-convex scotch domain) from receiving every
     particle in its box. A particle crossing a periodic face needs nothing
@@ -50,6 +53,7 @@ SourceFiles
 
 #include "neighbourSearch.H"
 #include "labelList.H"
+#include "boundBox.H"
 #include "scalarList.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
@@ -101,6 +105,10 @@ private:
         //- Processor each halo particle came from, in halo order
         labelList haloProc_;
 
+        //- Every processor's box of its mesh cells (lower, upper; 6 per
+        //  processor)
+        scalarList domains_;
+
         label nBuilds_;
 
         sizes sizes_;
@@ -127,6 +135,10 @@ private:
         //- Stop unless n values of nComp each per halo particle came
         void checkReceived(const label n, const label nComp) const;
 
+        //- Tell each processor how many particles come from here (the
+        //  halo's order: by sending processor); collective
+        void orderHalo();
+
         //- Distance along direction dir from coordinate y to the interval
         //  [lo, hi] (over the periodic images of y when periodic)
         double gap(const int dir, const double y, const double lo,
@@ -135,15 +147,39 @@ private:
 
 public:
 
-    //- Construct for the search box and the cut (range + skin)
-    pairHalo(const emp::Box& box, const double cut);
+    //- Construct for the search box, the cut (range + skin) and the box
+    //  of this processor's mesh cells; collective
+    pairHalo
+    (
+        const emp::Box& box,
+        const double cut,
+        const boundBox& domain
+    );
 
 
     // Member Functions
 
         //- Decide which of this processor's particles (positions x) go to
-        //  which processor; collective
-        void build(const std::vector<Eigen::Vector3d>& x);
+        //  which processor: those within cut of another's anchors (which
+        //  must include its particles); collective
+        void build
+        (
+            const std::vector<Eigen::Vector3d>& anchors,
+            const std::vector<Eigen::Vector3d>& x
+        );
+
+        //- Send lists of the particles (positions x) closer than d to
+        //  another processor's domain box (periodic images included):
+        //  those that may move there before a particle moves d; a halo
+        //  for send(), not a build; collective
+        void findMigrants(const std::vector<Eigen::Vector3d>& x, double d);
+
+        //- This processor's particles (indices into x) the last build
+        //  sends to processor q
+        const labelList& sendList(const label q) const
+        {
+            return send_[q];
+        }
 
         //- Send nComp doubles per particle along the lists of the last
         //  build, pack(i, p) writing particle i's to p[0, nComp); the

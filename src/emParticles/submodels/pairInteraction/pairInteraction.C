@@ -69,29 +69,31 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
 namespace
 {
 
-//- Pair visitor for the pairs of this processor's particles (the first
-//  nOwn): the force on an own particle kept, a halo particle's dropped, a
-//  pair of two halo particles (another processor's) not evaluated. With
-//  every particle own it does what emp::PairForceSum does, in its order
+//- Pair visitor for the pairs of this processor's particles: a pair of
+//  two present slots (pairUniverse::role) with at least one own is
+//  evaluated, the force on an own particle kept, a remote one's dropped.
+//  With every slot own it does what emp::PairForceSum does, in its order
 template<class PairForce>
 struct ownPairForceSum
 {
     const PairForce& force;
     std::vector<Eigen::Vector3d>& F;
-    const int nOwn;
+    const std::vector<char>& role;
 
     void operator()(const int i, const int j, const Eigen::Vector3d& rij)
     {
-        if (i >= nOwn && j >= nOwn)
+        const char a = role[i];
+        const char b = role[j];
+        if (!((a | b) & 2) || !(a & b & 1))
         {
             return;
         }
         const Eigen::Vector3d f = force(i, j, rij);
-        if (i < nOwn)
+        if (a == Foam::pairUniverse::own)
         {
             F[i] += f;
         }
-        if (j < nOwn)
+        if (b == Foam::pairUniverse::own)
         {
             F[j] -= f;
         }
@@ -169,87 +171,70 @@ bool Foam::pairInteraction::moved
     const std::vector<emp::ParticleState>& s
 ) const
 {
-    bool any = s.size() != xBuilt_.size();
+    bool any = universe_.nBuilds() == 0;
     const double limit2 = 0.25*sqr(search_->skin());
     const emp::Box& box = search_->box();
     for (std::size_t i = 0; i < s.size() && !any; ++i)
     {
+        const Eigen::Vector3d& x0 = xBuilt_[universe_.slot(i)];
         any =
-            (s[i].r - xBuilt_[i]).squaredNorm() > limit2
-         && box.separation(xBuilt_[i], s[i].r).squaredNorm() > limit2;
+            (s[i].r - x0).squaredNorm() > limit2
+         && box.separation(x0, s[i].r).squaredNorm() > limit2;
     }
     return returnReduce(any, orOp<bool>());
 }
 
 
-void Foam::pairInteraction::sendProperties()
-{
-    const label n = nOwn_;
-    halo_->send
-    (
-        4,
-        [this](const label i, double* p)
-        {
-            p[0] = R_[i];
-            p[1] = m_[i];
-            p[2] = w_[i];
-            p[3] = double(id_[i]);
-        },
-        haloBuf_
-    );
-    const label nHalo = halo_->size();
-    R_.resize(n + nHalo);
-    m_.resize(n + nHalo);
-    w_.resize(n + nHalo);
-    id_.resize(n + nHalo);
-    for (label k = 0; k < nHalo; ++k)
-    {
-        R_[n + k] = haloBuf_[4*k];
-        m_[n + k] = haloBuf_[4*k + 1];
-        w_[n + k] = haloBuf_[4*k + 2];
-        id_[n + k] = long(haloBuf_[4*k + 3]);
-    }
-}
-
-
-void Foam::pairInteraction::sendStates
+void Foam::pairInteraction::buildUniverse
 (
     const std::vector<emp::ParticleState>& s
 )
 {
-    const label n = nOwn_;
-    x_.resize(n);
-    v_.resize(n);
-    for (label i = 0; i < n; ++i)
+    std::vector<Eigen::Vector3d> x(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i)
     {
-        x_[i] = s[i].r;
-        v_[i] = s[i].v;
+        x[i] = s[i].r;
     }
-    if (!halo_.valid())
+    std::vector<long> migrants;
+    if (halo_.valid())
     {
-        return;
-    }
-    halo_->send
-    (
-        6,
-        [&s](const label i, double* p)
-        {
-            for (int c = 0; c < 3; ++c)
+        // The anchors: the own particles and the others' that may become
+        // own before the next build (closer than skin/2 to this
+        // processor's cells' box); then the halo of them all
+        halo_->findMigrants(x, 0.5*search_->skin());
+        halo_->send
+        (
+            4,
+            [&](const label i, double* p)
             {
-                p[c] = s[i].r[c];
-                p[3 + c] = s[i].v[c];
-            }
-        },
-        haloBuf_
+                p[0] = double(ownId_[i]);
+                for (int c = 0; c < 3; ++c)
+                {
+                    p[1 + c] = x[i][c];
+                }
+            },
+            haloBuf_
+        );
+        std::vector<Eigen::Vector3d> anchors(x);
+        for (std::size_t k = 0; k < haloBuf_.size(); k += 4)
+        {
+            migrants.push_back(long(haloBuf_[k]));
+            anchors.emplace_back
+            (
+                haloBuf_[k + 1], haloBuf_[k + 2], haloBuf_[k + 3]
+            );
+        }
+        halo_->build(anchors, x);
+    }
+    universe_.build
+    (
+        {ownR_, ownM_, ownW_, ownId_}, halo_.get(), migrants,
+        {R_, m_, w_, id_}
     );
-    const label nHalo = halo_->size();
-    x_.resize(n + nHalo);
-    v_.resize(n + nHalo);
-    for (label k = 0; k < nHalo; ++k)
+    if (moveContacts_)
     {
-        const double* p = haloBuf_.data() + 6*k;
-        x_[n + k] = Eigen::Vector3d(p[0], p[1], p[2]);
-        v_[n + k] = Eigen::Vector3d(p[3], p[4], p[5]);
+        moveContacts();
+        moveContacts_ = false;
     }
 }
 
@@ -257,21 +242,20 @@ void Foam::pairInteraction::sendStates
 void Foam::pairInteraction::moveContacts()
 {
     // A contact is needed where one of its particles is own. It goes to
-    // the processors of its particles that are in the halo here (a
-    // contact is closer than the range: its particles are own or halo
-    // wherever one of them is own); one with neither particle here (both
-    // left this processor, none came into its halo) goes to every
+    // the processors that own its particles now (a contact is closer than
+    // the range: its particles are in the universe of wherever one of
+    // them is own, and each slot knows its owner); one with neither
+    // particle here (both left this processor's universe) goes to every
     // processor
-    std::unordered_map<long, label> index;
-    index.reserve(id_.size());
-    for (std::size_t i = 0; i < id_.size(); ++i)
-    {
-        index.emplace(id_[i], label(i));
-    }
     auto where = [&](const label id)
     {
-        const auto it = index.find(id);
-        return it == index.end() ? label(-1) : it->second;
+        const int k = universe_.find(id);
+        return k < 0 || universe_.owner(k) < 0 ? label(-1) : label(k);
+    };
+    const label me = Pstream::myProcNo();
+    auto isOwn = [&](const label k)
+    {
+        return k >= 0 && universe_.owner(k) == me;
     };
     const label nProcs = Pstream::nProcs();
     label nEverywhere = 0;
@@ -289,16 +273,16 @@ void Foam::pairInteraction::moveContacts()
         {
             const label a = where(ids[c].first());
             const label b = where(ids[c].second());
-            keep[c] = (a >= 0 && a < nOwn_) || (b >= 0 && b < nOwn_);
+            keep[c] = isOwn(a) || isOwn(b);
             if (a < 0 && b < 0)
             {
                 everywhere.append(c);
             }
-            for (const label i : {a, b})
+            for (const label k : {a, b})
             {
-                if (i >= nOwn_)
+                if (k >= 0 && !isOwn(k))
                 {
-                    DynamicList<label>& list = to[halo_->from(i - nOwn_)];
+                    DynamicList<label>& list = to[universe_.owner(k)];
                     if (list.empty() || list.last() != c)
                     {
                         list.append(c);
@@ -339,9 +323,8 @@ void Foam::pairInteraction::moveContacts()
         boolList mine(now.size());
         forAll(now, c)
         {
-            const label a = where(now[c].first());
-            const label b = where(now[c].second());
-            mine[c] = (a >= 0 && a < nOwn_) || (b >= 0 && b < nOwn_);
+            mine[c] =
+                isOwn(where(now[c].first())) || isOwn(where(now[c].second()));
         }
         law.keepContacts(mine);
     }
@@ -354,9 +337,9 @@ void Foam::pairInteraction::checkUniqueIds(const word& cloudName) const
     // Each id to the processor id % nProcs, which looks for it twice
     const label nProcs = Pstream::nProcs();
     List<DynamicList<label>> to(nProcs);
-    for (label i = 0; i < nOwn_; ++i)
+    for (const long id : ownId_)
     {
-        to[label(std::abs(id_[i]) % nProcs)].append(label(id_[i]));
+        to[label(std::abs(id) % nProcs)].append(label(id));
     }
     std::vector<label> ids(to[Pstream::myProcNo()].begin(),
         to[Pstream::myProcNo()].end());
@@ -415,10 +398,12 @@ Foam::pairInteraction::pairInteraction
     periodic_(false, false, false),
     period_(Zero),
     halo_(),
+    universe_(),
     nOwn_(0),
-    idBuilt_(),
+    idLast_(),
     xBuilt_(),
     moveContacts_(false),
+    nChanged_(0),
     contactsEverywhere_(0),
     haloBuf_(),
     recordLaws_(false),
@@ -468,7 +453,15 @@ Foam::pairInteraction::pairInteraction
     }
     if (Pstream::parRun())
     {
-        halo_.reset(new pairHalo(box, search_->range() + search_->skin()));
+        halo_.reset
+        (
+            new pairHalo
+            (
+                box,
+                search_->range() + search_->skin(),
+                boundBox(mesh.points(), false)
+            )
+        );
     }
 }
 
@@ -505,10 +498,10 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
     // Radius, mass and pair weight: fixed over the step
     nOwn_ = particles.size();
-    R_.clear();
-    m_.clear();
-    w_.clear();
-    id_.clear();
+    ownR_.clear();
+    ownM_.clear();
+    ownW_.clear();
+    ownId_.clear();
     for (const emParticle& p : particles)
     {
         scalar wp = 1;
@@ -516,23 +509,27 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         {
             wp *= law.weight(p.R(), p.mass(), p.Q(), p.c());
         }
-        R_.push_back(p.R());
-        m_.push_back(p.mass());
-        w_.push_back(wp);
-        id_.push_back(p.id());
+        ownR_.push_back(p.R());
+        ownM_.push_back(p.mass());
+        ownW_.push_back(wp);
+        ownId_.push_back(p.id());
     }
 
-    // The same particles in the same order on every processor keep the
-    // lists; else (particles changed processor, were added or removed)
-    // they are built again at the next evaluation
-    bool same = id_ == idBuilt_;
-    if (Pstream::parRun())
-    {
-        same = returnReduce(same, andOp<bool>());
-    }
-    if (!same)
+    // Particles changed processor or order, were added or removed: find
+    // their slots; the lists are built again only when an own particle
+    // has none it was expected in (pairUniverse.H)
+    const bool changed = ownId_ != idLast_;
+    bool fits = universe_.nBuilds() > 0 && (!changed || universe_.assign(ownId_));
+    const bool anyChanged = returnReduce(changed, orOp<bool>());
+    fits = returnReduce(fits, andOp<bool>());
+    idLast_ = ownId_;
+    if (!fits)
     {
         rebuild_ = true;
+    }
+    if (anyChanged)
+    {
+        ++nChanged_;
         moveContacts_ = halo_.valid() && historyIO_.valid();
         if (historyIO_.valid())
         {
@@ -540,9 +537,17 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
             checkUniqueIds(particles.name());
         }
     }
-    if (halo_.valid() && !rebuild_)
+    if (!rebuild_)
     {
-        sendProperties();
+        universe_.exchangeProperties
+        (
+            {ownR_, ownM_, ownW_, ownId_}, {R_, m_, w_, id_}
+        );
+        if (moveContacts_)
+        {
+            moveContacts();
+            moveContacts_ = false;
+        }
     }
 }
 
@@ -556,31 +561,12 @@ void Foam::pairInteraction::evaluate
 {
     const scopedTimer timer(time_);
 
-    bool build = rebuild_;
-    if (halo_.valid() && !build)
+    const bool build = rebuild_ || moved(s);
+    if (build)
     {
-        build = moved(s);
+        buildUniverse(s);
     }
-    if (halo_.valid() && build)
-    {
-        std::vector<Eigen::Vector3d> x(s.size());
-        for (std::size_t i = 0; i < s.size(); ++i)
-        {
-            x[i] = s[i].r;
-        }
-        halo_->build(x);
-        R_.resize(nOwn_);
-        m_.resize(nOwn_);
-        w_.resize(nOwn_);
-        id_.resize(nOwn_);
-        sendProperties();
-        if (moveContacts_)
-        {
-            moveContacts();
-            moveContacts_ = false;
-        }
-    }
-    sendStates(s);
+    universe_.exchangeStates(s, x_, v_);
 
     F_.assign(x_.size(), Eigen::Vector3d::Zero());
     for (pairLaw& law : laws_)
@@ -594,11 +580,11 @@ void Foam::pairInteraction::evaluate
         {
             // Cells for the part of the box this processor's particles
             // fill (its own box), not for the whole box
-            Eigen::Vector3d lo = x_[0], hi = x_[0];
+            Eigen::Vector3d lo = s[0].r, hi = s[0].r;
             for (label i = 0; i < nOwn_; ++i)
             {
-                lo = lo.cwiseMin(x_[i]);
-                hi = hi.cwiseMax(x_[i]);
+                lo = lo.cwiseMin(s[i].r);
+                hi = hi.cwiseMax(s[i].r);
             }
             const double c = search_->range() + search_->skin();
             search_->setSpreadVolume
@@ -608,22 +594,17 @@ void Foam::pairInteraction::evaluate
         }
         search_->build(x_);
         rebuild_ = false;
-        idBuilt_.assign(id_.begin(), id_.begin() + nOwn_);
-        xBuilt_.resize(nOwn_);
-        for (label i = 0; i < nOwn_; ++i)
-        {
-            xBuilt_[i] = s[i].r;
-        }
+        xBuilt_ = x_;
     }
     else
     {
         search_->update(x_);
     }
     const pairLawSum all{v_, R_, m_, w_, id_, laws_};
-    const int nOwn = int(nOwn_);
+    const std::vector<char>& role = universe_.roles();
     search_->forEachPair
     (
-        x_, ownPairForceSum<pairLawSum>{all, F_, nOwn}
+        x_, ownPairForceSum<pairLawSum>{all, F_, role}
     );
     if (recordLaws_)
     {
@@ -634,7 +615,7 @@ void Foam::pairInteraction::evaluate
             const pairLawPart part{all, k};
             search_->forEachPair
             (
-                x_, ownPairForceSum<pairLawPart>{part, lawF_[k], nOwn}
+                x_, ownPairForceSum<pairLawPart>{part, lawF_[k], role}
             );
         }
     }
@@ -710,12 +691,14 @@ void Foam::pairInteraction::describe(Ostream& os) const
 
 void Foam::pairInteraction::info(Ostream& os) const
 {
+    os  << ", pair lists: " << universe_.nBuilds() << " builds, own"
+        << " particles changed at " << nChanged_ << " steps";
     if (!halo_.valid())
     {
         return;
     }
     const pairHalo::sizes& h = halo_->lastSizes();
-    os  << ", pair halo: " << halo_->nBuilds() << " builds, the last sent "
+    os  << ", pair halo: the last sent "
         << h.totalSent << " particles (at most " << h.maxSent
         << " by a processor, to at most " << h.maxNeighbours
         << " processors)";

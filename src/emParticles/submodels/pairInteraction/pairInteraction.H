@@ -24,14 +24,18 @@ Description
     for a sheared block); a translation off the coordinate axes is refused.
 
     In parallel each processor evaluates the pairs of its own particles
-    over its own and its halo particles (pairHalo.H): the particles of
-    other processors within range + skin of its own, through periodic
-    faces too. A pair across a processor boundary is evaluated on both
-    sides, each keeping the force on its own particle (the two are
-    opposite to round-off). The halo's positions and velocities are sent
-    at every evaluation; its membership is rebuilt, with the neighbour
-    list, when a particle has moved more than skin/2 since the last build
-    or when particles changed processor (their order changed).
+    over its universe (pairUniverse.H): its own particles and the other
+    processors' within range + skin of its own and of those that may
+    become its own before the next build, through periodic faces too. A
+    pair across a processor boundary is evaluated on both sides, each
+    keeping the force on its own particle (the two are opposite to
+    round-off). The positions and velocities of the universe's particles
+    are sent at every evaluation, by whichever processor owns them; the
+    universe and the neighbour list over it are built again when a
+    particle has moved more than skin/2 since the last build, or when a
+    particle is own where it was not expected (injected, or come where
+    this processor had no particle near it). Particles changing processor
+    or the cloud's order do not rebuild them.
 
     Laws with a contact history (tangentialSpring): the motion tells the
     pair interaction when an evaluation is at a step's start state, when a
@@ -79,6 +83,7 @@ SourceFiles
 #include "particleUpdate.H"
 #include "contactHistoryIO.H"
 #include "pairHalo.H"
+#include "pairUniverse.H"
 #include <vector>
 
 namespace Foam
@@ -180,35 +185,48 @@ class pairInteraction
         //- In parallel: the other processors' particles this one needs
         autoPtr<pairHalo> halo_;
 
-        //- This processor's particles (the first nOwn_), then the halo's;
-        //  radius, mass and pair weight taken once per step
+        //- The particles the lists are over (slots), and which are own
+        pairUniverse universe_;
+
+        //- Per slot: state, force, and radius, mass, pair weight and id
+        //  taken once per step
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
-        label nOwn_;
 
-        //- The own particles' ids and positions at the last build of the
-        //  lists (halo and neighbour list)
-        std::vector<long> idBuilt_;
+        //- The own particles' radius, mass, pair weight and id, in cloud
+        //  order
+        label nOwn_;
+        std::vector<double> ownR_, ownM_, ownW_;
+        std::vector<long> ownId_;
+
+        //- The own particles' ids at the last step (unchanged: the slots
+        //  are)
+        std::vector<long> idLast_;
+
+        //- Positions of the slots at the last build
         std::vector<Eigen::Vector3d> xBuilt_;
 
-        //- Particles changed processor since the last build: move the
-        //  contact history at the next build
+        //- Particles changed processor: move the contact history
         bool moveContacts_;
 
+        //- Steps at whose start the own particles of a processor changed
+        //  (processor, order, number)
+        label nChanged_;
+
         //- Contacts sent to every processor so far (neither particle own
-        //  or in the halo where they were held)
+        //  or in the universe where they were held)
         label contactsEverywhere_;
 
-        //- What the halo receives (kept: no allocation per evaluation)
+        //- What the halo's migrant pass receives (kept between builds)
         std::vector<double> haloBuf_;
 
         //- Each law's own force of the last evaluation, when recorded
         bool recordLaws_;
         std::vector<std::vector<Eigen::Vector3d>> lawF_;
 
-        //- Rebuild the lists at the next evaluation (the particles may have
-        //  changed processor: their order changed)
+        //- Rebuild the lists at the next evaluation (an own particle is in
+        //  no slot that expected it)
         bool rebuild_;
 
         //- Wall time of the evaluations since the last takeTime() [s]
@@ -236,12 +254,9 @@ class pairInteraction
         //  build? (all processors)
         bool moved(const std::vector<emp::ParticleState>& s) const;
 
-        //- In parallel: the halo's radius, mass, weight and id after the
-        //  own particles'
-        void sendProperties();
-
-        //- The states s of the own particles and the halo's, into x_, v_
-        void sendStates(const std::vector<emp::ParticleState>& s);
+        //- Build the universe (halo passes in parallel) for the own
+        //  particles at s; collective
+        void buildUniverse(const std::vector<emp::ParticleState>& s);
 
         //- Move the contacts of the laws with a history to the processors
         //  of their particles (after particles changed processor)
@@ -305,7 +320,7 @@ public:
         //- Pair force on this processor's particle i, of the last evaluation
         const Eigen::Vector3d& force(const label i) const
         {
-            return F_[i];
+            return F_[universe_.slot(i)];
         }
 
         //- The laws' keywords (contact, friction, nearField), in
@@ -326,7 +341,7 @@ public:
         //  last evaluation while recordLaws is on
         const Eigen::Vector3d& lawForce(const label k, const label i) const
         {
-            return lawF_[k][i];
+            return lawF_[k][universe_.slot(i)];
         }
 
         //- Wall time of the evaluations since the last call [s]
@@ -340,8 +355,8 @@ public:
 
         void describe(Ostream& os) const;
 
-        //- Appended to the cloud's step summary in parallel: the halo's
-        //  sizes at its last build (nothing in a serial run)
+        //- Appended to the cloud's step summary: the number of builds of
+        //  the lists, in parallel the halo's sizes at its last build
         void info(Ostream& os) const;
 };
 

@@ -1,0 +1,204 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Class
+    Foam::pairUniverse
+
+Description
+    The particles a processor's pair lists are built over (doc/numerics.md
+    Sec. 9), kept from one build of the lists to the next while particles
+    change processor. A build fixes the universe: a slot for each of the
+    processor's own particles, then one for each halo particle (pairHalo.H)
+    of the second of two halo passes: the first gives the halo of the own
+    particles, the second everything within range + skin of those and of
+    the own ones (the anchors). Between builds a particle moves less than
+    skin/2, so an anchor that becomes this processor's own has all its
+    partners in the universe; an own particle in no anchor slot (injected,
+    or entering where this processor had no particle near it) asks for a
+    build.
+
+    Slots are keyed by particle id. Each slot knows its holders: the
+    processors whose universe has it (its owner at the build and those its
+    owner sent it to), sent with it at the build; whoever owns the particle
+    later sends its state there, so no processor needs to know where a
+    particle went. Per step (assign, exchangeProperties) each own particle
+    is matched to its slot and its radius, mass, weight and id sent to the
+    slot's other holders, which tells each processor the current owner of
+    every slot; a slot nobody sends is absent (the particle left the
+    domain). Per evaluation (exchangeStates) positions and velocities
+    follow the same plan. Serial: every slot is an own particle's.
+
+SourceFiles
+    pairUniverse.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pairUniverse_H
+#define pairUniverse_H
+
+#include "pairHalo.H"
+#include "particleUpdate.H"
+#include <unordered_map>
+#include <vector>
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class pairUniverse Declaration
+\*---------------------------------------------------------------------------*/
+
+class pairUniverse
+{
+public:
+
+    //- What a slot is this step; a pair is evaluated when both its
+    //  slots are present and one is own
+    enum role : char
+    {
+        absent = 0,
+        remote = 1,
+        own = 3
+    };
+
+    //- The per-slot properties the pair loop reads
+    struct slotData
+    {
+        std::vector<double>& R;
+        std::vector<double>& m;
+        std::vector<double>& w;
+        std::vector<long>& id;
+    };
+
+    //- The own particles' properties, in cloud order
+    struct ownData
+    {
+        const std::vector<double>& R;
+        const std::vector<double>& m;
+        const std::vector<double>& w;
+        const std::vector<long>& id;
+    };
+
+
+private:
+
+    // Private Data
+
+        std::unordered_map<long, int> slotOf_;
+
+        //- Processors whose universe holds each slot (compressed by row)
+        std::vector<label> holderStart_;
+        std::vector<label> holders_;
+
+        //- Slots an own particle may move into without a build
+        std::vector<char> anchor_;
+
+        std::vector<char> role_;
+
+        //- The owner of each slot this step (-1: absent)
+        std::vector<label> owner_;
+
+        //- Slot of each own particle, in cloud order
+        std::vector<int> ownSlot_;
+
+        //- Per processor: the own particles sent there, the slots received
+        List<std::vector<int>> sendTo_;
+        List<std::vector<int>> receiveInto_;
+
+        label nBuilds_;
+
+
+    // Private Member Functions
+
+        //- Send nComp doubles per particle along sendTo_, pack(i, p)
+        //  writing own particle i's; unpack(slot, p) for each received
+        template<class Pack, class Unpack>
+        void exchange
+        (
+            const label nComp,
+            const Pack& pack,
+            const Unpack& unpack
+        );
+
+        //- sendTo_ from the holders of the own particles' slots
+        void planSends();
+
+
+public:
+
+    pairUniverse();
+
+
+    // Member Functions
+
+        //- Build the universe over the own particles (own) and the halo's
+        //  last build (nullptr in serial); firstHop: the ids of the first
+        //  halo pass (anchors). Fills the slot data; collective
+        void build
+        (
+            const ownData& own,
+            const pairHalo* halo,
+            const std::vector<long>& firstHop,
+            const slotData& slots
+        );
+
+        //- Match the own particles (ids in cloud order) to their slots;
+        //  false when one is not in an anchor slot (a build is needed)
+        bool assign(const std::vector<long>& ids);
+
+        //- Send the own particles' properties to the other holders of
+        //  their slots, receive the others' (their owners); collective
+        void exchangeProperties(const ownData& own, const slotData& slots);
+
+        //- The states s of the own particles into their slots of x, v, and
+        //  the others' from their owners; collective
+        void exchangeStates
+        (
+            const std::vector<emp::ParticleState>& s,
+            std::vector<Eigen::Vector3d>& x,
+            std::vector<Eigen::Vector3d>& v
+        );
+
+        label size() const
+        {
+            return label(role_.size());
+        }
+
+        //- Slot of own particle i
+        int slot(const label i) const
+        {
+            return ownSlot_[i];
+        }
+
+        //- Slot of particle id, or -1
+        int find(const long id) const
+        {
+            const auto it = slotOf_.find(id);
+            return it == slotOf_.end() ? -1 : it->second;
+        }
+
+        const std::vector<char>& roles() const
+        {
+            return role_;
+        }
+
+        //- The processor owning the particle of slot k this step (-1:
+        //  absent)
+        label owner(const int k) const
+        {
+            return owner_[k];
+        }
+
+        label nBuilds() const
+        {
+            return nBuilds_;
+        }
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
