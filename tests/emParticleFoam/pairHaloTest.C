@@ -20,11 +20,12 @@ Description
     sends fewer halo particles than gathering every particle on every
     processor would, N (P - 1).
 
-    migrationKeepsLists: the same particles drifting at 5 m/s along x
+    migrationKeepsLists: the same particles drifting at 10 m/s along x
     (cyclic), skin 2 R: on 4 ranks decomposed (4 1 1) and at random,
-    particles change processor at most steps. The trajectories equal the
-    serial run's to 1e-10 and the pair lists are built as often as in the
-    serial run (after skin/2 of motion), not at each change of processor.
+    particles change processor at more than half the steps, with their
+    tangential-spring contacts. The trajectories equal the serial run's to
+    1e-10 and the pair lists are built as often as in the serial run
+    (after skin/2 of motion), not at each change of processor.
 
     shearedMeshEqualsBox: the same particles on a sheared block (x from
     0.5 y to 2 + 0.5 y, cyclic in x by the translation (2 0 0): the
@@ -400,7 +401,7 @@ TEST(pairHalo, migrationKeepsLists)
             cloudProperties
             (
                 "dynamic",
-                latticeParticles(5),
+                latticeParticles(10),
                 "walls { type rebound; e 1; }",
                 "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
             )
@@ -415,9 +416,9 @@ TEST(pairHalo, migrationKeepsLists)
     const auto a = trajectories(serial.dir(), dt);
     ASSERT_EQ(a.size(), 120u*21u);
     const auto serialBuilds = listBuilds(fileText(serial.dir()/"log.test"));
-    // 5 m/s for 0.2 s against skin/2 = 0.06: at least 16 builds
+    // 10 m/s for 0.2 s against skin/2 = 0.06: at least 33 builds
     std::cout << "    serial: " << serialBuilds.first << " builds\n";
-    EXPECT_GE(serialBuilds.first, 16);
+    EXPECT_GE(serialBuilds.first, 33);
 
     const std::vector<std::string> decompositions
     {

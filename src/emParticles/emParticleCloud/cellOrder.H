@@ -27,8 +27,8 @@ Description
     same steps as the continuous run, and gives the same results.
 
     A sort changes particle indices: whatever holds per-particle data by
-    list index across steps must rebuild it (the pair interaction compares
-    the particle ids of consecutive steps, pairInteraction.C).
+    list index across steps must find it again (the pair interaction
+    matches the particles to its slots by id, pairUniverse.H).
     The sort holds two copies of the particles for a moment (about 0.2 kB
     per particle).
 
