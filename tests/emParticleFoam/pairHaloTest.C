@@ -133,15 +133,19 @@ const std::string pairLaws =
     " nearField { basis mass; a1 0.025; beta1 2; a2 3.6e-4; beta2 4;"
     " cutoff 0.18; } }\n";
 
-} // End anonymous namespace
-
-
-TEST(pairHalo, haloEqualsSerial)
+//- The lattice scene's case files to endTime: the particles drifting
+//  along x, cyclic in x, rebounding walls, no fluid force, the given pair
+//  interactions
+std::map<std::string, std::pair<std::string, std::string>> latticeFiles
+(
+    const std::string& endTime,
+    const double drift,
+    const std::string& pairs
+)
 {
-    const double dt = 1e-3;
-    std::map<std::string, std::pair<std::string, std::string>> files
+    return
     {
-        {"system/controlDict", controlDictFile("0.4", "1e-3")},
+        {"system/controlDict", controlDictFile(endTime, "1e-3")},
         {"constant/transportProperties", {"dictionary",
             "nu 1e-2; rho 1000; flow prescribed;"}},
         {"0/U", {"volVectorField",
@@ -152,15 +156,24 @@ TEST(pairHalo, haloEqualsSerial)
             cloudProperties
             (
                 "dynamic",
-                latticeParticles(),
+                latticeParticles(drift),
                 "walls { type rebound; e 1; }",
                 "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
             )
           + "integration { phi 0.5; tolerance 1e-13; maxIterations 100; }\n"
             "forces {}\n"
             "trajectories { interval 10; }\n"
-          + pairLaws}}
+          + pairs}}
     };
+}
+
+} // End anonymous namespace
+
+
+TEST(pairHalo, haloEqualsSerial)
+{
+    const double dt = 1e-3;
+    auto files = latticeFiles("0.4", 0, pairLaws);
     testCase serial("haloSerial", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
         << fileText(serial.dir()/"log.test");
@@ -388,28 +401,10 @@ std::pair<long, long> listBuilds(const std::string& log)
 TEST(pairHalo, migrationKeepsLists)
 {
     const double dt = 1e-3;
-    std::map<std::string, std::pair<std::string, std::string>> files
-    {
-        {"system/controlDict", controlDictFile("0.2", "1e-3")},
-        {"constant/transportProperties", {"dictionary",
-            "nu 1e-2; rho 1000; flow prescribed;"}},
-        {"0/U", {"volVectorField",
-            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-            "boundaryField { left { type cyclic; } right { type cyclic; }"
-            " walls { type slip; } }"}},
-        {"constant/emCloudProperties", {"dictionary",
-            cloudProperties
-            (
-                "dynamic",
-                latticeParticles(10),
-                "walls { type rebound; e 1; }",
-                "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
-            )
-          + "integration { phi 0.5; tolerance 1e-13; maxIterations 100; }\n"
-            "forces {}\n"
-            "trajectories { interval 10; }\n"
-          + pairLaws.substr(0, pairLaws.rfind('}')) + " skin 2; }\n"}}
-    };
+    auto files = latticeFiles
+    (
+        "0.2", 10, pairLaws.substr(0, pairLaws.rfind('}')) + " skin 2; }\n"
+    );
     testCase serial("migrateSerial", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
         << fileText(serial.dir()/"log.test");
