@@ -198,12 +198,6 @@ public:
             return haloProc_.size();
         }
 
-        //- The processor halo particle k came from
-        label from(const label k) const
-        {
-            return haloProc_[k];
-        }
-
         //- Number of builds so far
         label nBuilds() const
         {

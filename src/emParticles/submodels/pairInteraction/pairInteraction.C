@@ -14,7 +14,6 @@
 #include "UOPstream.H"
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -519,7 +518,8 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
     // their slots; the lists are built again only when an own particle
     // has none it was expected in (pairUniverse.H)
     const bool changed = ownId_ != idLast_;
-    bool fits = universe_.nBuilds() > 0 && (!changed || universe_.assign(ownId_));
+    bool fits =
+        universe_.nBuilds() > 0 && (!changed || universe_.assign(ownId_));
     const bool anyChanged = returnReduce(changed, orOp<bool>());
     fits = returnReduce(fits, andOp<bool>());
     idLast_ = ownId_;

@@ -196,7 +196,10 @@ void Foam::pairUniverse::build
         labelList bytes;
         bufs.finishedSends(bytes);
 
-        const std::unordered_set<long> anchors(firstHop.begin(), firstHop.end());
+        const std::unordered_set<long> anchors
+        (
+            firstHop.begin(), firstHop.end()
+        );
         for (label q = 0; q < nProcs; ++q)
         {
             if (q == me || !bytes[q])
