@@ -44,6 +44,22 @@ Description
     particle (see neighbourSearch.H) it grows by 1.4-1.8 from N = 1e3 to
     1e6; listed in the row of the earlier particle, by 2.3-3.
 
+    Cloud mode, for the scale benchmark (benchmarks/scale/run): the cost of
+    the same work on a given cloud, to compare the solver's pair phase with
+
+        neighbourSearchBenchmark -positions FILE -radius R -skin S
+            -box "x0 y0 z0 x1 y1 z1" [-Kp 0.01] [-pp 2]
+
+    FILE: one "position (x y z)" per particle (emPlaceParticles' output
+    includeFile), all of radius R, in a box periodic in every direction,
+    the overlap contact law alone (range 2 R, skin S). With -repeat K it
+    only builds the list and runs K checks and evaluations, untimed, for
+    an instruction count (valgrind --tool=callgrind: the difference of two
+    K). Otherwise it prints one line of
+    N, build, eval (data in cell order), evalGiven (data in the file's
+    order), check and the listed and interacting pairs per particle, the
+    times in us per particle as above.
+
     Times are processor time (std::clock: the time this one thread ran)
     and means over many calls, or over whole runs: each is the least of 5
     means over batches of at least 0.1 s (of 2 or more runs for step).
@@ -58,7 +74,12 @@ Description
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -407,11 +428,139 @@ Result measure(const int n, const double bandwidth)
     return r;
 }
 
+
+//- The centres of a file of "position (x y z)" entries
+vectorList readPositions(const char* file)
+{
+    std::ifstream is(file);
+    if (!is)
+    {
+        std::fprintf(stderr, "cannot read %s\n", file);
+        std::exit(1);
+    }
+    vectorList x;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        const std::size_t at = line.find("position");
+        const std::size_t open = line.find('(', at);
+        if (at == std::string::npos || open == std::string::npos)
+        {
+            continue;
+        }
+        std::istringstream in(line.substr(open + 1));
+        Eigen::Vector3d p;
+        if (in >> p[0] >> p[1] >> p[2])
+        {
+            x.push_back(p);
+        }
+    }
+    return x;
+}
+
+
+//- Cloud mode: the costs of one line on the given particles
+int cloud(int argc, char* argv[])
+{
+    const char* file = nullptr;
+    double radius = 0, skin = 0, Kp = 0.01, pp = 2;
+    long repeat = -1;
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int a = 1; a + 1 < argc; a += 2)
+    {
+        const std::string key(argv[a]);
+        if (key == "-positions") file = argv[a + 1];
+        else if (key == "-radius") radius = std::atof(argv[a + 1]);
+        else if (key == "-skin") skin = std::atof(argv[a + 1]);
+        else if (key == "-Kp") Kp = std::atof(argv[a + 1]);
+        else if (key == "-pp") pp = std::atof(argv[a + 1]);
+        else if (key == "-repeat") repeat = std::atol(argv[a + 1]);
+        else if (key == "-box")
+        {
+            std::istringstream in(argv[a + 1]);
+            in >> lo[0] >> lo[1] >> lo[2] >> hi[0] >> hi[1] >> hi[2];
+        }
+        else
+        {
+            std::fprintf(stderr, "unknown option %s\n", argv[a]);
+            return 1;
+        }
+    }
+    Particles p;
+    p.x = readPositions(file);
+    const int n = int(p.x.size());
+    if (n == 0 || radius <= 0 || hi[0] <= lo[0])
+    {
+        std::fprintf(stderr, "need -positions, -radius > 0 and -box\n");
+        return 1;
+    }
+    p.v.assign(n, Eigen::Vector3d::Zero());
+    p.R.assign(n, radius);
+    p.s.assign(n, 1);
+
+    emp::PairForceCoeffs c = coeffs();
+    c.overlap = {Kp, pp};
+    c.withFriction = false;
+    c.withNearField = false;
+    const emp::Box box
+    (
+        {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}, {{true, true, true}}
+    );
+    emp::NeighbourSearch search(box, emp::interactionRange(radius, c), skin);
+    search.build(p.x);
+    if (repeat >= 0)
+    {
+        // For instruction counts (valgrind): K checks and evaluations in
+        // cell order, untimed; the difference of two K over their
+        // difference is the cost of one
+        p.x = search.inCellOrder(p.x);
+        p.v = search.inCellOrder(p.v);
+        p.R = search.inCellOrder(p.R);
+        p.s = search.inCellOrder(p.s);
+        search.build(p.x);
+        vectorList F(p.x.size());
+        for (long k = 0; k < repeat; ++k)
+        {
+            search.update(p.x);
+            evaluate(search, p, c, F);
+        }
+        std::printf("%d particles, %ld evaluations, F[0] %g\n", n, repeat, F[0][0]);
+        return 0;
+    }
+    const double evalGiven = evaluationTime(search, p, c);
+    p.x = search.inCellOrder(p.x);
+    p.v = search.inCellOrder(p.v);
+    p.R = search.inCellOrder(p.R);
+    p.s = search.inCellOrder(p.s);
+    const double build = secondsPerCall([&]() { search.build(p.x); });
+    const double eval = evaluationTime(search, p, c);
+    const double check = secondsPerCall([&]() { search.update(p.x); });
+    long interacting = 0;
+    search.forEachPair
+    (
+        p.x, [&](int, int, const Eigen::Vector3d&) { ++interacting; }
+    );
+    std::printf
+    (
+        "%8s %7s %7s %9s %7s %7s %7s\n"
+        "%8d %7.4f %7.4f %9.4f %7.4f %7.3f %7.3f\n",
+        "N", "build", "eval", "evalGiven", "check", "pairs", "inter",
+        n, 1e6*build/n, 1e6*eval/n, 1e6*evalGiven/n, 1e6*check/n,
+        double(search.nPairs())/n, double(interacting)/n
+    );
+    return 0;
+}
+
 } // End anonymous namespace
 
 
-int main()
+int main(int argc, char* argv[])
 {
+    if (argc > 1)
+    {
+        return cloud(argc, argv);
+    }
+
     const double bandwidth = triadBandwidth();
     std::printf
     (

@@ -425,6 +425,7 @@ Foam::pairInteraction::pairInteraction
     lawF_(),
     rebuild_(true),
     time_(0),
+    nEvaluations_(0),
     historyIO_()
 {
     readLaws(dict);
@@ -555,6 +556,7 @@ void Foam::pairInteraction::evaluate
 )
 {
     const scopedTimer timer(time_);
+    ++nEvaluations_;
 
     bool build = rebuild_;
     if (halo_.valid() && !build)
@@ -710,6 +712,8 @@ void Foam::pairInteraction::describe(Ostream& os) const
 
 void Foam::pairInteraction::info(Ostream& os) const
 {
+    os  << ", pair evaluations " << nEvaluations_ << " (list builds "
+        << search_->nBuilds() << ")";
     if (!halo_.valid())
     {
         return;

@@ -214,6 +214,9 @@ class pairInteraction
         //- Wall time of the evaluations since the last takeTime() [s]
         double time_;
 
+        //- Evaluations so far (each a pass over the pairs)
+        label nEvaluations_;
+
         //- Writes the laws' contact history with every write time (only
         //  when a law has one)
         autoPtr<contactHistoryIO> historyIO_;
@@ -340,8 +343,15 @@ public:
 
         void describe(Ostream& os) const;
 
-        //- Appended to the cloud's step summary in parallel: the halo's
-        //  sizes at its last build (nothing in a serial run)
+        //- Evaluations so far
+        label nEvaluations() const
+        {
+            return nEvaluations_;
+        }
+
+        //- Appended to the cloud's step summary: the evaluations and
+        //  builds of the neighbour list so far; in parallel the halo's
+        //  sizes at its last build
         void info(Ostream& os) const;
 };
 
