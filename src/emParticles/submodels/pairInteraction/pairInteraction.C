@@ -411,6 +411,7 @@ Foam::pairInteraction::pairInteraction
 :
     laws_(),
     lawNames_(),
+    weighted_(),
     search_(),
     periodic_(false, false, false),
     period_(Zero),
@@ -429,6 +430,13 @@ Foam::pairInteraction::pairInteraction
     historyIO_()
 {
     readLaws(dict);
+    forAll(laws_, k)
+    {
+        if (laws_[k].weighted())
+        {
+            weighted_.append(k);
+        }
+    }
 
     bool withHistory = false;
     for (const pairLaw& law : laws_)
@@ -504,23 +512,26 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
-    // Radius, mass and pair weight: fixed over the step
+    // Radius, mass and pair weight: fixed over the step. The weight is
+    // the product of the weighted laws' factors (the others' are 1)
     nOwn_ = particles.size();
-    R_.clear();
-    m_.clear();
-    w_.clear();
-    id_.clear();
+    R_.resize(nOwn_);
+    m_.resize(nOwn_);
+    w_.resize(nOwn_);
+    id_.resize(nOwn_);
+    label i = 0;
     for (const emParticle& p : particles)
     {
         scalar wp = 1;
-        for (const pairLaw& law : laws_)
+        for (const label k : weighted_)
         {
-            wp *= law.weight(p.R(), p.mass(), p.Q(), p.c());
+            wp *= laws_[k].weight(p.R(), p.mass(), p.Q(), p.c());
         }
-        R_.push_back(p.R());
-        m_.push_back(p.mass());
-        w_.push_back(wp);
-        id_.push_back(p.id());
+        R_[i] = p.R();
+        m_[i] = p.mass();
+        w_[i] = wp;
+        id_[i] = p.id();
+        ++i;
     }
 
     // The same particles in the same order on every processor keep the
@@ -623,10 +634,18 @@ void Foam::pairInteraction::evaluate
     }
     const pairLawSum all{v_, R_, m_, w_, id_, laws_};
     const int nOwn = int(nOwn_);
-    search_->forEachPair
-    (
-        x_, ownPairForceSum<pairLawSum>{all, F_, nOwn}
-    );
+    if (halo_.valid())
+    {
+        search_->forEachPair
+        (
+            x_, ownPairForceSum<pairLawSum>{all, F_, nOwn}
+        );
+    }
+    else
+    {
+        // Every particle own: the kernel's sum, without the halo tests
+        search_->accumulatePairForces(x_, all, F_);
+    }
     if (recordLaws_)
     {
         lawF_.resize(laws_.size());

@@ -170,6 +170,9 @@ class pairInteraction
         //- Their keywords in the pairInteractions dictionary
         wordList lawNames_;
 
+        //- The laws with a pair weight (pairLaw::weighted), in order
+        labelList weighted_;
+
         autoPtr<emp::NeighbourSearch> search_;
 
         Vector<bool> periodic_;

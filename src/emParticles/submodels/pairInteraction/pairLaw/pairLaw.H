@@ -115,6 +115,12 @@ public:
             return 1;
         }
 
+        //- Has this law a weight (weight() not always 1)?
+        virtual bool weighted() const
+        {
+            return false;
+        }
+
         //- The particle sub-step h (laws that depend on it: friction)
         virtual void setSubStep(const scalar h)
         {}

@@ -79,6 +79,11 @@ public:
         return emp::nearFieldStrength(basis_, R, m, Q, c);
     }
 
+    virtual bool weighted() const
+    {
+        return true;
+    }
+
     virtual void describe(Ostream& os) const;
 };
 
