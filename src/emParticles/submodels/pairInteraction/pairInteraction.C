@@ -393,6 +393,7 @@ Foam::pairInteraction::pairInteraction
 :
     laws_(),
     lawNames_(),
+    weighted_(),
     search_(),
     periodic_(false, false, false),
     period_(Zero),
@@ -409,9 +410,17 @@ Foam::pairInteraction::pairInteraction
     lawF_(),
     rebuild_(true),
     time_(0),
+    nEvaluations_(0),
     historyIO_()
 {
     readLaws(dict);
+    forAll(laws_, k)
+    {
+        if (laws_[k].weighted())
+        {
+            weighted_.append(k);
+        }
+    }
 
     bool withHistory = false;
     for (const pairLaw& law : laws_)
@@ -495,23 +504,26 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
-    // Radius, mass and pair weight: fixed over the step
+    // Radius, mass and pair weight: fixed over the step. The weight is
+    // the product of the weighted laws' factors (the others' are 1)
     nOwn_ = particles.size();
-    ownR_.clear();
-    ownM_.clear();
-    ownW_.clear();
-    ownId_.clear();
+    ownR_.resize(nOwn_);
+    ownM_.resize(nOwn_);
+    ownW_.resize(nOwn_);
+    ownId_.resize(nOwn_);
+    label i = 0;
     for (const emParticle& p : particles)
     {
         scalar wp = 1;
-        for (const pairLaw& law : laws_)
+        for (const label k : weighted_)
         {
-            wp *= law.weight(p.R(), p.mass(), p.Q(), p.c());
+            wp *= laws_[k].weight(p.R(), p.mass(), p.Q(), p.c());
         }
-        ownR_.push_back(p.R());
-        ownM_.push_back(p.mass());
-        ownW_.push_back(wp);
-        ownId_.push_back(p.id());
+        ownR_[i] = p.R();
+        ownM_[i] = p.mass();
+        ownW_[i] = wp;
+        ownId_[i] = p.id();
+        ++i;
     }
 
     // Particles changed processor or order, were added or removed: find
@@ -560,6 +572,7 @@ void Foam::pairInteraction::evaluate
 )
 {
     const scopedTimer timer(time_);
+    ++nEvaluations_;
 
     const bool build = rebuild_ || moved(s);
     if (build)
@@ -691,8 +704,9 @@ void Foam::pairInteraction::describe(Ostream& os) const
 
 void Foam::pairInteraction::info(Ostream& os) const
 {
-    os  << ", pair lists: " << universe_.nBuilds() << " builds, own"
-        << " particles changed at " << nChanged_ << " steps";
+    os  << ", pair evaluations " << nEvaluations_ << " (list builds "
+        << search_->nBuilds() << "), pair lists: " << universe_.nBuilds()
+        << " builds, own particles changed at " << nChanged_ << " steps";
     if (!halo_.valid())
     {
         return;

@@ -175,6 +175,9 @@ class pairInteraction
         //- Their keywords in the pairInteractions dictionary
         wordList lawNames_;
 
+        //- The laws with a pair weight (pairLaw::weighted), in order
+        labelList weighted_;
+
         autoPtr<emp::NeighbourSearch> search_;
 
         Vector<bool> periodic_;
@@ -231,6 +234,9 @@ class pairInteraction
 
         //- Wall time of the evaluations since the last takeTime() [s]
         double time_;
+
+        //- Evaluations so far (each a pass over the pairs)
+        label nEvaluations_;
 
         //- Writes the laws' contact history with every write time (only
         //  when a law has one)
@@ -355,8 +361,15 @@ public:
 
         void describe(Ostream& os) const;
 
-        //- Appended to the cloud's step summary: the number of builds of
-        //  the lists, in parallel the halo's sizes at its last build
+        //- Evaluations so far
+        label nEvaluations() const
+        {
+            return nEvaluations_;
+        }
+
+        //- Appended to the cloud's step summary: the evaluations and
+        //  builds of the neighbour list so far; in parallel the halo's
+        //  sizes at its last build
         void info(Ostream& os) const;
 };
 
