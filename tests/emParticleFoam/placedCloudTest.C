@@ -91,6 +91,29 @@ std::map<std::string, std::pair<std::string, std::string>> files
     };
 }
 
+//- The time series of two runs agree to round-off of the processor
+//  transfer (relative 1e-12)
+void expectSameTimeSeries
+(
+    const Foam::fileName& one,
+    const Foam::fileName& other
+)
+{
+    const auto a = timeSeries(one);
+    const auto b = timeSeries(other);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a[i].size(), b[i].size());
+        for (std::size_t j = 0; j < a[i].size(); ++j)
+        {
+            EXPECT_NEAR(a[i][j], b[i][j], 1e-12*(1 + std::abs(a[i][j])))
+                << "row " << i << ", column " << j;
+        }
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -249,19 +272,7 @@ TEST(placedCloud, decomposedCloudRunsAsSerial)
     EXPECT_NE(fileText(parallel.dir()/"log.test")
         .find("read the initial cloud of 40 particles"), std::string::npos);
 
-    const auto a = timeSeries(serial.dir());
-    const auto b = timeSeries(parallel.dir());
-    ASSERT_EQ(a.size(), b.size());
-    ASSERT_FALSE(a.empty());
-    for (std::size_t i = 0; i < a.size(); ++i)
-    {
-        ASSERT_EQ(a[i].size(), b[i].size());
-        for (std::size_t j = 0; j < a[i].size(); ++j)
-        {
-            EXPECT_NEAR(a[i][j], b[i][j], 1e-12*(1 + std::abs(a[i][j])))
-                << "row " << i << ", column " << j;
-        }
-    }
+    expectSameTimeSeries(serial.dir(), parallel.dir());
 }
 
 
@@ -305,19 +316,7 @@ TEST(placedCloud, parallelPlacementPlacesTheSerialParticles)
             std::string::npos) << proc;
     }
 
-    const auto a = timeSeries(serial.dir());
-    const auto b = timeSeries(parallel.dir());
-    ASSERT_EQ(a.size(), b.size());
-    ASSERT_FALSE(a.empty());
-    for (std::size_t i = 0; i < a.size(); ++i)
-    {
-        ASSERT_EQ(a[i].size(), b[i].size());
-        for (std::size_t j = 0; j < a[i].size(); ++j)
-        {
-            EXPECT_NEAR(a[i][j], b[i][j], 1e-12*(1 + std::abs(a[i][j])))
-                << "row " << i << ", column " << j;
-        }
-    }
+    expectSameTimeSeries(serial.dir(), parallel.dir());
 
     // includeFile in parallel: refused, nothing written
     testCase list("placedByParallelList", files("includeFile"));
