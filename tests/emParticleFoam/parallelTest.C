@@ -215,20 +215,21 @@ TEST(parallel, tangentialSpringHistoryEqualsSerial)
 // leave through plain x1 and x2 patches and re-enter at the opposite face,
 // often on the other processor of a 2 x 2 decomposition. Their
 // trajectories (every 10 steps, by id) must equal the serial run's to 1e-9.
-TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
+namespace
 {
-    const std::string blockMesh =
-        "scale 1;\n"
-        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
-        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
-        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) simpleGrading (1 1 1));\n"
-        "boundary (\n"
-        " xMin { type patch; faces ((0 4 7 3)); }\n"
-        " xMax { type patch; faces ((1 2 6 5)); }\n"
-        " yMin { type patch; faces ((0 1 5 4)); }\n"
-        " yMax { type patch; faces ((3 7 6 2)); }\n"
-        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
-        ");\n";
+
+//- Four charged particles gyrate through re-insertion pairs (x and y) and
+//  rebound from walls (z) in the box of 'blockMesh'; 4 ranks (2 2 1) must
+//  equal the serial run (trajectory rows every 10 steps to 1e-9), and the
+//  log must say how a leaving particle finds its cell ('faces')
+void expectReinsertionEqualsSerial
+(
+    const std::string& name,
+    const std::string& blockMesh,
+    const std::string& faces
+)
+{
+    const auto npos = std::string::npos;
     const std::string fixedU =
         "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
         "boundaryField { \".*\" { type fixedValue; value uniform (0 0 0); } }";
@@ -272,8 +273,8 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
             " walls { type rebound; e 1; }\n"
             "}\n"}}
     };
-    testCase serial("reinsertSerial", files);
-    testCase parallel("reinsertRanks", files);
+    testCase serial(name + "Serial", files);
+    testCase parallel(name + "Ranks", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
         << fileText(serial.dir()/"log.test");
     ASSERT_EQ
@@ -281,7 +282,6 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
         runParallel(parallel.dir(), 4),
         0
     ) << fileText(parallel.dir()/"log.test");
-
     // Rows every 10 steps of 0.01 s, keyed by (step, id)
     const auto a = trajectories(serial.dir(), 0.01);
     const auto b = trajectories(parallel.dir(), 0.01);
@@ -298,12 +298,77 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
             worst = std::max(worst, std::abs(row.second[c] - it->second[c]));
         }
     }
-    const std::string log = fileText(serial.dir()/"log.test");
-    std::cout << "    serial vs 4 ranks with re-insertion: largest difference "
-        << worst << '\n';
+    std::cout << "    serial vs 4 ranks with re-insertion (" << faces
+        << "): largest difference " << worst << '\n';
     EXPECT_LT(worst, 1e-9);
+
     // Particles did leave and re-enter
-    EXPECT_EQ(log.find(" 0 re-inserted"), std::string::npos) << log;
+    EXPECT_EQ
+    (
+        fileText(serial.dir()/"log.test").find(" 0 re-inserted"), npos
+    );
+    for (const testCase* c : {&serial, &parallel})
+    {
+        const std::string log = fileText(c->dir()/"log.test");
+        EXPECT_NE(log.find("re-insertion xMin <-> xMax: " + faces), npos)
+            << log;
+        EXPECT_NE(log.find("re-insertion yMin <-> yMax: " + faces), npos)
+            << log;
+    }
+}
+
+} // End anonymous namespace
+
+
+// The 10 x 6 x 5 box: the re-insertion patches' faces match, and a
+// particle leaving through xMin on processor 0 enters the cell behind the
+// image face on processor 1 without a search
+TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
+{
+    expectReinsertionEqualsSerial
+    (
+        "reinsert",
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) simpleGrading (1 1 1));\n"
+        "boundary (\n"
+        " xMin { type patch; faces ((0 4 7 3)); }\n"
+        " xMax { type patch; faces ((1 2 6 5)); }\n"
+        " yMin { type patch; faces ((0 1 5 4)); }\n"
+        " yMax { type patch; faces ((3 7 6 2)); }\n"
+        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
+        ");\n"
+        ,
+        "faces matched"
+    );
+}
+
+
+// The same box graded differently along y at x = 0 and x = 2, so that no
+// xMin face matches an xMax face (nor a yMin face a yMax face, graded along
+// x the other way): each processor searches its cell octree and the lowest
+// holder takes the particle, which must still equal the serial run
+TEST(parallel, reinsertWithoutMatchingFacesEqualsSerial)
+{
+    expectReinsertionEqualsSerial
+    (
+        "reinsertGraded",
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5)"
+        " edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1));\n"
+        "boundary (\n"
+        " xMin { type patch; faces ((0 4 7 3)); }\n"
+        " xMax { type patch; faces ((1 2 6 5)); }\n"
+        " yMin { type patch; faces ((0 1 5 4)); }\n"
+        " yMax { type patch; faces ((3 7 6 2)); }\n"
+        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
+        ");\n"
+        ,
+        "faces do not match"
+    );
 }
 
 

@@ -16,7 +16,11 @@ namespace
 {
 
 //- For each pending particle: the cell holding its new position on this
-//  processor (-1: none), and the lowest processor that holds it
+//  processor (-1: none), and the processor that holds it. A particle that
+//  left through a face with a matching image (particlePatchInteraction's
+//  imageCells) goes to the cell behind the image face, as in a serial run;
+//  the others are searched for in every processor's cell octree, and the
+//  lowest processor that holds the position takes the particle
 void findOwners
 (
     const Foam::fvMesh& mesh,
@@ -28,13 +32,26 @@ void findOwners
     using namespace Foam;
     cells.setSize(all.size());
     owner.setSize(all.size());
+    bool searched = false;
     forAll(all, k)
     {
+        if (all[k].proc >= 0)
+        {
+            owner[k] = all[k].proc;
+            cells[k] = owner[k] == Pstream::myProcNo() ? all[k].cell : -1;
+            continue;
+        }
+        searched = true;
         cells[k] = mesh.cellTree().findInside(all[k].x);
         owner[k] = cells[k] >= 0 ? Pstream::myProcNo() : Pstream::nProcs();
     }
-    Pstream::listCombineGather(owner, minEqOp<label>());
-    Pstream::listCombineScatter(owner);
+
+    // 'all' is the same list on every processor: all take this branch
+    if (searched)
+    {
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+    }
     forAll(all, k)
     {
         if (owner[k] == Pstream::nProcs())

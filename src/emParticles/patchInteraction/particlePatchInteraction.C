@@ -6,6 +6,7 @@
 
 #include "particlePatchInteraction.H"
 #include "matchPoints.H"
+#include "gatherAll.H"
 #include "emParticle.H"
 #include "checkedRead.H"
 #include "coupledPolyPatch.H"
@@ -247,12 +248,16 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
     {
         // The new position may lie on another processor: the particle is
         // handed over after the move (parallelReinsertion.H)
+        const labelList& cells = imageCells_[patchi];
+        const label facei = p.face() - mesh_.boundaryMesh()[patchi].start();
         pending_.append
         ({
             p.position() + translation_[patchi] + nudge_*normal_[patchi],
             p.U(), p.Ustep(),
             {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
-            p.id(), 1 - p.stepFraction()
+            p.id(), 1 - p.stepFraction(),
+            cells.size() ? imageProcs_[patchi][facei] : -1,
+            cells.size() ? cells[facei] : -1
         });
         return false;
     }
@@ -407,8 +412,13 @@ Foam::particlePatchInteraction::particlePatchInteraction
     }
 
     // Each reinsert face's image on the neighbour patch, matched by face
-    // centres (to a tenth of the face's size; O(F log F))
+    // centres (to a tenth of the face's size; O(F log F)) against the
+    // neighbour patch's faces on all processors: in parallel a particle
+    // re-inserted through a face is handed to the processor behind the
+    // image face (parallelReinsertion.C), with no search of the cells
     imageCells_.setSize(pbm.size());
+    imageProcs_.setSize(pbm.size());
+    bool allMatched = true;
     forAll(pbm, patchi)
     {
         const label nbri = neighbour_[patchi];
@@ -418,26 +428,44 @@ Foam::particlePatchInteraction::particlePatchInteraction
         }
         const polyPatch& pp = pbm[patchi];
         const polyPatch& np = pbm[nbri];
+        label offset;
+        const pointField centres(allGather(np.faceCentres(), offset));
+        const labelList cells(allGather(np.faceCells(), offset));
+        const labelList procs
+        (
+            allGather(labelList(np.size(), Pstream::myProcNo()), offset)
+        );
         const pointField images(pp.faceCentres() + translation_[patchi]);
         const scalarField tol(0.1*sqrt(mag(pp.faceAreas())));
         labelList toNbr;
-        if
-        (
-            pp.size() == np.size()
-         && matchPoints(images, np.faceCentres(), tol, false, toNbr)
-        )
+        bool matched =
+            returnReduce(pp.size(), sumOp<label>()) == centres.size()
+         && matchPoints(images, centres, tol, false, toNbr);
+        reduce(matched, andOp<bool>());
+        if (matched)
         {
-            imageCells_[patchi] = labelList(UIndirectList<label>
-            (
-                np.faceCells(), toNbr
-            ));
+            imageCells_[patchi] = labelList(UIndirectList<label>(cells, toNbr));
+            imageProcs_[patchi] = labelList(UIndirectList<label>(procs, toNbr));
+        }
+        allMatched = allMatched && matched;
+        if (patchi < nbri)
+        {
+            Info<< "Patch interaction: re-insertion " << pp.name() << " <-> "
+                << np.name()
+                << (
+                       matched
+                     ? ": faces matched (a leaving particle enters the cell"
+                       " behind the image face)"
+                     : ": faces do not match (the cell is searched in the"
+                       " mesh's cell octree)"
+                   ) << nl;
         }
     }
 
-    // In parallel a re-inserted particle is searched for on every
-    // processor (parallelReinsertion.C): the cell octree is built now, in
-    // the set-up, rather than in the first step that re-inserts
-    if (Pstream::parRun() && max(neighbour_) >= 0)
+    // Without matching faces a re-inserted particle is searched for on
+    // every processor: the cell octree is built now, in the set-up, rather
+    // than in the first step that re-inserts
+    if (Pstream::parRun() && !allMatched)
     {
         (void)mesh_.cellTree();
     }

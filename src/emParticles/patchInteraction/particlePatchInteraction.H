@@ -109,6 +109,12 @@ public:
 
         //- Fraction of the step still to be tracked
         scalar remaining;
+
+        //- The processor and its cell behind the matching face of the
+        //  neighbour patch, where the particle re-enters; -1 for both
+        //  when the faces do not match (the cell octrees search then)
+        label proc;
+        label cell;
     };
 
     static const Enum<interactionType> interactionTypeNames;
@@ -153,9 +159,12 @@ private:
 
         //- Per reinsert patch face: the cell behind the matching face of
         //  the neighbour patch, where a particle leaving through that face
-        //  re-enters (the search starts there: no octree of the cells).
-        //  Empty for a patch whose faces the neighbour's do not match
+        //  re-enters (the search starts there: no octree of the cells),
+        //  and the processor holding that cell (in parallel the two
+        //  patches' faces are matched over all processors). Empty for a
+        //  patch whose faces the neighbour's do not match
         List<labelList> imageCells_;
+        List<labelList> imageProcs_;
 
         //- Particles re-inserted since the start of the run
         label nReinserted_;
@@ -283,7 +292,8 @@ inline bool operator==
      && a.props.R == b.props.R && a.props.rho == b.props.rho
      && a.props.Q == b.props.Q && a.props.gamma == b.props.gamma
      && a.props.c == b.props.c && a.id == b.id
-     && a.remaining == b.remaining;
+     && a.remaining == b.remaining && a.proc == b.proc
+     && a.cell == b.cell;
 }
 
 
@@ -305,7 +315,7 @@ inline Ostream& operator<<
 {
     return os << q.x << token::SPACE << q.U << token::SPACE << q.Ustep
         << token::SPACE << q.props << token::SPACE << q.id << token::SPACE
-        << q.remaining;
+        << q.remaining << token::SPACE << q.proc << token::SPACE << q.cell;
 }
 
 
@@ -315,7 +325,9 @@ inline Istream& operator>>
     particlePatchInteraction::pendingParticle& q
 )
 {
-    return is >> q.x >> q.U >> q.Ustep >> q.props >> q.id >> q.remaining;
+    return
+        is >> q.x >> q.U >> q.Ustep >> q.props >> q.id >> q.remaining
+           >> q.proc >> q.cell;
 }
 
 } // End namespace Foam
