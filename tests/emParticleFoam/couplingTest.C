@@ -282,15 +282,10 @@ TEST(coupling, terminalVelocityInStillFluid)
         testCase tc
         (
             "terminal" + lc.law,
-            {
+            withStillFluid
+            ({
                 {"system/controlDict", controlDictFile
                     (std::to_string(lc.endTime), std::to_string(lc.dt))},
-                {"constant/transportProperties", {"dictionary",
-                    "nu 1e-2; rho 1000; flow prescribed;"}},
-                {"0/U", {"volVectorField",
-                    "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                    "boundaryField { left { type cyclic; } right { type cyclic; }"
-                    " walls { type slip; } }"}},
                 {"constant/emCloudProperties", {"dictionary",
                     "motion dynamic;\n"
                     "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
@@ -302,7 +297,7 @@ TEST(coupling, terminalVelocityInStillFluid)
                     " species 1;\n"
                     " particles ( { position (1 0.5 0.5); U (0 0 0); } ); }\n"
                     "patchInteraction { walls { type rebound; e 1; } }\n"}}
-            }
+            })
         );
         foamCase c(tc.dir());
         Foam::emParticleCloud cloud(c.fluid);

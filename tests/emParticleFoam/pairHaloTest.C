@@ -143,15 +143,9 @@ std::map<std::string, std::pair<std::string, std::string>> latticeFiles
     const std::string& pairs
 )
 {
-    return
-    {
+    return withStillFluid
+    ({
         {"system/controlDict", controlDictFile(endTime, "1e-3")},
-        {"constant/transportProperties", {"dictionary",
-            "nu 1e-2; rho 1000; flow prescribed;"}},
-        {"0/U", {"volVectorField",
-            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-            "boundaryField { left { type cyclic; } right { type cyclic; }"
-            " walls { type slip; } }"}},
         {"constant/emCloudProperties", {"dictionary",
             cloudProperties
             (
@@ -164,7 +158,7 @@ std::map<std::string, std::pair<std::string, std::string>> latticeFiles
             "forces {}\n"
             "trajectories { interval 10; }\n"
           + pairs}}
-    };
+    });
 }
 
 } // End anonymous namespace
@@ -302,18 +296,12 @@ TEST(pairHalo, shearedMeshEqualsBox)
     };
     const auto files = [&](const bool onSheared)
     {
-        return std::map<std::string, std::pair<std::string, std::string>>
-        {
+        return withStillFluid
+        ({
             {"system/controlDict", controlDictFile("0.5", "1e-3")},
             {"system/decomposeParDict", {"dictionary",
                 "numberOfSubdomains 2; method simple;"
                 " simpleCoeffs { n (2 1 1); delta 0.001; }"}},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000; flow prescribed;"}},
-            {"0/U", {"volVectorField",
-                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);"
-                "\nboundaryField { left { type cyclic; } right { type cyclic; }"
-                " walls { type slip; } }"}},
             {"constant/emCloudProperties", {"dictionary",
                 cloudProperties
                 (
@@ -327,7 +315,7 @@ TEST(pairHalo, shearedMeshEqualsBox)
                 "forces {}\n"
                 "trajectories { interval 10; }\n"
               + pairLaws}}
-        };
+        });
     };
     testCase box("shearBox", files(false));
     auto shearedFiles = files(true);

@@ -25,8 +25,8 @@ using namespace emptest;
 
 TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 {
-    const std::map<std::string, std::pair<std::string, std::string>> files
-    {
+    const auto files = withStillFluid
+    ({
         {"system/controlDict", {"dictionary",
             "application emParticleFoam; startFrom startTime; startTime 0;\n"
             "stopAt endTime; endTime 1.5; deltaT 1e-3;\n"
@@ -36,12 +36,6 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
         {"system/decomposeParDict", {"dictionary",
             "numberOfSubdomains 2; method simple;\n"
             "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
-        {"constant/transportProperties", {"dictionary",
-            "nu 1e-2; rho 1000; flow prescribed;"}},
-        {"0/U", {"volVectorField",
-            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-            "boundaryField { left { type cyclic; } right { type cyclic; }"
-            " walls { type slip; } }"}},
         {"constant/emCloudProperties", {"dictionary",
             cloudProperties
             (
@@ -56,7 +50,7 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
             "forces {}\n"
             "pairInteractions { contact { model overlap; Kp 1e6; pp 1; }"
             " friction { Kf 10; muS 0.3; muD 0.2; } }\n"}}
-    };
+    });
     testCase serial("parallelSerial", files);
     testCase parallel("parallelRanks", files);
 
@@ -107,8 +101,8 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 // match to 1e-12 as above.
 TEST(parallel, tangentialSpringHistoryEqualsSerial)
 {
-    const std::map<std::string, std::pair<std::string, std::string>> files
-    {
+    const auto files = withStillFluid
+    ({
         {"system/controlDict", {"dictionary",
             "application emParticleFoam; startFrom startTime; startTime 0;\n"
             "stopAt endTime; endTime 0.12; deltaT 1e-3;\n"
@@ -118,12 +112,6 @@ TEST(parallel, tangentialSpringHistoryEqualsSerial)
         {"system/decomposeParDict", {"dictionary",
             "numberOfSubdomains 2; method simple;\n"
             "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
-        {"constant/transportProperties", {"dictionary",
-            "nu 1e-2; rho 1000; flow prescribed;"}},
-        {"0/U", {"volVectorField",
-            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-            "boundaryField { left { type cyclic; } right { type cyclic; }"
-            " walls { type slip; } }"}},
         {"constant/emCloudProperties", {"dictionary",
             cloudProperties
             (
@@ -141,7 +129,7 @@ TEST(parallel, tangentialSpringHistoryEqualsSerial)
             "pairInteractions { contact { model springDashpot; kn 500;"
             " e 0.8; } friction { model tangentialSpring; kt 300;"
             " etat 0.5; muS 0.4; muD 0.3; } }\n"}}
-    };
+    });
     testCase serial("parallelSpringSerial", files);
     testCase parallel("parallelSpringRanks", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)

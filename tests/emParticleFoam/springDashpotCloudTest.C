@@ -80,19 +80,14 @@ collision collide(const std::string& name, const double e, const int nSub)
     testCase tc
     (
         name,
-        {
+        withStillFluid
+        ({
             {"system/controlDict", {"dictionary",
                 "application emParticleFoam; startFrom startTime;"
                 " startTime 0;\nstopAt endTime; endTime 0.16; deltaT "
               + str(dt) + ";\nwriteControl timeStep; writeInterval 100000;"
                 " writeFormat ascii;\nwritePrecision 17; timeFormat general;"
                 " timePrecision 10;\nrunTimeModifiable false;\n"}},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000; flow prescribed;\n"}},
-            {"0/U", {"volVectorField",
-                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                "boundaryField { left { type cyclic; } right { type cyclic; }"
-                " walls { type slip; } }"}},
             {"constant/emCloudProperties", {"dictionary",
                 cloudProperties
                 (
@@ -109,7 +104,7 @@ collision collide(const std::string& name, const double e, const int nSub)
                 "forces {}\n"
                 "pairInteractions { contact { model springDashpot; kn "
               + str(kn) + "; e " + str(e) + "; } }\n"}}
-        }
+        })
     );
     foamCase c(tc.dir());
     Foam::emParticleCloud cloud(c.fluid);

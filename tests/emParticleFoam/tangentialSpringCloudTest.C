@@ -78,7 +78,8 @@ void runPair
     testCase tc
     (
         name,
-        {
+        withStillFluid
+        ({
             {"system/controlDict", {"dictionary",
                 "application emParticleFoam; startFrom startTime;"
                 " startTime 0;\nstopAt endTime; endTime " + str(endTime)
@@ -86,12 +87,6 @@ void runPair
                 " writeInterval 1000000; writeFormat ascii;\n"
                 "writePrecision 17; timeFormat general; timePrecision 10;\n"
                 "runTimeModifiable false;\n"}},
-            {"constant/transportProperties", {"dictionary",
-                "nu 1e-2; rho 1000; flow prescribed;\n"}},
-            {"0/U", {"volVectorField",
-                "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
-                "boundaryField { left { type cyclic; } right { type cyclic; }"
-                " walls { type slip; } }"}},
             {"constant/emCloudProperties", {"dictionary",
                 cloudProperties
                 (
@@ -109,7 +104,7 @@ void runPair
                 "electricField { type uniform; value constant " + vec(E)
               + "; }\n"
                 "pairInteractions { " + pairs + " }\n"}}
-        }
+        })
     );
     foamCase c(tc.dir());
     Foam::emParticleCloud cloud(c.fluid);

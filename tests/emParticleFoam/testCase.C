@@ -242,6 +242,18 @@ emptest::stillFluidFiles(const std::string& nu)
 }
 
 
+std::map<std::string, std::pair<std::string, std::string>>
+emptest::withStillFluid
+(
+    std::map<std::string, std::pair<std::string, std::string>> files
+)
+{
+    const auto still = stillFluidFiles("1e-2");
+    files.insert(still.begin(), still.end());
+    return files;
+}
+
+
 const char* emptest::periodicBlockMesh =
     "scale 1;\n"
     "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"

@@ -135,6 +135,13 @@ std::map<std::string, std::pair<std::string, std::string>> stillFluidFiles
     const std::string& nu
 );
 
+//- 'files' and, where it gives none, stillFluidFiles("1e-2"): the case
+//  files of a test whose particles feel no fluid
+std::map<std::string, std::pair<std::string, std::string>> withStillFluid
+(
+    std::map<std::string, std::pair<std::string, std::string>> files
+);
+
 //- A blockMeshDict body: the test case's box with cyclic pairs on all
 //  three axes (left/right, front/back, bottom/top)
 extern const char* periodicBlockMesh;
