@@ -44,7 +44,7 @@ Description
     order the solver keeps its cloud in (cellOrder.H); the ids count in
     that order from 0.
 
-    A centre is kept only if it lies in a mesh cell (polyMesh::findCell),
+    A centre is kept only if it lies in a mesh cell (cellLocator.H),
     and lies at least R from the region's faces in the non-periodic
     directions. Volume fractions refer to the mesh volume inside the
     region (cells' bounding boxes clipped to the region: exact for
@@ -127,6 +127,7 @@ Usage
 #include "Cloud.H"
 #include "particleProperties.H"
 #include "cloudTimeState.H"
+#include "cellLocator.H"
 
 #include <limits>
 
@@ -613,6 +614,7 @@ void writeCloud
 std::vector<bool> keptInParallel
 (
     const polyMesh& mesh,
+    const cellLocator& cells,
     const std::vector<Eigen::Vector3d>& xs,
     DynamicList<label>& cellOf
 )
@@ -627,7 +629,7 @@ std::vector<bool> keptInParallel
         const point x(toFoam(xs[i]));
         if (local.contains(x))
         {
-            cell[i] = mesh.findCell(x);
+            cell[i] = cells.find(x);
             if (cell[i] >= 0)
             {
                 owner[i] = me;
@@ -720,6 +722,7 @@ int main(int argc, char *argv[])
     // placed, so the cells are in the order of the packing's centres
     emp::Packing packing;
     DynamicList<label> cellOf(in.n);
+    const cellLocator cells(mesh);
     try
     {
         if (Pstream::parRun())
@@ -727,9 +730,12 @@ int main(int argc, char *argv[])
             packing = emp::randomPackingInBatches
             (
                 in.box(), in.n, in.radius, in.controls,
-                [&mesh, &cellOf](const std::vector<Eigen::Vector3d>& xs)
+                [&mesh, &cells, &cellOf]
+                (
+                    const std::vector<Eigen::Vector3d>& xs
+                )
                 {
-                    return keptInParallel(mesh, xs, cellOf);
+                    return keptInParallel(mesh, cells, xs, cellOf);
                 }
             );
             keepOwn(packing, cellOf);
@@ -739,9 +745,9 @@ int main(int argc, char *argv[])
             packing = emp::randomPacking
             (
                 in.box(), in.n, in.radius, in.controls,
-                [&mesh, &cellOf](const Eigen::Vector3d& x)
+                [&cells, &cellOf](const Eigen::Vector3d& x)
                 {
-                    const label celli = mesh.findCell(toFoam(x));
+                    const label celli = cells.find(toFoam(x));
                     if (celli >= 0)
                     {
                         cellOf.append(celli);

@@ -7,6 +7,7 @@
 #include "particleInjection.H"
 #include "particleProperties.H"
 #include "volMesh.H"
+#include "cellLocator.H"
 
 void Foam::injectInitialParticles
 (
@@ -44,6 +45,7 @@ void Foam::injectInitialParticles
     List<vector> positions(entries.size());
     List<vector> velocities(entries.size());
     labelList cells(entries.size());
+    const cellLocator locator(mesh);
     forAll(entries, i)
     {
         dictionary pdict(defaults);
@@ -54,7 +56,7 @@ void Foam::injectInitialParticles
         props[i] = particleProperties(pdict, Rmax);
         positions[i] = pdict.get<vector>("position");
         velocities[i] = pdict.get<vector>("U");
-        cells[i] = mesh.findCell(positions[i]);
+        cells[i] = locator.find(positions[i]);
     }
 
     // Of the processors holding a position, the lowest adds it (one
