@@ -7,8 +7,6 @@
 #include "parallelReinsertion.H"
 #include "gatherAll.H"
 #include "Map.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -23,7 +21,7 @@ namespace
 //  lowest processor that holds the position takes the particle
 void findOwners
 (
-    const Foam::fvMesh& mesh,
+    const Foam::particlePatchInteraction& patches,
     const Foam::List<Foam::particlePatchInteraction::pendingParticle>& all,
     Foam::labelList& cells,
     Foam::labelList& owner
@@ -42,7 +40,7 @@ void findOwners
             continue;
         }
         searched = true;
-        cells[k] = mesh.cellTree().findInside(all[k].x);
+        cells[k] = patches.cells().find(all[k].x);
         owner[k] = cells[k] >= 0 ? Pstream::myProcNo() : Pstream::nProcs();
     }
 
@@ -96,7 +94,7 @@ void Foam::reinsertPending
                 << round << " rounds" << exit(FatalError);
         }
         labelList cells, owner;
-        findOwners(mesh, all, cells, owner);
+        findOwners(patches, all, cells, owner);
 
         // Track only the newcomers, for the rest of their step: the others
         // wait outside the cloud

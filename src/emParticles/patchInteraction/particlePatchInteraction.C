@@ -217,11 +217,11 @@ Foam::label Foam::particlePatchInteraction::reinsertCell
 
     // The cell behind the matching face of the neighbour patch: x lies in
     // it (a box's matching faces), or locate() tracks there from its
-    // centre. Only without matching faces does the mesh's cell octree,
-    // built on first use (seconds for 1e5 cells), find the cell
+    // centre. Only without matching faces does a cell octree (cellLocator),
+    // built on first use (about a second for 1e5 cells), find the cell
     const labelList& image = imageCells_[patchi];
     const label facei = p.face() - mesh_.boundaryMesh()[patchi].start();
-    return image.size() ? image[facei] : mesh_.cellTree().findInside(x);
+    return image.size() ? image[facei] : cells().find(x);
 }
 
 
@@ -467,7 +467,7 @@ Foam::particlePatchInteraction::particlePatchInteraction
     // than in the first step that re-inserts
     if (Pstream::parRun() && !allMatched)
     {
-        (void)mesh_.cellTree();
+        (void)cells();
     }
 }
 

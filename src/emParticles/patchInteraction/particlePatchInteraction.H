@@ -78,6 +78,7 @@ SourceFiles
 #include "particleProperties.H"
 #include "wallFaces.H"
 #include "Cloud.H"
+#include "cellLocator.H"
 
 namespace Foam
 {
@@ -165,6 +166,10 @@ private:
         //  patch whose faces the neighbour's do not match
         List<labelList> imageCells_;
         List<labelList> imageProcs_;
+
+        //- The cell search for re-insertions without matching faces (built
+        //  on first use)
+        mutable autoPtr<cellLocator> cells_;
 
         //- Particles re-inserted since the start of the run
         label nReinserted_;
@@ -260,6 +265,16 @@ public:
         }
 
         //- Take the parallel re-insertions recorded since the last call
+        //- The cell search of re-insertions whose faces do not match
+        const cellLocator& cells() const
+        {
+            if (!cells_.valid())
+            {
+                cells_.reset(new cellLocator(mesh_));
+            }
+            return *cells_;
+        }
+
         DynamicList<pendingParticle> takePending()
         {
             DynamicList<pendingParticle> taken;
