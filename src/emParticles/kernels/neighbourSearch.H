@@ -688,6 +688,12 @@ public:
             return box_;
         }
 
+        //- The positions given at the last build, by caller's index
+        const std::vector<Eigen::Vector3d>& positionsAtBuild() const
+        {
+            return x0_;
+        }
+
         double range() const
         {
             return range_;

@@ -99,6 +99,18 @@ struct ownPairForceSum
     }
 };
 
+//- a[slots[i]] into a[i], a of the size of slots
+template<class T>
+void gatherInto(std::vector<T>& a, const std::vector<int>& slots)
+{
+    std::vector<T> gathered(slots.size());
+    for (std::size_t i = 0; i < slots.size(); ++i)
+    {
+        gathered[i] = a[slots[i]];
+    }
+    a.swap(gathered);
+}
+
 } // End anonymous namespace
 
 
@@ -173,9 +185,10 @@ bool Foam::pairInteraction::moved
     bool any = universe_.nBuilds() == 0;
     const double limit2 = 0.25*sqr(search_->skin());
     const emp::Box& box = search_->box();
+    const std::vector<Eigen::Vector3d>& built = search_->positionsAtBuild();
     for (std::size_t i = 0; i < s.size() && !any; ++i)
     {
-        const Eigen::Vector3d& x0 = xBuilt_[universe_.slot(i)];
+        const Eigen::Vector3d& x0 = built[universe_.slot(i)];
         any =
             (s[i].r - x0).squaredNorm() > limit2
          && box.separation(x0, s[i].r).squaredNorm() > limit2;
@@ -184,19 +197,50 @@ bool Foam::pairInteraction::moved
 }
 
 
+void Foam::pairInteraction::ownFirst()
+{
+    bool inPlace = label(id_.size()) >= nOwn_;
+    for (label i = 0; i < nOwn_ && inPlace; ++i)
+    {
+        inPlace = universe_.slot(i) == i;
+    }
+    if (!inPlace)
+    {
+        std::vector<int> slots(nOwn_);
+        for (label i = 0; i < nOwn_; ++i)
+        {
+            slots[i] = universe_.slot(i);
+        }
+        gatherInto(R_, slots);
+        gatherInto(m_, slots);
+        gatherInto(w_, slots);
+        gatherInto(id_, slots);
+    }
+    R_.resize(nOwn_);
+    m_.resize(nOwn_);
+    w_.resize(nOwn_);
+    id_.resize(nOwn_);
+}
+
+
 void Foam::pairInteraction::buildUniverse
 (
     const std::vector<emp::ParticleState>& s
 )
 {
-    std::vector<Eigen::Vector3d> x(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i)
+    if (!rebuild_)
     {
-        x[i] = s[i].r;
+        // The slots of the last build: their own particles first
+        ownFirst();
     }
     std::vector<long> migrants;
     if (halo_.valid())
     {
+        std::vector<Eigen::Vector3d> x(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i)
+        {
+            x[i] = s[i].r;
+        }
         // The anchors: the own particles and the others' that may become
         // own before the next build (closer than skin/2 to this
         // processor's cells' box); then the halo of them all
@@ -206,7 +250,7 @@ void Foam::pairInteraction::buildUniverse
             4,
             [&](const label i, double* p)
             {
-                p[0] = double(ownId_[i]);
+                p[0] = double(id_[i]);
                 for (int c = 0; c < 3; ++c)
                 {
                     p[1 + c] = x[i][c];
@@ -225,11 +269,7 @@ void Foam::pairInteraction::buildUniverse
         }
         halo_->build(anchors, x);
     }
-    universe_.build
-    (
-        {ownR_, ownM_, ownW_, ownId_}, halo_.get(), migrants,
-        {R_, m_, w_, id_}
-    );
+    universe_.build(halo_.get(), migrants, {R_, m_, w_, id_});
     if (moveContacts_)
     {
         moveContacts();
@@ -331,12 +371,16 @@ void Foam::pairInteraction::moveContacts()
 }
 
 
-void Foam::pairInteraction::checkUniqueIds(const word& cloudName) const
+void Foam::pairInteraction::checkUniqueIds
+(
+    const std::vector<long>& ownIds,
+    const word& cloudName
+) const
 {
     // Each id to the processor id % nProcs, which looks for it twice
     const label nProcs = Pstream::nProcs();
     List<DynamicList<label>> to(nProcs);
-    for (const long id : ownId_)
+    for (const long id : ownIds)
     {
         to[label(std::abs(id) % nProcs)].append(label(id));
     }
@@ -400,8 +444,8 @@ Foam::pairInteraction::pairInteraction
     halo_(),
     universe_(),
     nOwn_(0),
-    idLast_(),
-    xBuilt_(),
+    refresh_(0),
+    sinceBuild_(0),
     moveContacts_(false),
     nChanged_(0),
     contactsEverywhere_(0),
@@ -443,14 +487,14 @@ Foam::pairInteraction::pairInteraction
         range = max(range, law.range(Rmax));
     }
     const scalar skin = readInRange(dict, "skin", 0, 10, 0.2)*Rmax;
-    const label refresh =
-        label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
+    refresh_ = label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
     const emp::Box box(searchBox(mesh, dict, translations));
     try
     {
+        // The refresh is ours (evaluate): with the universe
         search_.reset
         (
-            new emp::NeighbourSearch(box, max(range, SMALL), skin, int(refresh))
+            new emp::NeighbourSearch(box, max(range, SMALL), skin, 0)
         );
     }
     catch (const std::invalid_argument& err)
@@ -504,37 +548,28 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
-    // Radius, mass and pair weight: fixed over the step. The weight is
-    // the product of the weighted laws' factors (the others' are 1)
     nOwn_ = particles.size();
-    ownR_.resize(nOwn_);
-    ownM_.resize(nOwn_);
-    ownW_.resize(nOwn_);
-    ownId_.resize(nOwn_);
-    label i = 0;
+    std::vector<long> ids;
+    ids.reserve(nOwn_);
     for (const emParticle& p : particles)
     {
-        scalar wp = 1;
-        for (const label k : weighted_)
-        {
-            wp *= laws_[k].weight(p.R(), p.mass(), p.Q(), p.c());
-        }
-        ownR_[i] = p.R();
-        ownM_[i] = p.mass();
-        ownW_[i] = wp;
-        ownId_[i] = p.id();
-        ++i;
+        ids.push_back(p.id());
     }
 
-    // Particles changed processor or order, were added or removed: find
-    // their slots; the lists are built again only when an own particle
-    // has none it was expected in (pairUniverse.H)
-    const bool changed = ownId_ != idLast_;
+    // Particles changed processor or order, were added or removed since
+    // the last step (whose ids are those of the own particles' slots):
+    // find their slots; the lists are built again only when an own
+    // particle has none it was expected in (pairUniverse.H)
+    bool changed = universe_.nOwn() != nOwn_;
+    for (label i = 0; i < nOwn_ && !changed; ++i)
+    {
+        const int k = universe_.slot(i);
+        changed = k < 0 || id_[k] != ids[i];
+    }
     bool fits =
-        universe_.nBuilds() > 0 && (!changed || universe_.assign(ownId_));
+        universe_.nBuilds() > 0 && (!changed || universe_.assign(ids));
     const bool anyChanged = returnReduce(changed, orOp<bool>());
     fits = returnReduce(fits, andOp<bool>());
-    idLast_ = ownId_;
     if (!fits)
     {
         rebuild_ = true;
@@ -546,15 +581,39 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         if (historyIO_.valid())
         {
             // The contact history is keyed by the ids: they must be unique
-            checkUniqueIds(particles.name());
+            checkUniqueIds(ids, particles.name());
         }
+    }
+
+    // Radius, mass and pair weight: fixed over the step. The weight is
+    // the product of the weighted laws' factors (the others' are 1). Into
+    // the own particles' slots, or in cloud order when the lists are
+    // built again (the build's layout)
+    if (rebuild_)
+    {
+        R_.resize(nOwn_);
+        m_.resize(nOwn_);
+        w_.resize(nOwn_);
+        id_.resize(nOwn_);
+    }
+    label i = 0;
+    for (const emParticle& p : particles)
+    {
+        scalar wp = 1;
+        for (const label k : weighted_)
+        {
+            wp *= laws_[k].weight(p.R(), p.mass(), p.Q(), p.c());
+        }
+        const label k = rebuild_ ? i : universe_.slot(i);
+        R_[k] = p.R();
+        m_[k] = p.mass();
+        w_[k] = wp;
+        id_[k] = ids[i];
+        ++i;
     }
     if (!rebuild_)
     {
-        universe_.exchangeProperties
-        (
-            {ownR_, ownM_, ownW_, ownId_}, {R_, m_, w_, id_}
-        );
+        universe_.exchangeProperties({R_, m_, w_, id_});
         if (moveContacts_)
         {
             moveContacts();
@@ -574,10 +633,18 @@ void Foam::pairInteraction::evaluate
     const scopedTimer timer(time_);
     ++nEvaluations_;
 
-    const bool build = rebuild_ || moved(s);
+    // The paper's fixed-interval refresh (refreshInterval), as the
+    // search would do it, with the universe
+    const bool refresh = refresh_ > 0 && sinceBuild_ + 1 >= refresh_;
+    const bool build = rebuild_ || refresh || moved(s);
     if (build)
     {
         buildUniverse(s);
+        sinceBuild_ = 0;
+    }
+    else
+    {
+        ++sinceBuild_;
     }
     universe_.exchangeStates(s, x_, v_);
 
@@ -607,7 +674,6 @@ void Foam::pairInteraction::evaluate
         }
         search_->build(x_);
         rebuild_ = false;
-        xBuilt_ = x_;
     }
     else
     {

@@ -192,23 +192,22 @@ class pairInteraction
         pairUniverse universe_;
 
         //- Per slot: state, force, and radius, mass, pair weight and id
-        //  taken once per step
+        //  taken once per step (an own particle's written into its slot,
+        //  the only copy; in cloud order while a build is due, as the
+        //  build takes them)
         std::vector<Eigen::Vector3d> x_, v_, F_;
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
 
-        //- The own particles' radius, mass, pair weight and id, in cloud
-        //  order
+        //- The number of own particles
         label nOwn_;
-        std::vector<double> ownR_, ownM_, ownW_;
-        std::vector<long> ownId_;
 
-        //- The own particles' ids at the last step (unchanged: the slots
-        //  are)
-        std::vector<long> idLast_;
-
-        //- Positions of the slots at the last build
-        std::vector<Eigen::Vector3d> xBuilt_;
+        //- The extra rebuild every refresh_ evaluations (0: off), and the
+        //  evaluations since the last build; the universe is built with
+        //  the list, so that moved() measures from its build (the
+        //  search's positions of the last build)
+        label refresh_;
+        label sinceBuild_;
 
         //- Particles changed processor: move the contact history
         bool moveContacts_;
@@ -260,6 +259,10 @@ class pairInteraction
         //  build? (all processors)
         bool moved(const std::vector<emp::ParticleState>& s) const;
 
+        //- The own particles' properties from their slots into slots
+        //  0..nOwn-1 in cloud order, the halo's dropped (before a build)
+        void ownFirst();
+
         //- Build the universe (halo passes in parallel) for the own
         //  particles at s; collective
         void buildUniverse(const std::vector<emp::ParticleState>& s);
@@ -268,8 +271,13 @@ class pairInteraction
         //  of their particles (after particles changed processor)
         void moveContacts();
 
-        //- Stop when two particles share an id (the history's key)
-        void checkUniqueIds(const word& cloudName) const;
+        //- Stop when two of the particles (ids: this processor's) share
+        //  an id (the history's key)
+        void checkUniqueIds
+        (
+            const std::vector<long>& ids,
+            const word& cloudName
+        ) const;
 
 
 public:

@@ -8,6 +8,8 @@
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
+#include <algorithm>
+#include <numeric>
 #include <unordered_set>
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -89,7 +91,8 @@ void Foam::pairUniverse::planSends()
 
 Foam::pairUniverse::pairUniverse()
 :
-    slotOf_(),
+    ids_(nullptr),
+    byId_(),
     holderStart_(),
     holders_(),
     anchor_(),
@@ -106,7 +109,6 @@ Foam::pairUniverse::pairUniverse()
 
 void Foam::pairUniverse::build
 (
-    const ownData& own,
     const pairHalo* halo,
     const std::vector<long>& firstHop,
     const slotData& slots
@@ -114,20 +116,39 @@ void Foam::pairUniverse::build
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
-    const label n = label(own.id.size());
+    const label n = label(slots.id.size());
 
-    // The own particles first, in cloud order; holders: this processor,
-    // then those the halo sends them to
-    slots.R = own.R;
-    slots.m = own.m;
-    slots.w = own.w;
-    slots.id = own.id;
+    // The own particles first, in cloud order (as the caller gave them)
+    ids_ = &slots.id;
+    byId_.clear();
+    anchor_.assign(n, 1);
+    role_.assign(n, pairUniverse::own);
+    ownSlot_.resize(n);
+    std::iota(ownSlot_.begin(), ownSlot_.end(), 0);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        sendTo_[q].clear();
+        receiveInto_[q].clear();
+    }
+    if (!halo)
+    {
+        // Serial: no holders, the owner of every slot is this processor
+        holderStart_.clear();
+        holders_.clear();
+        owner_.clear();
+        ++nBuilds_;
+        return;
+    }
+
+    // Holders of the own particles: this processor, then those the halo
+    // sends them to
+    owner_.assign(n, me);
     holderStart_.assign(n + 1, 0);
     for (label i = 0; i < n; ++i)
     {
         holderStart_[i + 1] = 1;
     }
-    for (label q = 0; halo && q < nProcs; ++q)
+    for (label q = 0; q < nProcs; ++q)
     {
         for (const label i : halo->sendList(q))
         {
@@ -139,104 +160,104 @@ void Foam::pairUniverse::build
         holderStart_[i + 1] += holderStart_[i];
     }
     holders_.assign(holderStart_[n], -1);
-    std::vector<label> next(holderStart_.begin(), holderStart_.end() - 1);
-    for (label i = 0; i < n; ++i)
     {
-        holders_[next[i]++] = me;
-    }
-    for (label q = 0; halo && q < nProcs; ++q)
-    {
-        for (const label i : halo->sendList(q))
+        std::vector<label> next(holderStart_.begin(), holderStart_.end() - 1);
+        for (label i = 0; i < n; ++i)
         {
-            holders_[next[i]++] = q;
+            holders_[next[i]++] = me;
+        }
+        for (label q = 0; q < nProcs; ++q)
+        {
+            for (const label i : halo->sendList(q))
+            {
+                holders_[next[i]++] = q;
+            }
         }
     }
-    anchor_.assign(n, 1);
-    role_.assign(n, pairUniverse::own);
-    owner_.assign(n, me);
-    ownSlot_.resize(n);
-    for (label i = 0; i < n; ++i)
-    {
-        ownSlot_[i] = int(i);
-    }
+
+    // Each halo particle's properties and holders: id R m w nh h...
+    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
     for (label q = 0; q < nProcs; ++q)
     {
-        sendTo_[q].clear();
-        receiveInto_[q].clear();
-    }
-
-    if (halo)
-    {
-        // Each halo particle's properties and holders: id R m w nh h...
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        for (label q = 0; q < nProcs; ++q)
+        const labelList& list = halo->sendList(q);
+        if (list.empty())
         {
-            const labelList& list = halo->sendList(q);
-            if (list.empty())
-            {
-                continue;
-            }
-            DynamicList<scalar> values(label(list.size())*7);
-            for (const label i : list)
-            {
-                sendTo_[q].push_back(int(i));
-                values.append(double(own.id[i]));
-                values.append(own.R[i]);
-                values.append(own.m[i]);
-                values.append(own.w[i]);
-                values.append(double(holderStart_[i + 1] - holderStart_[i]));
-                for (label h = holderStart_[i]; h < holderStart_[i + 1]; ++h)
-                {
-                    values.append(double(holders_[h]));
-                }
-            }
-            UOPstream os(q, bufs);
-            os << values;
+            continue;
         }
-        labelList bytes;
-        bufs.finishedSends(bytes);
-
-        const std::unordered_set<long> anchors
-        (
-            firstHop.begin(), firstHop.end()
-        );
-        for (label q = 0; q < nProcs; ++q)
+        DynamicList<scalar> values(label(list.size())*7);
+        for (const label i : list)
         {
-            if (q == me || !bytes[q])
+            sendTo_[q].push_back(int(i));
+            values.append(double(slots.id[i]));
+            values.append(slots.R[i]);
+            values.append(slots.m[i]);
+            values.append(slots.w[i]);
+            values.append(double(holderStart_[i + 1] - holderStart_[i]));
+            for (label h = holderStart_[i]; h < holderStart_[i + 1]; ++h)
             {
-                continue;
-            }
-            UIPstream is(q, bufs);
-            const scalarList values(is);
-            for (label at = 0; at < values.size(); )
-            {
-                const long id = long(values[at]);
-                receiveInto_[q].push_back(int(slots.id.size()));
-                slots.id.push_back(id);
-                slots.R.push_back(values[at + 1]);
-                slots.m.push_back(values[at + 2]);
-                slots.w.push_back(values[at + 3]);
-                const label nh = label(values[at + 4]);
-                for (label h = 0; h < nh; ++h)
-                {
-                    holders_.push_back(label(values[at + 5 + h]));
-                }
-                holderStart_.push_back(label(holders_.size()));
-                anchor_.push_back(anchors.count(id) ? 1 : 0);
-                role_.push_back(remote);
-                owner_.push_back(q);
-                at += 5 + nh;
+                values.append(double(holders_[h]));
             }
         }
+        UOPstream os(q, bufs);
+        os << values;
     }
+    labelList bytes;
+    bufs.finishedSends(bytes);
 
-    slotOf_.clear();
-    slotOf_.reserve(slots.id.size());
-    for (std::size_t k = 0; k < slots.id.size(); ++k)
+    const std::unordered_set<long> anchors(firstHop.begin(), firstHop.end());
+    for (label q = 0; q < nProcs; ++q)
     {
-        slotOf_.emplace(slots.id[k], int(k));
+        if (q == me || !bytes[q])
+        {
+            continue;
+        }
+        UIPstream is(q, bufs);
+        const scalarList values(is);
+        for (label at = 0; at < values.size(); )
+        {
+            const long id = long(values[at]);
+            receiveInto_[q].push_back(int(slots.id.size()));
+            slots.id.push_back(id);
+            slots.R.push_back(values[at + 1]);
+            slots.m.push_back(values[at + 2]);
+            slots.w.push_back(values[at + 3]);
+            const label nh = label(values[at + 4]);
+            for (label h = 0; h < nh; ++h)
+            {
+                holders_.push_back(label(values[at + 5 + h]));
+            }
+            holderStart_.push_back(label(holders_.size()));
+            anchor_.push_back(anchors.count(id) ? 1 : 0);
+            role_.push_back(remote);
+            owner_.push_back(q);
+            at += 5 + nh;
+        }
     }
     ++nBuilds_;
+}
+
+
+int Foam::pairUniverse::find(const long id) const
+{
+    const std::vector<long>& ids = *ids_;
+    if (byId_.size() != ids.size())
+    {
+        // Stable: of two slots with one id the first is found (ids are
+        // unique where a contact history needs them)
+        byId_.resize(ids.size());
+        std::iota(byId_.begin(), byId_.end(), 0);
+        std::stable_sort
+        (
+            byId_.begin(), byId_.end(),
+            [&ids](const int a, const int b) { return ids[a] < ids[b]; }
+        );
+    }
+    const auto it = std::lower_bound
+    (
+        byId_.begin(), byId_.end(), id,
+        [&ids](const int k, const long value) { return ids[k] < value; }
+    );
+    return it != byId_.end() && ids[*it] == id ? *it : -1;
 }
 
 
@@ -248,7 +269,10 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
         if (role_[k] == own)
         {
             role_[k] = absent;
-            owner_[k] = -1;
+            if (!owner_.empty())
+            {
+                owner_[k] = -1;
+            }
         }
     }
     ownSlot_.resize(ids.size());
@@ -263,18 +287,22 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
             continue;
         }
         role_[k] = own;
-        owner_[k] = me;
+        if (!owner_.empty())
+        {
+            owner_[k] = me;
+        }
     }
     return fits;
 }
 
 
-void Foam::pairUniverse::exchangeProperties
-(
-    const ownData& own,
-    const slotData& slots
-)
+void Foam::pairUniverse::exchangeProperties(const slotData& slots)
 {
+    if (!Pstream::parRun())
+    {
+        // Every slot is own or absent (assign), the properties are in
+        return;
+    }
     planSends();
     for (std::size_t k = 0; k < role_.size(); ++k)
     {
@@ -283,18 +311,6 @@ void Foam::pairUniverse::exchangeProperties
             role_[k] = absent;
             owner_[k] = -1;
         }
-    }
-    for (std::size_t i = 0; i < ownSlot_.size(); ++i)
-    {
-        const int k = ownSlot_[i];
-        slots.R[k] = own.R[i];
-        slots.m[k] = own.m[i];
-        slots.w[k] = own.w[i];
-        slots.id[k] = own.id[i];
-    }
-    if (!Pstream::parRun())
-    {
-        return;
     }
 
     // Matched by id: the receiver learns which slots each processor owns
@@ -310,10 +326,11 @@ void Foam::pairUniverse::exchangeProperties
         label at = 0;
         for (const int i : sendTo_[q])
         {
-            values[at++] = double(own.id[i]);
-            values[at++] = own.R[i];
-            values[at++] = own.m[i];
-            values[at++] = own.w[i];
+            const int k = ownSlot_[i];
+            values[at++] = double(slots.id[k]);
+            values[at++] = slots.R[k];
+            values[at++] = slots.m[k];
+            values[at++] = slots.w[k];
         }
         UOPstream os(q, bufs);
         os << values;

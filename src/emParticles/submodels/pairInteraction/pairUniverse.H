@@ -28,7 +28,16 @@ Description
     slot's other holders, which tells each processor the current owner of
     every slot; a slot nobody sends is absent (the particle left the
     domain). Per evaluation (exchangeStates) positions and velocities
-    follow the same plan. Serial: every slot is an own particle's.
+    follow the same plan. Serial: every slot is an own particle's, and
+    the universe keeps no holders or owners.
+
+    Memory: per slot a role, an anchor flag and (in parallel) an owner and
+    its holders; per own particle its slot. A particle is found by id in
+    the slots sorted by id (4 bytes a slot, sorted only when the own
+    particles changed order or processor after a build), not in a hash
+    map (about 40 bytes an entry). The slot properties (radius, mass,
+    weight, id) are the caller's, the only copy: the caller writes an own
+    particle's into its slot (pairInteraction.H).
 
 SourceFiles
     pairUniverse.C
@@ -40,7 +49,6 @@ SourceFiles
 
 #include "pairHalo.H"
 #include "particleUpdate.H"
-#include <unordered_map>
 #include <vector>
 
 namespace Foam
@@ -72,23 +80,21 @@ public:
         std::vector<long>& id;
     };
 
-    //- The own particles' properties, in cloud order
-    struct ownData
-    {
-        const std::vector<double>& R;
-        const std::vector<double>& m;
-        const std::vector<double>& w;
-        const std::vector<long>& id;
-    };
-
 
 private:
 
     // Private Data
 
-        std::unordered_map<long, int> slotOf_;
+        //- The slots' ids (the slot data's, of the last build)
+        const std::vector<long>* ids_;
 
-        //- Processors whose universe holds each slot (compressed by row)
+        //- The slots in the order of their ids, for find(); sorted when
+        //  first needed after a build (a serial run whose particles keep
+        //  their order never needs it)
+        mutable std::vector<int> byId_;
+
+        //- Processors whose universe holds each slot (compressed by row);
+        //  empty in serial
         std::vector<label> holderStart_;
         std::vector<label> holders_;
 
@@ -97,7 +103,8 @@ private:
 
         std::vector<char> role_;
 
-        //- The owner of each slot this step (-1: absent)
+        //- The owner of each slot this step (-1: absent); empty in serial
+        //  (the owner of an own slot is this processor)
         std::vector<label> owner_;
 
         //- Slot of each own particle, in cloud order
@@ -133,12 +140,12 @@ public:
 
     // Member Functions
 
-        //- Build the universe over the own particles (own) and the halo's
-        //  last build (nullptr in serial); firstHop: the ids of the first
-        //  halo pass (anchors). Fills the slot data; collective
+        //- Build the universe over the own particles, whose properties
+        //  the slot data hold in cloud order, and the halo's last build
+        //  (nullptr in serial): the halo particles' slots are appended;
+        //  firstHop: the ids of the first halo pass (anchors); collective
         void build
         (
-            const ownData& own,
             const pairHalo* halo,
             const std::vector<long>& firstHop,
             const slotData& slots
@@ -148,9 +155,10 @@ public:
         //  false when one is not in an anchor slot (a build is needed)
         bool assign(const std::vector<long>& ids);
 
-        //- Send the own particles' properties to the other holders of
-        //  their slots, receive the others' (their owners); collective
-        void exchangeProperties(const ownData& own, const slotData& slots);
+        //- Send the own particles' properties (in their slots of the slot
+        //  data) to the other holders of their slots, receive the others'
+        //  (their owners); collective
+        void exchangeProperties(const slotData& slots);
 
         //- The states s of the own particles into their slots of x, v, and
         //  the others' from their owners; collective
@@ -166,18 +174,20 @@ public:
             return label(role_.size());
         }
 
-        //- Slot of own particle i
+        //- Number of own particles assigned (by the last build or assign)
+        label nOwn() const
+        {
+            return label(ownSlot_.size());
+        }
+
+        //- Slot of own particle i (-1: none, a build is needed)
         int slot(const label i) const
         {
             return ownSlot_[i];
         }
 
         //- Slot of particle id, or -1
-        int find(const long id) const
-        {
-            const auto it = slotOf_.find(id);
-            return it == slotOf_.end() ? -1 : it->second;
-        }
+        int find(const long id) const;
 
         const std::vector<char>& roles() const
         {
@@ -188,6 +198,10 @@ public:
         //  absent)
         label owner(const int k) const
         {
+            if (owner_.empty())
+            {
+                return role_[k] == own ? Pstream::myProcNo() : -1;
+            }
             return owner_[k];
         }
 
