@@ -269,10 +269,11 @@ class NeighbourSearch
         //- Caller's index of each particle in cell order
         std::vector<int> order_;
 
-        //- Positions in cell order
+        //- Scratch of a build, released after it (a copy of the
+        //  positions and two ints per particle less between builds):
+        //  positions in cell order; the counting sort's cell of each
+        //  particle and next slot
         std::vector<Eigen::Vector3d> sorted_;
-
-        //- Scratch of the counting sort: cell of each particle, next slot
         std::vector<int> cellOf_;
         std::vector<int> next_;
 
@@ -462,6 +463,7 @@ class NeighbourSearch
             const int nCells = static_cast<int>(cellStart_.size()) - 1;
 
             first_.assign(1, 0);
+            first_.reserve(sorted_.size() + 1);
             partners_.clear();
             std::array<int, 26> neighbours;
             for (int cell = 0; cell < nCells; ++cell)
@@ -603,9 +605,15 @@ public:
                     "NeighbourSearch: too many particles for int indices"
                 );
             }
+            // The last build's positions are not needed by this one: free
+            // them first (the build's scratch takes their place)
+            std::vector<Eigen::Vector3d>().swap(x0_);
             sizeCells(static_cast<int>(x.size()));
             sortIntoCells(x);
             findPairs();
+            std::vector<Eigen::Vector3d>().swap(sorted_);
+            std::vector<int>().swap(cellOf_);
+            std::vector<int>().swap(next_);
             x0_ = x;
             updatesSinceBuild_ = 0;
             ++nBuilds_;

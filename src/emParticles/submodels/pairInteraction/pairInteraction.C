@@ -646,9 +646,31 @@ void Foam::pairInteraction::evaluate
     {
         ++sinceBuild_;
     }
-    universe_.exchangeStates(s, x_, v_);
+    // The slots' positions and velocities: scratch of this evaluation
+    // (two vectors per particle less between evaluations). An absent
+    // slot (its particle left the domain) takes part in no pair; it is
+    // put at its position of the last build, so that it has not moved
+    // In serial the velocities are taken after a build, which then holds
+    // one vector per particle less at once
+    std::vector<Eigen::Vector3d> x, v;
+    const bool later = build && !halo_.valid();
+    universe_.exchangeStates(s, x, later ? nullptr : &v);
+    if (!build)
+    {
+        const std::vector<char>& role = universe_.roles();
+        const std::vector<Eigen::Vector3d>& built =
+            search_->positionsAtBuild();
+        for (std::size_t k = 0; k < role.size(); ++k)
+        {
+            if (role[k] == pairUniverse::absent)
+            {
+                x[k] = built[k];
+                v[k] = Eigen::Vector3d::Zero();
+            }
+        }
+    }
 
-    F_.assign(x_.size(), Eigen::Vector3d::Zero());
+    F_.assign(x.size(), Eigen::Vector3d::Zero());
     for (pairLaw& law : laws_)
     {
         law.setSubStep(h);
@@ -672,29 +694,33 @@ void Foam::pairInteraction::evaluate
                 (hi - lo + Eigen::Vector3d::Constant(c)).prod()
             );
         }
-        search_->build(x_);
+        search_->build(x);
         rebuild_ = false;
+        if (later)
+        {
+            universe_.velocities(s, v);
+        }
     }
     else
     {
-        search_->update(x_);
+        search_->update(x);
     }
-    const pairLawSum all{v_, R_, m_, w_, id_, laws_};
+    const pairLawSum all{v, R_, m_, w_, id_, laws_};
     const std::vector<char>& role = universe_.roles();
     search_->forEachPair
     (
-        x_, ownPairForceSum<pairLawSum>{all, F_, role}
+        x, ownPairForceSum<pairLawSum>{all, F_, role}
     );
     if (recordLaws_)
     {
         lawF_.resize(laws_.size());
         forAll(laws_, k)
         {
-            lawF_[k].assign(x_.size(), Eigen::Vector3d::Zero());
+            lawF_[k].assign(x.size(), Eigen::Vector3d::Zero());
             const pairLawPart part{all, k};
             search_->forEachPair
             (
-                x_, ownPairForceSum<pairLawPart>{part, lawF_[k], role}
+                x, ownPairForceSum<pairLawPart>{part, lawF_[k], role}
             );
         }
     }

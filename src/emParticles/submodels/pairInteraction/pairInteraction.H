@@ -191,11 +191,12 @@ class pairInteraction
         //- The particles the lists are over (slots), and which are own
         pairUniverse universe_;
 
-        //- Per slot: state, force, and radius, mass, pair weight and id
-        //  taken once per step (an own particle's written into its slot,
-        //  the only copy; in cloud order while a build is due, as the
-        //  build takes them)
-        std::vector<Eigen::Vector3d> x_, v_, F_;
+        //- Per slot: the force of the last evaluation, and radius, mass,
+        //  pair weight and id taken once per step (an own particle's
+        //  written into its slot, the only copy; in cloud order while a
+        //  build is due, as the build takes them). The slots' positions
+        //  and velocities are an evaluation's scratch
+        std::vector<Eigen::Vector3d> F_;
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
 
