@@ -442,3 +442,49 @@ TEST(pairHalo, migrationKeepsLists)
         EXPECT_GT(builds.second, 100) << log;
     }
 }
+
+// refreshInterval n: the lists are built again every n evaluations in
+// addition, and with them the universe (the displacement test measures
+// from the search's positions of the last build, pairInteraction.H). The
+// pairs found are those within range either way: the run equals the one
+// without refreshes to round-off, on 4 ranks as in serial, and builds
+// more often
+TEST(pairHalo, refreshRebuildsUniverse)
+{
+    const double dt = 1e-3;
+    const std::string laws = pairLaws.substr(0, pairLaws.rfind('}'));
+    auto files = latticeFiles("0.05", 10, laws + " skin 2; }\n");
+    testCase plain("refreshPlain", files);
+    ASSERT_EQ(runInCase(plain.dir(), "emParticleFoam"), 0)
+        << fileText(plain.dir()/"log.test");
+    const auto a = trajectories(plain.dir(), dt);
+    const long plainBuilds = listBuilds(fileText(plain.dir()/"log.test")).first;
+
+    files = latticeFiles("0.05", 10, laws + " skin 2; refreshInterval 3; }\n");
+    files["system/decomposeParDict"] =
+        {"dictionary", "numberOfSubdomains 4; method simple;"
+         " simpleCoeffs { n (4 1 1); delta 0.001; }"};
+    testCase serial("refreshSerial", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    testCase parallel("refreshRanks", files);
+    ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
+        << fileText(parallel.dir()/"log.test");
+    const auto b = trajectories(serial.dir(), dt);
+    const auto c = trajectories(parallel.dir(), dt);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), c.size());
+    const long serialBuilds =
+        listBuilds(fileText(serial.dir()/"log.test")).first;
+    const long parallelBuilds =
+        listBuilds(fileText(parallel.dir()/"log.test")).first;
+    std::cout << "    builds: " << plainBuilds << " without refresh, "
+        << serialBuilds << " serial and " << parallelBuilds
+        << " on 4 ranks with refreshInterval 3; trajectories differ by "
+        << largestDifference(a, b) << " (serial), " << largestDifference(a, c)
+        << " (4 ranks)\n";
+    EXPECT_LT(largestDifference(a, b), 1e-10);
+    EXPECT_LT(largestDifference(a, c), 1e-10);
+    EXPECT_GT(serialBuilds, plainBuilds);
+    EXPECT_EQ(parallelBuilds, serialBuilds);
+}
