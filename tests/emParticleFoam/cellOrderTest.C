@@ -79,10 +79,10 @@ TEST(cellOrder, cloudIsSortedStablyAtCreation)
         ++seen[id];
         const int k = 14 - id/2;
         const int twin = id % 2;
-        EXPECT_NEAR(p.position().x(), 0.05 + 0.2*(k % 10) + 0.1*twin, 1e-12);
-        EXPECT_NEAR(p.position().y(), 0.1 + 0.2*(k/10), 1e-12);
+        EXPECT_NEAR(p.r().x(), 0.05 + 0.2*(k % 10) + 0.1*twin, 1e-12);
+        EXPECT_NEAR(p.r().y(), 0.1 + 0.2*(k/10), 1e-12);
         EXPECT_DOUBLE_EQ(p.U().x(), 0.01*k);
-        EXPECT_EQ(p.cell(), c.mesh.findCell(p.position()));
+        EXPECT_EQ(p.cell(), c.mesh.findCell(p.r()));
         if (p.cell() == previousCell)
         {
             EXPECT_LT(previousId, id) << "not stable within cell " << p.cell();

@@ -80,9 +80,9 @@ TEST(cloudTracking, tracerInUniformFlowLandsOnClosedForm)
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
-    EXPECT_NEAR(p.position().x(), 0.1, 1e-6);
-    EXPECT_NEAR(p.position().y(), 0.3, 1e-6);
-    EXPECT_NEAR(p.position().z(), 0.6, 1e-6);
+    EXPECT_NEAR(p.r().x(), 0.1, 1e-6);
+    EXPECT_NEAR(p.r().y(), 0.3, 1e-6);
+    EXPECT_NEAR(p.r().z(), 0.6, 1e-6);
     EXPECT_NEAR(p.U().x(), 0.2, 1e-6);
 }
 
@@ -108,9 +108,9 @@ TEST(cloudTracking, periodicCrossingKeepsVelocity)
     const Foam::emParticle& p = onlyParticle(cloud);
     EXPECT_EQ(p.U(), U0);
     // 1.8 + 0.7 = 2.5 -> 0.5 after one crossing; round-off of tracking
-    EXPECT_NEAR(p.position().x(), 0.5, 1e-12);
-    EXPECT_NEAR(p.position().y(), 0.6, 1e-12);
-    EXPECT_NEAR(p.position().z(), 0.45, 1e-12);
+    EXPECT_NEAR(p.r().x(), 0.5, 1e-12);
+    EXPECT_NEAR(p.r().y(), 0.6, 1e-12);
+    EXPECT_NEAR(p.r().z(), 0.45, 1e-12);
 }
 
 
@@ -137,9 +137,9 @@ TEST(cloudTracking, wallHitsReboundAndDoNotHang)
     const auto y = reflected(0.5, v2, 1.0);
     const auto z = reflected(0.5, v3, 1.0);
     // Round-off accumulates over 26 reflections: 1e-9 is ample
-    EXPECT_NEAR(p.position().x(), 1.3, 1e-9);
-    EXPECT_NEAR(p.position().y(), y.first, 1e-9);
-    EXPECT_NEAR(p.position().z(), z.first, 1e-9);
+    EXPECT_NEAR(p.r().x(), 1.3, 1e-9);
+    EXPECT_NEAR(p.r().y(), y.first, 1e-9);
+    EXPECT_NEAR(p.r().z(), z.first, 1e-9);
     EXPECT_NEAR(p.U().y(), y.second, 1e-12);
     EXPECT_NEAR(p.U().z(), z.second, 1e-12);
 }
@@ -165,7 +165,7 @@ TEST(cloudTracking, inelasticReboundScalesNormalVelocity)
     runLoop(c, cloud);
 
     const Foam::emParticle& p = onlyParticle(cloud);
-    EXPECT_NEAR(p.position().y(), 0.75, 1e-12);
+    EXPECT_NEAR(p.r().y(), 0.75, 1e-12);
     EXPECT_NEAR(p.U().y(), -0.5, 1e-14);
     EXPECT_NEAR(p.U().x(), 0.2, 1e-14);
 }

@@ -158,7 +158,7 @@ TEST(coupledCells, straddlingCyclicSeesAndPushesAsInTheMiddle)
     Foam::label i = 0;
     for (const Foam::emParticle& p : cloud)
     {
-        x[i] = p.position();
+        x[i] = p.r();
         F[i] = i ? Eigen::Vector3d(-0.3, 2, 0.7) : Eigen::Vector3d(1, -0.5, 2);
         ++i;
     }

@@ -590,6 +590,12 @@ const std::vector<malformedInput> malformedInputs
         "trajectories        { interval 1; }",
         {CP + ".fluidVelocity", "'order'", "interpolation"}),
 
+    // tracking: lazy or every move tracked
+    box("trackingUnknown", cloud, "trajectories        { interval 1; }",
+        "tracking sometimes;\n"
+        "trajectories        { interval 1; }",
+        {CP, "'tracking'", "sometimes", "lazy", "always"}),
+
     // initialParticles and each particle
     box("particleDefaultKey", cloud, "species 1;", "species 1; colour 2;",
         {CP + ".initialParticles", "'colour'", "radius"}),

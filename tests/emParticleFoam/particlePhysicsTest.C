@@ -137,9 +137,9 @@ TEST(particlePhysics, helixInUniformMagneticField)
 
     const Foam::emParticle& p = only(cloud);
     const double w = 10, r = 0.2, t = 0.5;
-    EXPECT_NEAR(p.position().x(), 1 + r*std::sin(w*t), 2e-5);
-    EXPECT_NEAR(p.position().y(), 0.7 + r*(std::cos(w*t) - 1), 2e-5);
-    EXPECT_NEAR(p.position().z(), 0.5, 1e-14);
+    EXPECT_NEAR(p.r().x(), 1 + r*std::sin(w*t), 2e-5);
+    EXPECT_NEAR(p.r().y(), 0.7 + r*(std::cos(w*t) - 1), 2e-5);
+    EXPECT_NEAR(p.r().z(), 0.5, 1e-14);
     EXPECT_NEAR(Foam::mag(p.U()), 2, 2e-12);
 }
 
@@ -174,7 +174,7 @@ TEST(particlePhysics, uniformElectricFieldAccelerates)
 
         const Foam::emParticle& p = only(cloud);
         const double overshoot = (phi == "1") ? 0.5*1*0.01 : 0;
-        EXPECT_NEAR(p.position().x(), 0.5 + 0.5 + overshoot, 1e-12) << phi;
+        EXPECT_NEAR(p.r().x(), 0.5 + 0.5 + overshoot, 1e-12) << phi;
         EXPECT_NEAR(p.U().x(), 1, 1e-12) << phi;
     }
 }
@@ -312,7 +312,7 @@ TEST(particlePhysics, exponentialStepIsExactForChargedStokesParticle)
         double errR = 0, errV = 0;
         for (int d = 0; d < 3; ++d)
         {
-            errR = std::max(errR, std::abs(p.position()[d] - y(3 + d)));
+            errR = std::max(errR, std::abs(p.r()[d] - y(3 + d)));
             errV = std::max(errV, std::abs(p.U()[d] - y(d)));
         }
         std::cout << "    " << scheme << ": error of r " << errR
@@ -403,7 +403,7 @@ TEST(particlePhysics, magnetizationIsMinusGradientOfGammaBB)
     Foam::externalField& B = *cloud.externalFieldPtr("magneticField");
     B.setTime(0);
 
-    const Foam::vector x = p.position(), v = Foam::Zero, Uf = Foam::Zero;
+    const Foam::vector x = p.r(), v = Foam::Zero, Uf = Foam::Zero;
     emp::LinearizedForce F = emp::noForce();
     cloud.forcePtr("magnetization")->add({p, x, v, p.cell(), Uf, nullptr}, F);
 
@@ -461,7 +461,7 @@ TEST(particlePhysics, velocityIndependentLinearizationIsExact)
            const Foam::vector& v)
         {
             const Foam::emParticle& p = only(cloud);
-            const Foam::vector x = p.position(), Uf(0.2, 0, 0);
+            const Foam::vector x = p.r(), Uf(0.2, 0, 0);
             emp::LinearizedForce F = emp::noForce();
             cloud.forcePtr(name)->add({p, x, v, p.cell(), Uf, nullptr}, F);
             return F;
@@ -678,7 +678,7 @@ TEST(particlePhysics, shearFlowSeenAtTrackedIterates)
         foamCase c(tc.dir());
         Foam::emParticleCloud cloud(c.fluid);
         run(c, cloud);
-        end[scheme] = only(cloud).position();
+        end[scheme] = only(cloud).r();
         std::cout << "    " << scheme << ": error "
             << Foam::mag(end[scheme] - exact) << " m" << std::endl;
     }
@@ -732,7 +732,7 @@ TEST(particlePhysics, linearVolFieldSeenAtTrackedIterates)
         foamCase c(tc.dir());
         Foam::emParticleCloud cloud(c.fluid);
         run(c, cloud);
-        end[scheme] = only(cloud).position();
+        end[scheme] = only(cloud).r();
     }
     for (const std::string scheme : {"cellPoint", "linear", "cell"})
     {
@@ -788,12 +788,12 @@ TEST(particlePhysics, iterateBeyondReboundWallIsEvaluatedWhereTracked)
     const double BB0 = B.value(x0).squaredNorm();
     const double bound = std::sqrt(v0*v0 + 2*gamma*(BBwall - BB0)/m);
     std::cout << "    speed " << Foam::mag(p.U()) << " m/s, bound " << bound
-        << " m/s, z " << p.position().z() << std::endl;
+        << " m/s, z " << p.r().z() << std::endl;
     ASSERT_TRUE(std::isfinite(Foam::mag(p.U())));
     EXPECT_LT(Foam::mag(p.U()), bound);
     EXPECT_LT(p.U().z(), 0);
-    EXPECT_GT(p.position().z(), 0.9);
-    EXPECT_LT(p.position().z(), 1);
+    EXPECT_GT(p.r().z(), 0.9);
+    EXPECT_LT(p.r().z(), 1);
 }
 
 
@@ -929,7 +929,7 @@ TEST(particlePhysics, reinsertAtOppositePatchKeepsVelocity)
             p.id() == 0 ? Foam::point(1.9, 0.5, 0.5) : Foam::point(0.3, 0.3, 0.7);
         Foam::point x = x0 + U0*1.0;
         x.x() -= 2*std::floor(x.x()/2);
-        EXPECT_LT(Foam::mag(p.position() - x), 1e-8) << p.id();
+        EXPECT_LT(Foam::mag(p.r() - x), 1e-8) << p.id();
         EXPECT_EQ(p.U(), U0) << p.id();
     }
     EXPECT_EQ(cloud.patchInteraction().nReinserted(), 2);
@@ -1024,7 +1024,7 @@ TEST(particlePhysics, headOnContactThroughTheCloud)
             for (const Foam::emParticle& p : cloud)
             {
                 P += p.mass()*p.U();
-                x.push_back(p.position());
+                x.push_back(p.r());
             }
             ASSERT_LT(Foam::mag(P), 1e-15) << pc.name << " t " << c.runTime.value();
             double d = std::abs(x[0].x() - x[1].x());

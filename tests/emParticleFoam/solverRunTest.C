@@ -64,7 +64,7 @@ std::map<Foam::label, Foam::vector> positionsById(const Foam::fileName& dir)
     std::map<Foam::label, Foam::vector> x;
     for (const Foam::emParticle& p : cloud)
     {
-        x[p.id()] = p.position();
+        x[p.id()] = p.r();
     }
     return x;
 }

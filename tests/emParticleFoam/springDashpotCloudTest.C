@@ -130,7 +130,7 @@ collision collide(const std::string& name, const double e, const int nSub)
         for (const Foam::emParticle& p : cloud)
         {
             P += p.mass()*p.U();
-            x[p.id()] = p.position();
+            x[p.id()] = p.r();
         }
         result.momentumError =
             std::max(result.momentumError, double(Foam::mag(P - P0)));

@@ -122,7 +122,7 @@ void runPair
         s.E = 0;
         for (const Foam::emParticle& p : cloud)
         {
-            s.x[p.id()] = p.position();
+            s.x[p.id()] = p.r();
             s.U[p.id()] = p.U();
             s.E += 0.5*p.mass()*Foam::magSqr(p.U());
         }

@@ -140,7 +140,7 @@ std::vector<impact> run
             {
                 const double un = p.U() & planes[k].n;
                 const double overlap =
-                    R - ((p.position() - planes[k].p) & planes[k].n);
+                    R - ((p.r() - planes[k].p) & planes[k].n);
                 impact& m = result[k];
                 if (overlap > 0)
                 {

@@ -6,6 +6,7 @@
 
 #include "emParticle.H"
 #include "particlePatchInteraction.H"
+#include "convexCells.H"
 #include "Cloud.H"
 #include "transform.H"
 
@@ -19,6 +20,36 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::emParticle::catchUp()
+{
+    if (state_ != trackState::lagging)
+    {
+        return;
+    }
+    // r_ is at least the margin behind every face of the cell: the track
+    // meets none (an internal face crossed by round-off would be crossed
+    // correctly, a boundary face is a logic error)
+    const scalar left = track(r_ - position(), 0);
+    if (left > 0)
+    {
+        FatalErrorInFunction
+            << "Particle " << id_ << " met boundary face " << face()
+            << " while tracked to " << r_ << " inside cell " << cell()
+            << " (lazy tracking)" << exit(FatalError);
+    }
+    state_ = trackState::inSync;
+}
+
+
+void Foam::emParticle::settle()
+{
+    catchUp();
+    r_ = position();
+    state_ = trackState::inSync;
+    clearance_ = 0;
+}
+
+
 bool Foam::emParticle::move
 (
     Cloud<emParticle>& cloud,
@@ -28,6 +59,39 @@ bool Foam::emParticle::move
 {
     td.switchProcessor = false;
     td.keepParticle = true;
+    if (stepFraction() >= 1)
+    {
+        // Moved already (Cloud::move passes every particle again after a
+        // parallel transfer)
+        return true;
+    }
+
+    // Lazy tracking: an end inside a planar convex cell only moves r_.
+    // The distance from a face plane changes by at most the move's
+    // length, so a move shorter than the clearance needs no test; else
+    // the test gives the clearance of the end point
+    if (td.fastCells && state_ != trackState::stale)
+    {
+        const vector dr = (1 - stepFraction())*(trackTime*Ustep_);
+        const scalar length = mag(dr);
+        scalar left = clearance_ - length;
+        if (!(left > 0))
+        {
+            left = td.fastCells->clearance(cell(), r_ + dr);
+        }
+        if (left > 0)
+        {
+            r_ += dr;
+            // Rounded down: still a lower bound in single precision
+            clearance_ = float(left*(1 - 1e-6));
+            stepFraction() = 1;
+            state_ = trackState::lagging;
+            ++td.lazyMoves;
+            return true;
+        }
+    }
+    clearance_ = 0;
+    catchUp();
 
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {
@@ -38,6 +102,8 @@ bool Foam::emParticle::move
         trackToAndHitFace(f*dr, f, cloud, td);
     }
 
+    r_ = position();
+    state_ = trackState::inSync;
     return td.keepParticle;
 }
 

@@ -22,6 +22,14 @@ Description
     phi-scheme, Eq. (5.12) summed over the particle sub-steps). A rebound
     reflects both.
 
+    Lazy tracking (doc/numerics.md Sec. 10): the particle keeps its own
+    Cartesian position r(). A move whose end lies inside its cell, the
+    cell planar and convex (convexCells.H), only sets r: OpenFOAM's
+    barycentric state lags behind, at an earlier point of the same cell,
+    until a move that leaves the cell (or a write, or a use of the tet)
+    first tracks it to r (catchUp). particle::position() is that lagging
+    state: outside tracking, read r().
+
 SourceFiles
     emParticleI.H
     emParticle.C
@@ -43,6 +51,7 @@ namespace Foam
 
 class emParticle;
 class particlePatchInteraction;
+class convexCells;
 Ostream& operator<<(Ostream&, const emParticle&);
 
 /*---------------------------------------------------------------------------*\
@@ -85,6 +94,26 @@ class emParticle
         //- Persistent identifier
         label id_;
 
+        //- Cartesian position (lazy tracking): valid unless state_ is
+        //  stale
+        vector r_;
+
+        //- How r_ and the barycentric state relate
+        enum class trackState : unsigned char
+        {
+            inSync,     //- the barycentric state is at r_ (to round-off)
+            lagging,    //- it is at an earlier point of the same cell
+            stale       //- r_ is not known (read, parallel transfer)
+        };
+
+        trackState state_;
+
+        //- A lower bound of how far r_ lies behind the nearest face plane
+        //  of its cell, less the in-cell test's margin (convexCells): a
+        //  move shorter than it stays in the cell without the test; 0
+        //  when not known
+        float clearance_;
+
 
 public:
 
@@ -107,11 +136,19 @@ public:
         //- Boundary faces reached since construction
         label patchHits;
 
+        //- The cells where a move inside the cell skips tracking (lazy
+        //  tracking); nullptr: every move is tracked
+        const convexCells* const fastCells;
+
+        //- Moves that skipped tracking since construction
+        label lazyMoves;
+
         inline trackingData
         (
             const Cloud<emParticle>& cloud,
             particlePatchInteraction& patches,
-            const bool probe = false
+            const bool probe = false,
+            const convexCells* fastCells = nullptr
         );
     };
 
@@ -193,8 +230,24 @@ public:
             //- Mass [kg]
             inline scalar mass() const;
 
+            //- The position outside tracking (lazy tracking: the
+            //  barycentric state may lag behind it). Inside tracking
+            //  (patch interactions) it is particle::position()
+            inline vector r() const;
+
+            //- Does the barycentric state lag behind r()?
+            inline bool lagging() const;
+
 
         // Tracking
+
+            //- Track the lagging barycentric state to r() (inside the
+            //  cell: no face is met); r() is unchanged
+            void catchUp();
+
+            //- catchUp(), then r() = particle::position(): the state a
+            //  restart reads back from the written cloud
+            void settle();
 
             //- Track over trackTime along trackTime*Ustep
             bool move

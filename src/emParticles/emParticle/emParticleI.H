@@ -12,13 +12,16 @@ inline Foam::emParticle::trackingData::trackingData
 (
     const Cloud<emParticle>& cloud,
     particlePatchInteraction& patches,
-    const bool probe
+    const bool probe,
+    const convexCells* fastCells
 )
 :
     particle::trackingData(cloud),
     patches(patches),
     probe(probe),
-    patchHits(0)
+    patchHits(0),
+    fastCells(fastCells),
+    lazyMoves(0)
 {}
 
 
@@ -44,7 +47,10 @@ inline Foam::emParticle::emParticle
     Q_(Q),
     gamma_(gamma),
     c_(c),
-    id_(id)
+    id_(id),
+    r_(particle::position()),
+    state_(trackState::inSync),
+    clearance_(0)
 {}
 
 
@@ -119,6 +125,18 @@ inline Foam::scalar Foam::emParticle::volume() const
 inline Foam::scalar Foam::emParticle::mass() const
 {
     return rho_*volume();
+}
+
+
+inline Foam::vector Foam::emParticle::r() const
+{
+    return state_ == trackState::stale ? particle::position() : r_;
+}
+
+
+inline bool Foam::emParticle::lagging() const
+{
+    return state_ == trackState::lagging;
 }
 
 

@@ -37,7 +37,10 @@ Foam::emParticle::emParticle
     Q_(0),
     gamma_(0),
     c_(0),
-    id_(-1)
+    id_(-1),
+    r_(Zero),
+    state_(trackState::stale),
+    clearance_(0)
 {
     if (readFields)
     {
@@ -114,6 +117,9 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
         p.gamma_ = gamma()[i];
         p.c_ = cs()[i];
         p.id_ = id()[i];
+        p.r_ = p.position();
+        p.state_ = trackState::inSync;
+        p.clearance_ = 0;
         ++i;
     }
 }

@@ -27,7 +27,7 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     ({
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
-        "patchInteraction", "writeForces", "fluidVelocity"
+        "patchInteraction", "writeForces", "fluidVelocity", "tracking"
     });
     valid.append
     (
@@ -37,6 +37,14 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     Foam::checkKeys(dict, valid);
     return dict;
 }
+
+enum class trackingMode { lazy, always };
+
+const Foam::Enum<trackingMode> trackingModeNames
+({
+    { trackingMode::lazy, "lazy" },
+    { trackingMode::always, "always" },
+});
 
 } // End anonymous namespace
 
@@ -95,6 +103,18 @@ void Foam::emParticleCloud::describe() const
     motion_->describe(Info);
     Info<< ", " << exchange_.couplingName() << " coupling" << nl;
     motion_->describeEffects(Info);
+    if (fastCells_.valid())
+    {
+        Info<< "    tracking lazy: "
+            << returnReduce(fastCells_->nConvex(), sumOp<label>()) << " of "
+            << returnReduce(mesh_.nCells(), sumOp<label>())
+            << " cells planar and convex (a move inside one is not tracked)"
+            << nl;
+    }
+    else
+    {
+        Info<< "    tracking always" << nl;
+    }
     Info<< flush;
 }
 
@@ -132,7 +152,9 @@ Foam::emParticleCloud::emParticleCloud
     fields_(mesh_, properties_),
     exchange_(fluid, properties_),
     motion_(),
-    functions_()
+    functions_(),
+    fastCells_(),
+    nLazyMoves_(0)
 {
     // Build the geometry the particles use lazily on every processor now:
     // the cell-centre field exchanges processor-patch values, and a
@@ -145,6 +167,18 @@ Foam::emParticleCloud::emParticleCloud
     // particles, a cloud read from a time does not): built here, in the
     // set-up, not inside the first step (0.1-0.5 s at 1e5 cells)
     (void)mesh_.cells();
+
+    if
+    (
+        readChoice
+        (
+            properties_, "tracking", trackingModeNames, trackingMode::lazy
+        )
+     == trackingMode::lazy
+    )
+    {
+        fastCells_.reset(new convexCells(mesh_));
+    }
 
     createParticles();
     if
@@ -200,8 +234,12 @@ void Foam::emParticleCloud::endStep()
 {
     const scalar dt = mesh_.time().deltaTValue();
     motion_->setTrackingVelocities();
-    emParticle::trackingData td(*this, patchInteraction_);
+    emParticle::trackingData td
+    (
+        *this, patchInteraction_, false, fastCells_.get()
+    );
     Cloud<emParticle>::move(*this, td, dt);
+    nLazyMoves_ += td.lazyMoves;
     if (Pstream::parRun())
     {
         reinsertPending(*this, patchInteraction_, dt);
@@ -227,6 +265,12 @@ bool Foam::emParticleCloud::writeObject
     const bool valid
 ) const
 {
+    // The lag is a cache of the tracking, not state: written and
+    // continued alike, a restart equals the continuous run bit for bit
+    for (emParticle& p : const_cast<emParticleCloud&>(*this))
+    {
+        p.settle();
+    }
     const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
     motion_->writeFields(*this);
     writeCloudState(*this);

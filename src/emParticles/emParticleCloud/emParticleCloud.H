@@ -52,7 +52,13 @@ Usage
     patchInteraction { walls { type rebound; e 1; } }
     trajectories    { interval 100; }   // trajectoriesFunctionObject.H
     writeForces     no;             // yes: forceBreakdown.H (dynamic)
+    tracking        lazy;           // lazy (default) | always
     \endverbatim
+
+    tracking lazy: a move that ends inside the particle's cell, the cell
+    planar and convex (convexCells.H), skips OpenFOAM's tracking
+    (emParticle.H, doc/numerics.md Sec. 10); always: every move is tracked
+    (the same particles, cells and patch events to round-off).
 
 SourceFiles
     emParticleCloud.C
@@ -73,6 +79,7 @@ SourceFiles
 #include "particleForce.H"
 #include "cloudFunctionObject.H"
 #include "cloudStatistics.H"
+#include "convexCells.H"
 
 namespace Foam
 {
@@ -111,6 +118,12 @@ private:
         autoPtr<particleMotion> motion_;
 
         autoPtr<cloudFunctionObjectList> functions_;
+
+        //- tracking lazy: the cells where a move may skip tracking
+        autoPtr<convexCells> fastCells_;
+
+        //- Moves that skipped tracking, since construction
+        label nLazyMoves_;
 
 
     // Private Member Functions
@@ -191,6 +204,19 @@ public:
                 return exchange_.twoWay();
             }
 
+            //- Is tracking lazy (tracking lazy)?
+            bool lazyTracking() const
+            {
+                return fastCells_.valid();
+            }
+
+            //- Moves on this processor that skipped tracking, since
+            //  construction
+            label nLazyMoves() const
+            {
+                return nLazyMoves_;
+            }
+
 
         //- The first output (trajectories at the start time): called by
         //  the solver once every input is checked, before the first step.
@@ -237,7 +263,9 @@ public:
         // Output
 
             //- Write the particles, then the marker of a complete cloud
-            //  (cloudTimeState.H)
+            //  (cloudTimeState.H). Lagging particles are tracked to
+            //  their positions first (emParticle::settle), which then
+            //  are the barycentric state's, as a restart reads them
             virtual bool writeObject
             (
                 IOstream::streamFormat fmt,

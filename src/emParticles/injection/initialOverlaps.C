@@ -24,7 +24,7 @@ void Foam::checkInitialOverlaps
     label n = 0;
     for (const emParticle& p : cloud)
     {
-        centres[n] = p.position();
+        centres[n] = p.r();
         radii[n] = p.R();
         ids[n] = p.id();
         ++n;

@@ -523,7 +523,7 @@ void Foam::particlePatchInteraction::depositAtSurface
     for (emParticle& p : particles)
     {
         const std::vector<emp::WallSite> sites =
-            stickFaces_->sites(toEigen(p.position()), p.R());
+            stickFaces_->sites(toEigen(p.r()), p.R());
         if (sites.empty())
         {
             continue;

@@ -62,7 +62,7 @@ void Foam::parityRatioFunctionObject::report()
     DynamicList<label> work;
     for (const emParticle& p : cloud_.particles)
     {
-        const vector x = p.position();
+        const vector x = p.r();
         const Eigen::Vector3d vf(toEigen
         (
             meanOverParticle(fluid.U(), x, p.R(), p.cell(), work)

@@ -52,7 +52,7 @@ void Foam::trajectoriesFunctionObject::write()
     for (const emParticle& p : particles)
     {
         ids[i] = p.id();
-        x[i] = p.position();
+        x[i] = p.r();
         U[i] = p.U();
         ++i;
     }

@@ -175,7 +175,7 @@ void Foam::phiSchemeMotion::linearize
       : beyond ? nullptr
       : &probe;
     const label celli = atStart ? p.cell() : probe.cell();
-    const vector x(moved ? probe.position() : toFoam(s.r));
+    const vector x(moved ? probe.r() : toFoam(s.r));
     const vector v(moved ? probe.U() : toFoam(s.v));
     const vector Uf
     (
@@ -521,16 +521,23 @@ void Foam::phiSchemeMotion::beginStep()
         fluidVelocity_.setOld(U0);
     }
 
-    // One barycentric-to-Cartesian conversion per particle and step
+    // The positions are the particles' own (no barycentric-to-Cartesian
+    // conversion). Where the iterates are located, the evaluation at the
+    // step's start uses the particle's tet and barycentric coordinates:
+    // a particle that lags (lazy tracking) is tracked to its position
     label i = 0;
-    for (const emParticle& p : cloud_.particles)
+    for (emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
+        if (trackIterates_)
+        {
+            p.catchUp();
+        }
         if (interpolated)
         {
             pointwise_[i] = fluidVelocity_.pointwise(p, V[p.cell()]);
         }
-        x0[i] = p.position();
+        x0[i] = p.r();
         start_[i] = {toEigen(x0[i]), toEigen(p.U())};
         ++i;
     }
