@@ -52,7 +52,11 @@ TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
                 "walls { type rebound; e 1; }",
                 "radius 0.05; density 1000; charge 0; gamma 0; species 1;"
             )
-          + "integration { phi 0.5; tolerance 1e-14; maxIterations 100; }\n"
+          // 2e-14: at 1e-14, within 3 x the update's round-off floor (16
+          // eps), the iteration of one contact step can stall at
+          // round-off (seen on 2 ranks with lazy tracking, whose
+          // positions differ from the barycentric ones by 1e-16)
+          + "integration { phi 0.5; tolerance 2e-14; maxIterations 100; }\n"
             "forces {}\n"
             "pairInteractions { contact { model overlap; Kp 1e6; pp 1; }"
             " friction { Kf 10; muS 0.3; muD 0.2; } }\n"}}
