@@ -211,17 +211,30 @@ namespace
 {
 
 //- Four charged particles gyrate through re-insertion pairs (x and y) and
-//  rebound from walls (z) in the box of 'blockMesh'; 4 ranks (2 2 1) must
-//  equal the serial run (trajectory rows every 10 steps to 1e-9), and the
-//  log must say how a leaving particle finds its cell ('faces')
+//  rebound from walls (z) in the 2 x 1 x 1 box of 10 x 6 x 5 cells graded
+//  by 'grading' (blockMesh's); 4 ranks (2 2 1) must equal the serial run
+//  (trajectory rows every 10 steps to 1e-9), and the log must say how a
+//  leaving particle finds its cell ('faces')
 void expectReinsertionEqualsSerial
 (
     const std::string& name,
-    const std::string& blockMesh,
+    const std::string& grading,
     const std::string& faces
 )
 {
     const auto npos = std::string::npos;
+    const std::string blockMesh =
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) " + grading + ");\n"
+        "boundary (\n"
+        " xMin { type patch; faces ((0 4 7 3)); }\n"
+        " xMax { type patch; faces ((1 2 6 5)); }\n"
+        " yMin { type patch; faces ((0 1 5 4)); }\n"
+        " yMax { type patch; faces ((3 7 6 2)); }\n"
+        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
+        ");\n";
     const std::string fixedU =
         "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
         "boundaryField { \".*\" { type fixedValue; value uniform (0 0 0); } }";
@@ -320,18 +333,7 @@ TEST(parallel, reinsertAcrossProcessorsEqualsSerial)
     expectReinsertionEqualsSerial
     (
         "reinsert",
-        "scale 1;\n"
-        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
-        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
-        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) simpleGrading (1 1 1));\n"
-        "boundary (\n"
-        " xMin { type patch; faces ((0 4 7 3)); }\n"
-        " xMax { type patch; faces ((1 2 6 5)); }\n"
-        " yMin { type patch; faces ((0 1 5 4)); }\n"
-        " yMax { type patch; faces ((3 7 6 2)); }\n"
-        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
-        ");\n"
-        ,
+        "simpleGrading (1 1 1)",
         "faces matched"
     );
 }
@@ -346,19 +348,7 @@ TEST(parallel, reinsertWithoutMatchingFacesEqualsSerial)
     expectReinsertionEqualsSerial
     (
         "reinsertGraded",
-        "scale 1;\n"
-        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
-        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
-        "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5)"
-        " edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1));\n"
-        "boundary (\n"
-        " xMin { type patch; faces ((0 4 7 3)); }\n"
-        " xMax { type patch; faces ((1 2 6 5)); }\n"
-        " yMin { type patch; faces ((0 1 5 4)); }\n"
-        " yMax { type patch; faces ((3 7 6 2)); }\n"
-        " walls { type wall; faces ((0 3 2 1) (4 5 6 7)); }\n"
-        ");\n"
-        ,
+        "edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1)",
         "faces do not match"
     );
 }
