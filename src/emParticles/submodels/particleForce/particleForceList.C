@@ -87,21 +87,21 @@ void Foam::particleForceList::linearize
 (
     const particleForceInput& in,
     emp::LinearizedForce& F,
-    emp::LinearizedForce& Fcoupled
+    emp::LinearizedForce* Fcoupled
 ) const
 {
     F = emp::noForce();
     forAll(order_, k)
     {
-        if (k == nCoupled_)
+        if (k == nCoupled_ && Fcoupled)
         {
-            Fcoupled = F;
+            *Fcoupled = F;
         }
         forces_[order_[k]].add(in, F);
     }
-    if (nCoupled_ == order_.size())
+    if (nCoupled_ == order_.size() && Fcoupled)
     {
-        Fcoupled = F;
+        *Fcoupled = F;
     }
 }
 

@@ -77,13 +77,13 @@ public:
 
         void setTime(const scalar t);
 
-        //- The linearized total force F and its coupled part Fcoupled at
-        //  the iterate 'in'
+        //- The linearized total force F and its coupled part *Fcoupled
+        //  at the iterate 'in' (Fcoupled nullptr: not wanted, one-way)
         void linearize
         (
             const particleForceInput& in,
             emp::LinearizedForce& F,
-            emp::LinearizedForce& Fcoupled
+            emp::LinearizedForce* Fcoupled
         ) const;
 
         //- Each force's own linearization at the iterate 'in', in the

@@ -59,7 +59,9 @@ void Foam::dragParticleForce::add
     emp::LinearizedForce& F
 ) const
 {
-    const scalar slip = mag(in.Uf - in.v);
+    // Stokes' beta does not depend on the slip (C_D Re = 24)
+    const scalar slip =
+        law_.type() == emp::DragLawType::Stokes ? 0 : mag(in.Uf - in.v);
     emp::addDrag
     (
         F,

@@ -110,7 +110,7 @@ inline void Foam::phiSchemeMotion::linearizeAt
     const label i,
     const particleForceInput& in,
     emp::LinearizedForce& F,
-    emp::LinearizedForce& Fcoupled
+    emp::LinearizedForce* Fcoupled
 ) const
 {
     forces_.linearize(in, F, Fcoupled);
@@ -131,7 +131,7 @@ void Foam::phiSchemeMotion::linearize
     const emp::ParticleState& s,
     const scalar theta,
     emp::LinearizedForce& F,
-    emp::LinearizedForce& Fcoupled
+    emp::LinearizedForce* Fcoupled
 ) const
 {
     const emParticle& p = *particles_[i];
@@ -188,89 +188,11 @@ void Foam::phiSchemeMotion::linearize
 }
 
 
-void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
-{
-    const label n = particles_.size();
-    const scalar theta = scalar(sub + 1)/controls_.subSteps;
-    const bool withPairs = pairs_.valid();
-    const std::vector<emp::ParticleState>& s0 = subStart(sub);
-    const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
-
-    // Fixed-point iteration over the nonlinear forces: per particle without
-    // pair forces, over the whole cloud with them. Per particle: its
-    // relative change at the first iterate (the step's own increment) and
-    // at the last, for the step control, and its iteration count
-    std::vector<bool> converged(std::size_t(n), false);
-    firstChange_.assign(std::size_t(n), 0);
-    lastChange_.assign(std::size_t(n), 0);
-    iterations_.assign(std::size_t(n), 0);
-    label nUnconverged = n;
-    label iter = 0;
-    bool iterate = true;
-    while (iterate && iter++ < controls_.maxIterations)
-    {
-        if (withPairs)
-        {
-            pairs_->evaluate(next_, h);
-        }
-        nUnconverged = 0;
-        for (label i = 0; i < n; ++i)
-        {
-            if (converged[i] && !withPairs)
-            {
-                continue;
-            }
-            linearize
-            (
-                i, next_[i], theta, F1_[i], coupledOf(coupled1_, i)
-            );
-            const emp::ParticleState trial = controls_.scheme.step
-            (
-                s0[i], F0[i], F1_[i], particles_[i]->mass(), h
-            );
-            const scalar scale = max(trial.v.norm(), s0[i].v.norm());
-            const scalar change = (trial.v - next_[i].v).norm();
-            converged[i] =
-                (iter > 1 || !walls_.valid())
-             && change <= max(controls_.tolerance, roundOff(i, h))*scale;
-            const scalar relative = change/max(scale, VSMALL);
-            if (iter == 1)
-            {
-                firstChange_[i] = relative;
-            }
-            lastChange_[i] = relative;
-            iterations_[i] = iter;
-            next_[i] = trial;
-            if (iter == 1 && firstIterateExact_ && !converged[i])
-            {
-                // The second iterate would take the same forces, return
-                // this state again and converge with a change of 0: it is
-                // counted, not computed
-                converged[i] = true;
-                lastChange_[i] = 0;
-                iterations_[i] = 2;
-            }
-            if (!converged[i])
-            {
-                ++nUnconverged;
-            }
-        }
-        // With pair forces every processor iterates alike (each evaluation
-        // exchanges the particles), and at least twice: the first iterate
-        // is the start state, so only the second sees the pair forces at
-        // the new positions (a contact that begins within the sub-step)
-        iterate =
-            withPairs
-          ? iter < 2 || returnReduce(nUnconverged, sumOp<label>()) > 0
-          : nUnconverged > 0;
-    }
-    report_.notConverged += nUnconverged;
-    addToReport(h);
-}
-
-
-Foam::scalar Foam::phiSchemeMotion::roundOff(const label i, const scalar h)
-const
+inline Foam::scalar Foam::phiSchemeMotion::roundOff
+(
+    const label i,
+    const scalar h
+) const
 {
     // The update's own round-off, relative to |v|: a few eps, times
     // 1 + omega h along B (particleUpdate.H), so that a tolerance near
@@ -281,7 +203,14 @@ const
 }
 
 
-void Foam::phiSchemeMotion::addToReport(const scalar h)
+inline void Foam::phiSchemeMotion::addToReport
+(
+    const label i,
+    const label k,
+    const scalar e1,
+    const scalar ek,
+    const scalar h
+)
 {
     // Eq. (7.14) on the particles' own iteration, in logs: for a particle
     // whose relative change fell from e_1 to e_k in k iterates, the dt
@@ -293,22 +222,165 @@ void Foam::phiSchemeMotion::addToReport(const scalar h)
     const scalar tol = controls_.tolerance;
     const scalar Kd = controls_.desiredIterations;
     const scalar p = 2;
-    forAll(particles_, i)
+    report_.iterations = max(report_.iterations, k);
+    const scalar m = particles_[i]->mass();
+    report_.omegaH = max(report_.omegaH, mag(F1_[i].Q)*F1_[i].B.norm()*h/m);
+    report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
+    if (k > 2 && e1 > tol && ek > 0)
     {
-        const label k = iterations_[i];
-        report_.iterations = max(report_.iterations, k);
-        const scalar m = particles_[i]->mass();
-        report_.omegaH =
-            max(report_.omegaH, mag(F1_[i].Q)*F1_[i].B.norm()*h/m);
-        report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
-        const scalar e1 = firstChange_[i];
-        const scalar ek = lastChange_[i];
-        if (k > 2 && e1 > tol && ek > 0)
+        const scalar logRatio =
+            std::log(tol/e1)/(p*Kd) - std::log(ek/e1)/(p*k);
+        report_.stepRatio = min(report_.stepRatio, std::exp(logRatio));
+    }
+}
+
+
+inline void Foam::phiSchemeMotion::addChange(const label i)
+{
+    // Change from the previous iterate (iterate 0: the state at t)
+    report_.change += (next_[i].v - end_[i].v).norm();
+    report_.magnitude += next_[i].v.norm();
+}
+
+
+inline Foam::phiSchemeMotion::particleIteration
+Foam::phiSchemeMotion::iterate
+(
+    const label i,
+    const label iter,
+    const emp::ParticleState& s0,
+    const emp::LinearizedForce& F0,
+    const scalar theta,
+    const scalar h
+)
+{
+    linearize(i, next_[i], theta, F1_[i], coupledOf(coupled1_, i));
+    const emp::ParticleState trial = controls_.scheme.step
+    (
+        s0, F0, F1_[i], particles_[i]->mass(), h
+    );
+    const scalar scale = max(trial.v.norm(), s0.v.norm());
+    const scalar change = (trial.v - next_[i].v).norm();
+    next_[i] = trial;
+    return
+    {
+        (iter > 1 || !walls_.valid())
+     && change <= max(controls_.tolerance, roundOff(i, h))*scale,
+        change/max(scale, VSMALL)
+    };
+}
+
+
+bool Foam::phiSchemeMotion::iterateParticle
+(
+    const label i,
+    const emp::ParticleState& s0,
+    const emp::LinearizedForce& F0,
+    const scalar theta,
+    const scalar h
+)
+{
+    // The particle's iterates one after the other, its data in cache; the
+    // same iterates as a sweep over the cloud per iterate would take
+    scalar first = 0;
+    scalar last = 0;
+    label k = 0;
+    bool converged = false;
+    while (!converged && k < controls_.maxIterations)
+    {
+        const particleIteration it = iterate(i, ++k, s0, F0, theta, h);
+        converged = it.converged;
+        first = k == 1 ? it.relativeChange : first;
+        last = it.relativeChange;
+        if (k == 1 && firstIterateExact_ && !converged)
         {
-            const scalar logRatio =
-                std::log(tol/e1)/(p*Kd) - std::log(ek/e1)/(p*k);
-            report_.stepRatio = min(report_.stepRatio, std::exp(logRatio));
+            // The second iterate would take the same forces, return this
+            // state again and converge with a change of 0: it is counted,
+            // not computed
+            converged = true;
+            last = 0;
+            k = 2;
         }
+    }
+    addToReport(i, k, first, last, h);
+    return converged;
+}
+
+
+void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
+{
+    const label n = particles_.size();
+    const scalar theta = scalar(sub + 1)/controls_.subSteps;
+    const std::vector<emp::ParticleState>& s0 = subStart(sub);
+    const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
+    label nUnconverged = 0;
+
+    if (!pairs_.valid())
+    {
+        // Without pair forces each particle iterates on its own, in one
+        // pass over the cloud: at the first sub-step its fluid velocity at
+        // t + dt is taken there, at the last its change from the previous
+        // solve's end (in cloud order, as a pass of their own would sum)
+        const bool first = sub == 0;
+        const bool last = sub + 1 == controls_.subSteps;
+        for (label i = 0; i < n; ++i)
+        {
+            if (first)
+            {
+                Uf1_[i] =
+                    cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
+            }
+            if (!iterateParticle(i, s0[i], F0[i], theta, h))
+            {
+                ++nUnconverged;
+            }
+            if (last)
+            {
+                addChange(i);
+            }
+        }
+        report_.notConverged += nUnconverged;
+        return;
+    }
+
+    // With pair forces the whole cloud iterates, a pair evaluation per
+    // iterate, every particle at every iterate. Per particle: its relative
+    // change at the first iterate (the step's own increment) and at the
+    // last, for the step control, and its iteration count
+    firstChange_.assign(std::size_t(n), 0);
+    lastChange_.assign(std::size_t(n), 0);
+    iterations_.assign(std::size_t(n), 0);
+    label iter = 0;
+    bool more = true;
+    while (more && iter++ < controls_.maxIterations)
+    {
+        pairs_->evaluate(next_, h);
+        nUnconverged = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            const particleIteration it =
+                iterate(i, iter, s0[i], F0[i], theta, h);
+            if (iter == 1)
+            {
+                firstChange_[i] = it.relativeChange;
+            }
+            lastChange_[i] = it.relativeChange;
+            iterations_[i] = iter;
+            if (!it.converged)
+            {
+                ++nUnconverged;
+            }
+        }
+        // Every processor iterates alike (each evaluation exchanges the
+        // particles), and at least twice: the first iterate is the start
+        // state, so only the second sees the pair forces at the new
+        // positions (a contact that begins within the sub-step)
+        more = iter < 2 || returnReduce(nUnconverged, sumOp<label>()) > 0;
+    }
+    report_.notConverged += nUnconverged;
+    for (label i = 0; i < n; ++i)
+    {
+        addToReport(i, iterations_[i], firstChange_[i], lastChange_[i], h);
     }
 }
 
@@ -323,7 +395,7 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
     const scalar m = particles_[i]->mass();
     emp::ParticleState s = start_[i];
     emp::LinearizedForce F0 = F0_[i];
-    emp::LinearizedForce F1, coupled;
+    emp::LinearizedForce F1;
     for (label sub = 0; sub < n; ++sub)
     {
         const scalar theta = scalar(sub + 1)/n;
@@ -331,7 +403,7 @@ Foam::phiSchemeMotion::integrateAlone(const label i, const label n)
         emp::ParticleState next = s;
         for (label iter = 0; iter < controls_.maxIterations; ++iter)
         {
-            linearize(i, next, theta, F1, coupled);
+            linearize(i, next, theta, F1, nullptr);
             const emp::ParticleState trial =
                 controls_.scheme.step(s, F0, F1, m, h);
             const scalar change = (trial.v - next.v).norm();
@@ -467,7 +539,6 @@ Foam::phiSchemeMotion::phiSchemeMotion
      && forces_.velocityIndependentLinearization()
     ),
     twoWay_(cloud.exchange.twoWay()),
-    discardedCoupled_(emp::noForce()),
     report_(),
     nAccepted_(0),
     stepError_()
@@ -587,9 +658,13 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     }
     Uf1_.setSize(n);
     cloud_.exchange.shareFluidVelocity(cloud_.fluid.U());
-    for (label i = 0; i < n; ++i)
+    if (pairs_.valid())
     {
-        Uf1_[i] = cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
+        // Without pair forces taken in the first sub-step's pass
+        for (label i = 0; i < n; ++i)
+        {
+            Uf1_[i] = cloud_.exchange.meanFluidVelocity(cloud_.fluid.U(), i);
+        }
     }
 
     next_.assign(start_.begin(), start_.end());
@@ -623,12 +698,15 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         }
     }
 
-    // Change from the previous iterate (iterate 0: the state at t); the
-    // step's end is next_, which the next solve starts again from start_
-    for (label i = 0; i < n; ++i)
+    // Change from the previous iterate (without pair forces summed in the
+    // last sub-step's pass); the step's end is next_, which the next solve
+    // starts again from start_
+    if (pairs_.valid())
     {
-        report_.change += (next_[i].v - end_[i].v).norm();
-        report_.magnitude += next_[i].v.norm();
+        for (label i = 0; i < n; ++i)
+        {
+            addChange(i);
+        }
     }
     std::swap(end_, next_);
 

@@ -196,9 +196,6 @@ private:
         //  per-particle lists stay empty and nothing is averaged
         const bool twoWay_;
 
-        //- Where the coupled force of a one-way run is put (not used)
-        mutable emp::LinearizedForce discardedCoupled_;
-
 
         // State of the step, in cloud order
 
@@ -240,8 +237,10 @@ private:
             //- Mean fluid velocity over each particle at t + dt
             List<vector> Uf1_;
 
-        //- Per particle in the current sub-step: relative change of the
-        //  first and of the last iterate, and the iterations it took
+        //- With pair forces (the cloud iterates as a whole), per particle
+        //  in the current sub-step: the relative change of its first and
+        //  of its last iterate, and the iterations it took (without pair
+        //  forces: empty, each particle's own loop)
         std::vector<scalar> firstChange_, lastChange_;
         std::vector<label> iterations_;
 
@@ -260,15 +259,15 @@ private:
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
 
-        //- Particle i's entry of a list of coupled forces; one-way: the
-        //  discarded one (the lists are empty)
-        emp::LinearizedForce& coupledOf
+        //- Particle i's entry of a list of coupled forces; one-way:
+        //  nullptr (the lists are empty, the coupled part not wanted)
+        emp::LinearizedForce* coupledOf
         (
             std::vector<emp::LinearizedForce>& list,
             const label i
         ) const
         {
-            return twoWay_ ? list[i] : discardedCoupled_;
+            return twoWay_ ? &list[i] : nullptr;
         }
 
         //- What a probe's track met: boundary faces reached, and did it
@@ -297,7 +296,7 @@ private:
             const emp::ParticleState& s,
             const scalar theta,
             emp::LinearizedForce& F,
-            emp::LinearizedForce& Fcoupled
+            emp::LinearizedForce* Fcoupled
         ) const;
 
         //- The mean fluid velocity over particle i (cell or mean) at the
@@ -310,8 +309,40 @@ private:
             const label i,
             const particleForceInput& in,
             emp::LinearizedForce& F,
-            emp::LinearizedForce& Fcoupled
+            emp::LinearizedForce* Fcoupled
         ) const;
+
+        //- What one iterate of a particle did: has it converged, and its
+        //  velocity change relative to |v|
+        struct particleIteration
+        {
+            bool converged;
+            scalar relativeChange;
+        };
+
+        //- Iterate 'iter' (from 1) of particle i from s0 and its force F0
+        //  at the fraction theta of a sub-step of size h: into next_[i],
+        //  F1_[i] and its coupled force
+        particleIteration iterate
+        (
+            const label i,
+            const label iter,
+            const emp::ParticleState& s0,
+            const emp::LinearizedForce& F0,
+            const scalar theta,
+            const scalar h
+        );
+
+        //- Particle i's iterates to convergence (or maxIterations), its
+        //  figures into report_; without pair forces. Has it converged?
+        bool iterateParticle
+        (
+            const label i,
+            const emp::ParticleState& s0,
+            const emp::LinearizedForce& F0,
+            const scalar theta,
+            const scalar h
+        );
 
         //- Iterate sub-step 'sub' to convergence (or maxIterations)
         void iterateSubStep(const label sub, const scalar h);
@@ -319,9 +350,21 @@ private:
         //- The relative round-off floor of particle i's update at step h
         scalar roundOff(const label i, const scalar h) const;
 
-        //- The sub-step's iteration counts, step ratio and stiffness
-        //  into report_
-        void addToReport(const scalar h);
+        //- Particle i's iterations k, the relative changes of its first
+        //  and last iterate, e1 and ek, and its stiffness into report_
+        //  (iteration count, step ratio, omega h, h/tau_p)
+        void addToReport
+        (
+            const label i,
+            const label k,
+            const scalar e1,
+            const scalar ek,
+            const scalar h
+        );
+
+        //- Particle i's velocity change from the previous solve's end,
+        //  and its velocity, into report_
+        void addChange(const label i);
 
         //- Particle i alone over the step in n sub-steps, its pair force
         //  frozen at the last evaluation (the error estimate's runs)
