@@ -47,42 +47,57 @@ Foam::particleFluidExchange::particleFluidExchange
 }
 
 
+void Foam::particleFluidExchange::beginFindCells(const label n)
+{
+    cellStart_.setSize(n + 1);
+    cells_.clear();
+    processorCells_.clear(n);
+}
+
+
+void Foam::particleFluidExchange::findCellsInside
+(
+    const label i,
+    const emParticle& p,
+    const point& x
+)
+{
+    const label celli = p.cell();
+    DynamicList<particleCellSearch::processorReach>* reach =
+        Pstream::parRun() ? &reach_ : nullptr;
+    particleCellSearch::New(fluid_.mesh()).find
+    (
+        x, p.R(), celli, work_, reach
+    );
+    cells_.append(work_);
+    if (reach && reach->size())
+    {
+        processorCells_.add(i, p.R(), *reach);
+    }
+}
+
+
+void Foam::particleFluidExchange::endFindCells()
+{
+    cellStart_.last() = cells_.size();
+    processorCells_.exchange();
+}
+
+
 void Foam::particleFluidExchange::findCells
 (
     const Cloud<emParticle>& particles,
     const UList<point>& x
 )
 {
-    const fvMesh& mesh = fluid_.mesh();
-    const particleCellSearch& search = particleCellSearch::New(mesh);
-    DynamicList<particleCellSearch::processorReach>* reach =
-        Pstream::parRun() ? &reach_ : nullptr;
-    const scalarField& V = mesh.V();
-    cellStart_.setSize(particles.size() + 1);
-    cells_.clear();
-    processorCells_.clear(particles.size());
+    beginFindCells(particles.size());
     label i = 0;
     for (const emParticle& p : particles)
     {
-        cellStart_[i] = cells_.size();
-        const label celli = p.cell();
-        if (smallerThanCell(p.R(), V[celli]))
-        {
-            cells_.append(celli);
-        }
-        else
-        {
-            search.find(x[i], p.R(), celli, work_, reach);
-            cells_.append(work_);
-            if (reach && reach->size())
-            {
-                processorCells_.add(i, p.R(), *reach);
-            }
-        }
+        findCells(i, p, x[i]);
         ++i;
     }
-    cellStart_[i] = cells_.size();
-    processorCells_.exchange();
+    endFindCells();
 }
 
 

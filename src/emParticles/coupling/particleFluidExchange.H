@@ -81,6 +81,17 @@ private:
     mutable List<vector> fRemote_;
 
 
+    // Private Member Functions
+
+    //- The cells inside particle i (at x), which is larger than its cell
+    void findCellsInside
+    (
+        const label i,
+        const emParticle& p,
+        const point& x
+    );
+
+
 public:
 
     //- Construct reading 'coupling' from the cloud properties
@@ -110,6 +121,34 @@ public:
             const Cloud<emParticle>& particles,
             const UList<point>& x
         );
+
+        //- The same within a pass of the caller's over the cloud: begin
+        //  for n particles, find the cells of particle i (in cloud order,
+        //  i = 0, 1, ..., n - 1) at its position x, end (collective)
+        void beginFindCells(const label n);
+        void findCells(const label i, const emParticle& p, const point& x)
+        {
+            cellStart_[i] = cells_.size();
+            const label celli = p.cell();
+            if (smallerThanCell(p.R(), fluid_.mesh().V()[celli]))
+            {
+                cells_.append(celli);
+            }
+            else
+            {
+                findCellsInside(i, p, x);
+            }
+            // Its end: its mean fluid velocity can be taken at once
+            cellStart_[i + 1] = cells_.size();
+        }
+        void endFindCells();
+
+        //- Are all the cells inside particle i on this processor (known
+        //  once its cells are found, before endFindCells)?
+        bool allCellsHere(const label i) const
+        {
+            return processorCells_.remote(i) < 0;
+        }
 
         //- Collective: the other processors' part of the mean of U over
         //  the particles reaching them (nothing in serial, or when no

@@ -491,6 +491,17 @@ void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
 }
 
 
+void Foam::phiSchemeMotion::startForce
+(
+    const label i,
+    const volVectorField& U0
+)
+{
+    Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
+    linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::phiSchemeMotion::phiSchemeMotion
@@ -581,10 +592,8 @@ void Foam::phiSchemeMotion::beginStep()
     start_.resize(n);
     F0_.resize(n);
     coupled0_.resize(twoWay_ ? n : 0);
+    end_.resize(n);
     Uf0_.setSize(n);
-    // Positions at t, for the cells inside the particles only (freed
-    // before the solve, whose arrays set the peak memory)
-    List<point> x0(n);
     pointwise_.assign(n, false);
     const bool interpolated = usesFluid_ && fluidVelocity_.interpolated();
     if (interpolated)
@@ -592,10 +601,25 @@ void Foam::phiSchemeMotion::beginStep()
         fluidVelocity_.setOld(U0);
     }
 
+    // The fields and forces at t, for the old-time force F(t), Eq. (5.11)
+    setTime(time.value() - dt);
+    if (walls_.valid())
+    {
+        walls_->setSubStep(dt/controls_.subSteps);
+    }
+    breakdown_.beginStep(n, time.writeTime());
+
     // The positions are the particles' own (no barycentric-to-Cartesian
     // conversion). Where the iterates are located, the evaluation at the
     // step's start uses the particle's tet and barycentric coordinates:
-    // a particle that lags (lazy tracking) is tracked to its position
+    // a particle that lags (lazy tracking) is tracked to its position.
+    // One pass over the cloud: its state at t (also the previous iterate
+    // of the first solve), the cells inside it and, without pair forces,
+    // F(t) of a particle whose cells are all on this processor (the
+    // others' once the processors have shared their parts)
+    const bool withPairs = pairs_.valid();
+    deferred_.clear();
+    cloud_.exchange.beginFindCells(n);
     label i = 0;
     for (emParticle& p : cloud_.particles)
     {
@@ -608,32 +632,43 @@ void Foam::phiSchemeMotion::beginStep()
         {
             pointwise_[i] = fluidVelocity_.pointwise(p, V[p.cell()]);
         }
-        x0[i] = p.r();
-        start_[i] = {toEigen(x0[i]), toEigen(p.U())};
+        const point& x0 = p.r();
+        start_[i] = {toEigen(x0), toEigen(p.U())};
+        end_[i] = start_[i];
+        cloud_.exchange.findCells(i, p, x0);
+        if (!withPairs)
+        {
+            if (cloud_.exchange.allCellsHere(i))
+            {
+                startForce(i, U0);
+            }
+            else
+            {
+                deferred_.append(i);
+            }
+        }
         ++i;
     }
-    end_ = start_;
-    breakdown_.beginStep(n, time.writeTime());
-    cloud_.exchange.findCells(cloud_.particles, x0);
-    x0.clear();
+    cloud_.exchange.endFindCells();
 
-    // Old-time force F(t) of every particle, Eq. (5.11)
-    setTime(time.value() - dt);
-    if (walls_.valid())
-    {
-        walls_->setSubStep(dt/controls_.subSteps);
-    }
-    if (pairs_.valid())
+    // With pair forces, F(t) of every particle after their evaluation
+    if (withPairs)
     {
         pairs_->recordLaws(breakdown_.active());
         pairs_->beginStep(cloud_.particles);
         pairs_->evaluate(start_, dt/controls_.subSteps, true);
     }
     cloud_.exchange.shareFluidVelocity(U0);
-    for (i = 0; i < n; ++i)
+    if (withPairs)
     {
-        Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
-        linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
+        for (i = 0; i < n; ++i)
+        {
+            startForce(i, U0);
+        }
+    }
+    for (const label j : deferred_)
+    {
+        startForce(j, U0);
     }
     if (breakdown_.active())
     {

@@ -215,6 +215,10 @@ private:
             //  iterates (else the mean over its cells)?
             std::vector<bool> pointwise_;
 
+            //- The particles whose F(t) waits for the other processors'
+            //  part of their mean fluid velocity (without pair forces)
+            DynamicList<label> deferred_;
+
 
         // Work arrays of one sub-solve
 
@@ -372,6 +376,10 @@ private:
 
         //- Step doubling on the sampled particles into stepError_
         void estimateError();
+
+        //- Particle i's mean fluid velocity at t (from U0) and its force
+        //  F(t) at the step's start
+        void startForce(const label i, const volVectorField& U0);
 
         //- Close the sub-step of size h: its coupled force into the step
         //  mean, the force at its end as F(t) of the next
