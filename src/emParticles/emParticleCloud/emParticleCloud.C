@@ -233,17 +233,37 @@ Foam::emParticleCloud::solveParticles()
 void Foam::emParticleCloud::endStep()
 {
     const scalar dt = mesh_.time().deltaTValue();
-    motion_->setTrackingVelocities();
     emParticle::trackingData td
     (
         *this, patchInteraction_, false, fastCells_.get()
     );
-    Cloud<emParticle>::move(*this, td, dt);
-    nLazyMoves_ += td.lazyMoves;
     if (Pstream::parRun())
     {
+        motion_->setTrackingVelocities();
+        Cloud<emParticle>::move(*this, td, dt);
         reinsertPending(*this, patchInteraction_, dt);
     }
+    else
+    {
+        // What Cloud::move does in serial, in one pass over the cloud
+        // instead of three (the tracking velocities, the step fractions
+        // zeroed, the move): each particle's velocities set as it is
+        // moved. The cloud's cached global positions, which Cloud::move
+        // clears, are not kept by this solver (no mesh changes)
+        motion_->acceptStep();
+        label i = 0;
+        for (emParticle& p : *this)
+        {
+            motion_->setTrackingVelocity(i, p);
+            ++i;
+            p.stepFraction() = 0;
+            if (!p.move(*this, td, dt))
+            {
+                deleteParticle(p);
+            }
+        }
+    }
+    nLazyMoves_ += td.lazyMoves;
     patchInteraction_.depositAtSurface(*this);
     functions_->postMove();
 }

@@ -18,9 +18,11 @@ Description
                    (phiSchemeMotion.H).
 
     The staggered iteration calls beginStep() once per step, solve() once
-    per fluid iterate (with the fluid frozen at that iterate), and
-    setTrackingVelocities() when the step is accepted, before the cloud
-    tracks the particles along Ustep.
+    per fluid iterate (with the fluid frozen at that iterate), and, when
+    the step is accepted, acceptStep() and setTrackingVelocity() of each
+    particle before the cloud tracks it along Ustep (in serial as the
+    cloud's move reaches it, in one pass; setTrackingVelocities() does
+    both for the whole cloud).
 
 SourceFiles
     particleMotion.C
@@ -158,8 +160,18 @@ public:
             return iterationChange();
         }
 
-        //- Set U and Ustep of every particle for tracking
-        virtual void setTrackingVelocities() = 0;
+        //- The step is accepted: the motion's own bookkeeping, before
+        //  the particles are tracked (none by default)
+        virtual void acceptStep()
+        {}
+
+        //- Set U and Ustep for tracking of particle p, the i-th of the
+        //  cloud (in the order of beginStep), after acceptStep()
+        virtual void setTrackingVelocity(const label i, emParticle& p)
+        const = 0;
+
+        //- acceptStep(), then every particle's U and Ustep
+        void setTrackingVelocities();
 
         //- The force of the given name, nullptr if none
         virtual const particleForce* force(const word& name) const

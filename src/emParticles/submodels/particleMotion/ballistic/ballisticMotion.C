@@ -24,12 +24,10 @@ Foam::ballisticMotion::ballisticMotion
 {}
 
 
-void Foam::ballisticMotion::setTrackingVelocities()
+void Foam::ballisticMotion::setTrackingVelocity(const label, emParticle& p)
+const
 {
-    for (emParticle& p : cloud_.particles)
-    {
-        p.Ustep() = p.U();
-    }
+    p.Ustep() = p.U();
 }
 
 

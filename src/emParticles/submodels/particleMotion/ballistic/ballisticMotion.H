@@ -38,7 +38,7 @@ public:
 
     ballisticMotion(const dictionary& cloudProperties, const context& cloud);
 
-    virtual void setTrackingVelocities();
+    virtual void setTrackingVelocity(const label i, emParticle& p) const;
 
     virtual void describe(Ostream& os) const;
 };

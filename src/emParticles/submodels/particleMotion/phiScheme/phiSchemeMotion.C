@@ -81,7 +81,7 @@ Foam::phiSchemeMotion::probeTrack Foam::phiSchemeMotion::track
 ) const
 {
     // Along the straight line from the step's start, as the cloud's move
-    // will track the accepted end state (setTrackingVelocities): the same
+    // will track the accepted end state (setTrackingVelocity): the same
     // displacement, the same patch rules, so the last iterate's probe
     // ends where the particle will
     const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
@@ -552,7 +552,8 @@ Foam::phiSchemeMotion::phiSchemeMotion
     twoWay_(cloud.exchange.twoWay()),
     report_(),
     nAccepted_(0),
-    stepError_()
+    stepError_(),
+    trackingDt_(0)
 {
     if
     (
@@ -766,19 +767,25 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
 }
 
 
-void Foam::phiSchemeMotion::setTrackingVelocities()
+void Foam::phiSchemeMotion::setTrackingVelocity
+(
+    const label i,
+    emParticle& p
+) const
 {
-    const scalar dt = cloud_.fluid.mesh().time().deltaTValue();
+    p.U() = toFoam(end_[i].v);
+    p.Ustep() = toFoam(end_[i].r - start_[i].r)/trackingDt_;
+}
+
+
+void Foam::phiSchemeMotion::acceptStep()
+{
+    // The particles' tracking velocities are set after this (nothing here
+    // reads them)
+    trackingDt_ = cloud_.fluid.mesh().time().deltaTValue();
     if (breakdown_.active())
     {
         breakdown_.accept(particles_, cloud_.fluid.mesh().time().value());
-    }
-    label i = 0;
-    for (emParticle& p : cloud_.particles)
-    {
-        p.U() = toFoam(end_[i].v);
-        p.Ustep() = toFoam(end_[i].r - start_[i].r)/dt;
-        ++i;
     }
     if (pairs_.valid())
     {

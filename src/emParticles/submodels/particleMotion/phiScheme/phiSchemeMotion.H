@@ -52,7 +52,7 @@ Description
     (sub)step is tracked, a copy of the particle (a probe, on the stack)
     moved by OpenFOAM's barycentric tracking from the step's start along
     the straight line to the iterate, exactly as the cloud will move the
-    particle to its accepted end state (setTrackingVelocities). The
+    particle to its accepted end state (setTrackingVelocity). The
     fields are evaluated where the probe ends, in its cell: the fluid
     velocity (fluidVelocityAtParticle.H), volField E and B (their
     interpolation) and the analytic fields. A probe whose line reaches a
@@ -255,6 +255,9 @@ private:
         label nAccepted_;
         errorEstimate stepError_;
 
+        //- The accepted step's dt, for the tracking velocities
+        scalar trackingDt_;
+
 
     // Private Member Functions
 
@@ -419,7 +422,10 @@ public:
 
         virtual iterationChange solve();
 
-        virtual void setTrackingVelocities();
+        virtual void acceptStep();
+
+        virtual void setTrackingVelocity(const label i, emParticle& p)
+        const;
 
         virtual const particleForce* force(const word& name) const
         {

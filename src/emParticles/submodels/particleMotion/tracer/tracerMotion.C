@@ -24,14 +24,11 @@ Foam::tracerMotion::tracerMotion
 {}
 
 
-void Foam::tracerMotion::setTrackingVelocities()
+void Foam::tracerMotion::setTrackingVelocity(const label, emParticle& p)
+const
 {
-    const volVectorField& U = cloud_.fluid.U();
-    for (emParticle& p : cloud_.particles)
-    {
-        p.U() = U[p.cell()];
-        p.Ustep() = p.U();
-    }
+    p.U() = cloud_.fluid.U()[p.cell()];
+    p.Ustep() = p.U();
 }
 
 
