@@ -66,7 +66,13 @@ void Foam::sortByCell(Cloud<emParticle>& cloud)
 
 bool Foam::keepInCellOrder(Cloud<emParticle>& cloud)
 {
-    if (4*cellOrderDescents(cloud) <= cloud.size())
+    return keepInCellOrder(cloud, cellOrderDescents(cloud));
+}
+
+
+bool Foam::keepInCellOrder(Cloud<emParticle>& cloud, const label descents)
+{
+    if (4*descents <= cloud.size())
     {
         return false;
     }

@@ -52,9 +52,34 @@ label cellOrderDescents(const Cloud<emParticle>& cloud);
 //- Re-allocate the particles in the order of their cells (stable)
 void sortByCell(Cloud<emParticle>& cloud);
 
+//- The descents of the cells of a sequence of particles, counted as a
+//  pass over the list meets them (the cloud's move counts the particles
+//  it keeps: the list after the move, without a pass of its own)
+class cellOrderCount
+{
+    label previous_ = -1;
+    label descents_ = 0;
+
+public:
+
+    void add(const label celli)
+    {
+        descents_ += celli < previous_;
+        previous_ = celli;
+    }
+
+    label descents() const
+    {
+        return descents_;
+    }
+};
+
 //- Sort when more than a quarter of the list's neighbours descend; true
 //  when it sorted
 bool keepInCellOrder(Cloud<emParticle>& cloud);
+
+//- The same for the list's descents already counted
+bool keepInCellOrder(Cloud<emParticle>& cloud, const label descents);
 
 } // End namespace Foam
 

@@ -154,7 +154,9 @@ Foam::emParticleCloud::emParticleCloud
     motion_(),
     functions_(),
     fastCells_(),
-    nLazyMoves_(0)
+    nLazyMoves_(0),
+    movedDescents_(0),
+    movedSize_(-1)
 {
     // Build the geometry the particles use lazily on every processor now:
     // the cell-centre field exchanges processor-patch values, and a
@@ -218,7 +220,16 @@ void Foam::emParticleCloud::start()
 
 void Foam::emParticleCloud::beginStep()
 {
-    keepInCellOrder(*this);
+    // The count of the last serial move, if the list is still the one it
+    // left (only a removal changes it until here: deposits at surfaces);
+    // else a pass of its own. The count is exact either way, so that a
+    // restarted run sorts at the same steps
+    const bool counted = movedSize_ >= 0 && movedSize_ == size();
+    movedSize_ = -1;
+    keepInCellOrder
+    (
+        *this, counted ? movedDescents_ : cellOrderDescents(*this)
+    );
     motion_->beginStep();
 }
 
@@ -250,18 +261,26 @@ void Foam::emParticleCloud::endStep()
         // zeroed, the move): each particle's velocities set as it is
         // moved. The cloud's cached global positions, which Cloud::move
         // clears, are not kept by this solver (no mesh changes)
+        // The cell order of the particles kept is counted on the way
         motion_->acceptStep();
+        cellOrderCount order;
         label i = 0;
         for (emParticle& p : *this)
         {
             motion_->setTrackingVelocity(i, p);
             ++i;
             p.stepFraction() = 0;
-            if (!p.move(*this, td, dt))
+            if (p.move(*this, td, dt))
+            {
+                order.add(p.cell());
+            }
+            else
             {
                 deleteParticle(p);
             }
         }
+        movedDescents_ = order.descents();
+        movedSize_ = size();
     }
     nLazyMoves_ += td.lazyMoves;
     patchInteraction_.depositAtSurface(*this);

@@ -125,6 +125,12 @@ private:
         //- Moves that skipped tracking, since construction
         label nLazyMoves_;
 
+        //- The list's cell-order descents as the last serial move left
+        //  it, and its size then (-1: not counted, or the list changed
+        //  since)
+        label movedDescents_;
+        label movedSize_;
+
 
     // Private Member Functions
 
