@@ -6,7 +6,12 @@
 Description
     Tests of neighbourSearch.H: the cell and Verlet pair lists against the
     direct all-pairs sum (Sec. 7.3, Remark 1), the rebuild policy and the
-    layout of the list (partners before their particle in cell order).
+    layout of the list (partners before their particle in cell order),
+    and windowed lists (setWindow, windowAround): every pair with a
+    particle in the window's core found once, with the whole box's rij,
+    in boxes periodic in 1, 2 and 3 directions with windows across the
+    periodic faces; a window too long for its periodic direction falls
+    back to the whole direction.
 
     Force tolerance. A particle's force is a sum of at most ~20 pair
     forces, added in another order by the list than by the direct loop:
@@ -22,6 +27,8 @@ Description
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -482,6 +489,313 @@ TEST(neighbourSearch, badInputThrows)
     search.build(x);
     x.push_back(Eigen::Vector3d(3, 3, 3));
     EXPECT_THROW(search.forEachPair(x, ignore), std::logic_error);
+}
+
+
+// Windows (setWindow, windowAround). The pairs of a search, keyed by the
+// lower index, each with rij from that lower index's particle to the
+// other; a pair listed twice fails
+typedef std::map<std::pair<int, int>, Eigen::Vector3d> pairMap;
+
+pairMap pairsWithSeparation
+(
+    const emp::NeighbourSearch& search,
+    const vectorList& x
+)
+{
+    pairMap pairs;
+    search.forEachPair
+    (
+        x,
+        [&](const int i, const int j, const Eigen::Vector3d& rij)
+        {
+            const bool inOrder = i < j;
+            const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+            const bool fresh = pairs.emplace
+            (
+                key, inOrder ? Eigen::Vector3d(rij) : Eigen::Vector3d(-rij)
+            ).second;
+            EXPECT_TRUE(fresh) << "pair " << i << ' ' << j << " twice";
+        }
+    );
+    return pairs;
+}
+
+
+//- Is x at least margin inside window w in its active directions? (The
+//  test's own unwrapping: u - lower = (x - lower) mod L in a periodic
+//  direction)
+bool insideWindow
+(
+    const emp::Box& box,
+    const emp::SearchWindow& w,
+    const Eigen::Vector3d& x,
+    const double margin
+)
+{
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        if (!w.active[dir])
+        {
+            continue;
+        }
+        double d = x[dir] - w.lower[dir];
+        if (box.periodic(dir))
+        {
+            d = std::fmod(d, box.length()[dir]);
+            d += d < 0 ? box.length()[dir] : 0;
+        }
+        if (d < margin || d > w.width[dir] - margin)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+//- Compare the search over window w with the whole-box one on positions
+//  x: every pair of the windowed list is one of the whole box's with the
+//  same rij (bit for bit) and listed once; every pair of the whole box
+//  with a particle in the window's core (range + skin inside it) is in
+//  the windowed list. Returns the number of core pairs
+std::size_t expectCorePairs
+(
+    const emp::Box& box,
+    const double range,
+    const double skin,
+    const vectorList& x,
+    const emp::SearchWindow& w
+)
+{
+    emp::NeighbourSearch whole(box, range, skin);
+    whole.build(x);
+    const pairMap all = pairsWithSeparation(whole, x);
+
+    emp::NeighbourSearch windowed(box, range, skin);
+    windowed.setWindow(w);
+    windowed.build(x);
+    const pairMap found = pairsWithSeparation(windowed, x);
+
+    for (const auto& pair : found)
+    {
+        const auto it = all.find(pair.first);
+        EXPECT_TRUE(it != all.end()) << "pair " << pair.first.first << ' '
+            << pair.first.second << " not closer than range";
+        if (it != all.end())
+        {
+            EXPECT_EQ(it->second, pair.second);
+        }
+    }
+    const emp::SearchWindow& used = windowed.window();
+    std::size_t nCore = 0;
+    for (const auto& pair : all)
+    {
+        if
+        (
+            insideWindow(box, used, x[pair.first.first], range + skin)
+         || insideWindow(box, used, x[pair.first.second], range + skin)
+        )
+        {
+            ++nCore;
+            EXPECT_EQ(found.count(pair.first), 1u) << "core pair "
+                << pair.first.first << ' ' << pair.first.second << " missed";
+        }
+    }
+    return nCore;
+}
+
+
+//- Random positions in the box, every fifth shifted by a period in each
+//  periodic direction (the caller need not wrap them)
+vectorList randomPositions(const int n, const emp::Box& box, unsigned seed)
+{
+    vectorList x = Particles(n, box, seed).x;
+    for (std::size_t i = 0; i < x.size(); i += 5)
+    {
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            if (box.periodic(dir))
+            {
+                x[i][dir] += (i % 2 ? 1 : -1)*box.length()[dir];
+            }
+        }
+    }
+    return x;
+}
+
+
+// A window straddling the box's lower faces (and one at random) in a box
+// periodic in 1, 2 and 3 directions, 2000 random particles, four seeds:
+// the windowed list holds every pair with a particle in the window's
+// core, once, with the whole-box rij, and has fewer cells
+TEST(neighbourSearch, windowFindsTheCorePairs)
+{
+    const double range = 2.5, skin = 0.3, c = range + skin;
+    const emp::Box boxes[] =
+    {
+        emp::Box({-3, 0, 1}, {17, 16, 13}, {{true, false, false}}),
+        emp::Box({-3, 0, 1}, {17, 16, 13}, {{true, true, false}}),
+        emp::Box({-3, 0, 1}, {17, 16, 13}, {{true, true, true}})
+    };
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (const emp::Box& box : boxes)
+    {
+        for (const unsigned seed : {1u, 2u, 3u, 4u})
+        {
+            const vectorList x = randomPositions(2000, box, seed);
+            for (const bool atFace : {true, false})
+            {
+                emp::SearchWindow w;
+                for (int dir = 0; dir < 3; ++dir)
+                {
+                    const double L = box.length()[dir];
+                    w.active[dir] = true;
+                    w.width[dir] = atFace
+                      ? std::min(11.0, L - c - 0.5)
+                      : 2*c + 1 + (L - 3*c - 1)*u(gen);
+                    w.lower[dir] = atFace
+                      ? box.lower()[dir] - 4 : box.lower()[dir] + L*u(gen);
+                    if (!box.periodic(dir))
+                    {
+                        w.lower[dir] = std::min
+                        (
+                            w.lower[dir], box.lower()[dir] + L - w.width[dir]
+                        );
+                    }
+                }
+                emp::NeighbourSearch windowed(box, range, skin);
+                windowed.setWindow(w);
+                for (int dir = 0; dir < 3; ++dir)
+                {
+                    EXPECT_TRUE(windowed.window().active[dir]);
+                }
+                windowed.build(x);
+                emp::NeighbourSearch whole(box, range, skin);
+                whole.build(x);
+                EXPECT_LT(windowed.nBins(), whole.nBins());
+
+                const std::size_t nCore =
+                    expectCorePairs(box, range, skin, x, w);
+                EXPECT_GT(nCore, 20u) << "seed " << seed;
+                if (seed == 1)
+                {
+                    std::cout << "    periodic " << box.periodic(0)
+                        << box.periodic(1) << box.periodic(2) << ", window "
+                        << (atFace ? "at the faces" : "at random") << ": "
+                        << nCore << " core pairs, " << windowed.nBins()
+                        << " cells (whole box " << whole.nBins() << ")\n";
+                }
+            }
+        }
+    }
+}
+
+
+// A window longer than L - (range + skin) in a periodic direction falls
+// back to the whole direction there (periodic cells again) and, with no
+// other direction, to the whole box: the same pairs as the whole box
+TEST(neighbourSearch, windowThatDoesNotFitFallsBack)
+{
+    const double range = 2.5, skin = 0.3, c = range + skin;
+    const emp::Box box({0, 0, 0}, {20, 16, 12}, {{true, true, false}});
+    const vectorList x = randomPositions(2000, box, 7);
+
+    emp::SearchWindow w;
+    w.active = {{true, true, false}};
+    w.lower = Eigen::Vector3d(-4, 3, 0);
+    w.width = Eigen::Vector3d(20 - c + 0.01, 16 - c, 0);
+    emp::NeighbourSearch search(box, range, skin);
+    search.setWindow(w);
+    EXPECT_FALSE(search.window().active[0]);
+    EXPECT_TRUE(search.window().active[1]);
+    EXPECT_GT(expectCorePairs(box, range, skin, x, w), 500u);
+
+    w.active = {{true, false, false}};
+    search.setWindow(w);
+    EXPECT_FALSE(search.window().any());
+    search.build(x);
+    emp::NeighbourSearch whole(box, range, skin);
+    whole.build(x);
+    EXPECT_EQ(search.nCells(), whole.nCells());
+    EXPECT_TRUE(listedPairs(search, x) == listedPairs(whole, x));
+}
+
+
+// windowAround: a cluster straddling the periodic x faces (x in
+// [L - 3, L) and [0, 2), shifted by periods) gets the window of its short
+// interval, 5 + 2 (range + skin) long, not the whole period; the pairs of
+// the cluster are all found. A cluster spread over the whole period (y)
+// gets no window there; one in a non-periodic direction (z) its bounding
+// box grown, cut to the box
+TEST(neighbourSearch, windowAroundUnwrapsAcrossPeriodicFaces)
+{
+    const double range = 1, skin = 0.1, c = range + skin;
+    const emp::Box box({0, 0, 0}, {40, 30, 20}, {{true, true, false}});
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    vectorList cluster;
+    for (int i = 0; i < 400; ++i)
+    {
+        const double t = 5*u(gen) - 3;
+        cluster.push_back
+        (
+            Eigen::Vector3d
+            (
+                t < 0 ? t + 40 : t + (i % 7 == 0 ? 40 : 0),
+                30*u(gen),
+                0.5 + 3*u(gen)
+            )
+        );
+    }
+    const emp::SearchWindow w = emp::windowAround(box, cluster, c);
+    EXPECT_TRUE(w.active[0]);
+    EXPECT_FALSE(w.active[1]);
+    EXPECT_TRUE(w.active[2]);
+    EXPECT_LT(w.width[0], 5 + 2*c + 1e-6);
+    EXPECT_GT(w.width[0], 4.5 + 2*c);
+    EXPECT_NEAR(w.lower[2], 0, 1e-6);
+    EXPECT_LT(w.width[2], 3.5 + c + 1e-6);
+    // Every point range + skin inside along x (z: cut to the box)
+    emp::SearchWindow alongX = w;
+    alongX.active[2] = false;
+    for (const Eigen::Vector3d& p : cluster)
+    {
+        EXPECT_TRUE(insideWindow(box, alongX, p, c)) << p.transpose();
+    }
+
+    // The cluster among other particles: all the pairs of its particles
+    vectorList x = randomPositions(6000, box, 3);
+    const std::size_t nOthers = x.size();
+    x.insert(x.end(), cluster.begin(), cluster.end());
+    emp::NeighbourSearch whole(box, range, skin);
+    whole.build(x);
+    const pairMap all = pairsWithSeparation(whole, x);
+    emp::NeighbourSearch windowed(box, range, skin);
+    windowed.setWindow(w);
+    windowed.build(x);
+    const pairMap found = pairsWithSeparation(windowed, x);
+    std::size_t nCluster = 0;
+    for (const auto& pair : all)
+    {
+        if (std::size_t(pair.first.second) >= nOthers)
+        {
+            ++nCluster;
+            const auto it = found.find(pair.first);
+            ASSERT_TRUE(it != found.end());
+            EXPECT_EQ(it->second, pair.second);
+        }
+    }
+    std::cout << "    cluster across the x faces: window " << w.width[0]
+        << " x (whole) x " << w.width[2] << ", " << nCluster << " pairs, "
+        << windowed.nBins() << " cells (whole box " << whole.nBins() << ")\n";
+    EXPECT_GT(nCluster, 1000u);
+    EXPECT_LT(4*windowed.nBins(), whole.nBins());
+
+    // No points: the whole box; points all over: no window either
+    EXPECT_FALSE(emp::windowAround(box, vectorList(), c).any());
+    EXPECT_FALSE(emp::windowAround(box, x, c).any());
 }
 
 } // End anonymous namespace

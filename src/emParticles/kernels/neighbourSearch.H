@@ -19,18 +19,21 @@ Description
     measured by minimum image, so a particle the caller wraps through a
     periodic face has not moved.
 
-    Cells. The cell size is at least range + skin (larger for dilute
-    systems, to keep about one cell per particle at most, over the box or
-    the volume setSpreadVolume() gives), so a pair
-    partner lies in the same or one of the 26 neighbouring cells. Each
+    Cells. The cells span the box, or the window setWindow() gives (a
+    decomposed run's processor bins only around its own particles; the
+    pairs of the window's core are still all found, see setWindow). The
+    cell size is at least range + skin (larger for dilute systems, to
+    keep about one cell per particle at most over the binned volume), so a
+    pair partner lies in the same or one of the 26 neighbouring cells. Each
     cell is paired with itself and with those of its neighbours that come
     before it in cell order (13 inside the box, where it is the half shell
     behind it): every pair is found exactly once. A periodic direction
     needs a box length of at least 3 (range + skin), so that the
     neighbouring cells are distinct and the minimum image is the only
     image in range; the constructor checks it and throws
-    std::invalid_argument. Outside a periodic direction, particles beyond
-    the box go to the edge cells.
+    std::invalid_argument. Outside a periodic direction, and in a
+    direction of the window, particles beyond the box (window) go to the
+    edge cells.
 
     Layout. A build counting-sorts the particles by cell index (x fastest,
     z slowest; stable, so data in cell order keep their order) and stores
@@ -172,6 +175,172 @@ public:
 };
 
 
+//- The part of the box a neighbour search bins over
+//  (NeighbourSearch::setWindow): per direction either the whole box
+//  (inactive) or the interval [lower, lower + width) of the coordinate,
+//  a position in a periodic direction first unwrapped into
+//  [lower, lower + L) (L the period)
+struct SearchWindow
+{
+    std::array<bool, 3> active;
+    Eigen::Vector3d lower;
+    Eigen::Vector3d width;
+
+    //- The whole box in every direction
+    SearchWindow()
+    :
+        active{{false, false, false}},
+        lower(Eigen::Vector3d::Zero()),
+        width(Eigen::Vector3d::Zero())
+    {}
+
+    bool any() const
+    {
+        return active[0] || active[1] || active[2];
+    }
+
+    //- Coordinate dir of x, unwrapped into [lower, lower + L) when the
+    //  direction is periodic (L its period)
+    double unwrapped
+    (
+        const Box& box,
+        const Eigen::Vector3d& x,
+        const int dir
+    ) const
+    {
+        const double d = x[dir] - lower[dir];
+        if (!box.periodic(dir))
+        {
+            return x[dir];
+        }
+        const double L = box.length()[dir];
+        return lower[dir] + (d - L*std::floor(d/L));
+    }
+
+    //- Is x at least margin inside the window in every active direction?
+    bool inCore
+    (
+        const Box& box,
+        const Eigen::Vector3d& x,
+        const double margin
+    ) const
+    {
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            if (!active[dir])
+            {
+                continue;
+            }
+            const double u = unwrapped(box, x, dir);
+            if (u < lower[dir] + margin || u > lower[dir] + width[dir] - margin)
+            {
+                return false;
+            }
+        }
+        return true;
+    }
+};
+
+
+//- The window holding the points x with 'grow' to spare on every side
+//  (their bounding box grown by grow), active only in the directions where
+//  it is shorter than the box: in a non-periodic direction cut to the box,
+//  in a periodic one at most L - grow long (see NeighbourSearch::setWindow).
+//  In a periodic direction the points' interval is the complement of the
+//  largest gap between them: the points are binned into bins about grow
+//  wide around the period, the longest circular run of empty bins found,
+//  and the points unwrapped from the end of that run, so that a group of
+//  points straddling the periodic face gets its short interval. None:
+//  the whole box
+inline SearchWindow windowAround
+(
+    const Box& box,
+    const std::vector<Eigen::Vector3d>& x,
+    const double grow
+)
+{
+    SearchWindow w;
+    if (x.empty() || !(grow > 0))
+    {
+        return w;
+    }
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        const double L = box.length()[dir];
+        const double lo = box.lower()[dir];
+        // Round-off of the unwrapping: the window grows by it too
+        const double eps = 1e-9*(L + std::abs(lo));
+        double a = 0, b = 0;
+        if (!box.periodic(dir))
+        {
+            a = x[0][dir];
+            b = a;
+            for (const Eigen::Vector3d& p : x)
+            {
+                a = std::min(a, p[dir]);
+                b = std::max(b, p[dir]);
+            }
+            a = std::max(a - grow - eps, lo);
+            b = std::min(b + grow + eps, lo + L);
+            if (b - a > 0 && b - a < L)
+            {
+                w.active[dir] = true;
+                w.lower[dir] = a;
+                w.width[dir] = b - a;
+            }
+            continue;
+        }
+
+        // Occupied bins around the period
+        const int nb = static_cast<int>
+        (
+            std::min(std::max(std::floor(L/grow), 1.0), 4096.0)
+        );
+        std::vector<char> occupied(nb, 0);
+        for (const Eigen::Vector3d& p : x)
+        {
+            double t = (p[dir] - lo)/L;
+            t -= std::floor(t);
+            occupied[std::min(static_cast<int>(t*nb), nb - 1)] = 1;
+        }
+        // The longest circular run of empty bins; it ends before 'start'
+        int bestLength = 0, start = 0, run = 0;
+        for (int k = 0; k < 2*nb; ++k)
+        {
+            run = occupied[k % nb] ? 0 : run + 1;
+            if (run > bestLength && run <= nb)
+            {
+                bestLength = run;
+                start = (k + 1) % nb;
+            }
+        }
+        if (bestLength == 0 || bestLength >= nb)
+        {
+            continue;
+        }
+        // Unwrapped from the middle of the gap, far from every point
+        SearchWindow from;
+        from.lower[dir] = lo + (start - 0.5*bestLength)*(L/nb);
+        a = from.unwrapped(box, x[0], dir);
+        b = a;
+        for (const Eigen::Vector3d& p : x)
+        {
+            const double u = from.unwrapped(box, p, dir);
+            a = std::min(a, u);
+            b = std::max(b, u);
+        }
+        const double width = b - a + 2*(grow + eps);
+        if (width <= L - grow)
+        {
+            w.active[dir] = true;
+            w.lower[dir] = a - grow - eps;
+            w.width[dir] = width;
+        }
+    }
+    return w;
+}
+
+
 //- Pair visitor adding the force of a pair on i to F[i] and its negative
 //  to F[j]: Newton's third law by construction
 template<class PairForce>
@@ -253,15 +422,21 @@ class NeighbourSearch
         double skin_;
         int refreshInterval_;
 
-        //- Volume the particles spread over, for the dilute cell size
-        //  (0: the box's)
-        double spreadVolume_;
+        //- The part of the box the builds bin over (setWindow)
+        SearchWindow window_;
 
 
     // Cell list of the last build
 
         //- Number of cells per direction
         std::array<int, 3> nCells_;
+
+        //- Do the cells wrap across the box's faces in each direction
+        //  (periodic, no window)?
+        std::array<bool, 3> wrap_;
+
+        //- 1/width of the window's active directions
+        Eigen::Vector3d invWidth_;
 
         //- Start of each cell's particles in cell order, size nCells + 1
         std::vector<int> cellStart_;
@@ -299,9 +474,19 @@ class NeighbourSearch
         //- Choose the cells for n particles
         void sizeCells(const int n)
         {
-            const Eigen::Vector3d& L = box_.length();
-            const double V =
-                spreadVolume_ > 0 ? std::min(spreadVolume_, L.prod()) : L.prod();
+            // The extent binned in each direction: the window's or the
+            // box's
+            Eigen::Vector3d L = box_.length();
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                wrap_[dir] = box_.periodic(dir) && !window_.active[dir];
+                if (window_.active[dir])
+                {
+                    L[dir] = window_.width[dir];
+                    invWidth_[dir] = 1/L[dir];
+                }
+            }
+            const double V = L.prod();
             const double h = std::max
             (
                 range_ + skin_,
@@ -314,7 +499,7 @@ class NeighbourSearch
                 const double fit = std::max(std::floor(L[dir]/h), 1.0);
                 const double cells = std::min
                 (
-                    box_.periodic(dir) ? std::max(fit, 3.0) : fit,
+                    wrap_[dir] ? std::max(fit, 3.0) : fit,
                     double(INT_MAX)
                 );
                 nCells_[dir] = static_cast<int>(cells);
@@ -341,7 +526,10 @@ class NeighbourSearch
             for (int dir = 0; dir < 3; ++dir)
             {
                 const double s =
-                    box_.periodic(dir) ? t[dir] - std::floor(t[dir]) : t[dir];
+                    window_.active[dir]
+                  ? (window_.unwrapped(box_, x, dir) - window_.lower[dir])
+                   *invWidth_[dir]
+                  : box_.periodic(dir) ? t[dir] - std::floor(t[dir]) : t[dir];
                 const double n = nCells_[dir];
                 index += stride*static_cast<int>
                 (
@@ -375,7 +563,7 @@ class NeighbourSearch
                 {
                     const int k = c + offset;
                     term[dir][offset + 1] =
-                        (k >= 0 && k < n) || box_.periodic(dir)
+                        (k >= 0 && k < n) || wrap_[dir]
                       ? stride*((k + n) % n)
                       : -1;
                 }
@@ -553,8 +741,10 @@ public:
             range_(range),
             skin_(skin),
             refreshInterval_(refreshInterval),
-            spreadVolume_(0),
+            window_(),
             nCells_{{1, 1, 1}},
+            wrap_{{false, false, false}},
+            invWidth_(Eigen::Vector3d::Zero()),
             nBuilds_(0),
             updatesSinceBuild_(0)
         {
@@ -585,14 +775,35 @@ public:
 
     // Member functions
 
-        //- The volume the particles spread over (0: the box's), for the
-        //  cell size of dilute systems at the next builds: the particles
-        //  of one processor of a decomposed run fill only its part of the
-        //  box, and cells sized for the whole box would hold P times as
-        //  many of them
-        void setSpreadVolume(const double V)
+        //- Bin the next builds over window w (default: the whole box),
+        //  e.g. the part of the box one processor's particles and their
+        //  partners fill in a decomposed run, which then has cells in
+        //  O(N/P + halo), not O(N). A pair with a particle in the window's
+        //  core (at least range + skin inside it in every active
+        //  direction) is found, once; any other pair at most once, all
+        //  with rij by minimum image. In an active direction the cells
+        //  span [lower, lower + width) and do not wrap; positions beyond
+        //  go to the edge cells; in a periodic one a position is first
+        //  unwrapped into [lower, lower + L). There a core particle's
+        //  partner closer than range + skin is its minimum image's
+        //  unwrapped position, in the same or a neighbouring cell, as long
+        //  as width <= L - (range + skin): a direction longer than that
+        //  (or with width <= 0) falls back to the whole box
+        void setWindow(const SearchWindow& w)
         {
-            spreadVolume_ = V;
+            window_ = w;
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double L = box_.length()[dir];
+                if
+                (
+                    !(w.width[dir] > 0)
+                 || (box_.periodic(dir) && w.width[dir] > L - range_ - skin_)
+                )
+                {
+                    window_.active[dir] = false;
+                }
+            }
         }
 
         //- Build the cell and pair lists for positions x
@@ -728,6 +939,19 @@ public:
         const std::array<int, 3>& nCells() const
         {
             return nCells_;
+        }
+
+        //- Number of cells of the last build
+        long nBins() const
+        {
+            return long(nCells_[0])*nCells_[1]*nCells_[2];
+        }
+
+        //- The window of the next builds, its unusable directions
+        //  inactive (setWindow)
+        const SearchWindow& window() const
+        {
+            return window_;
         }
 };
 

@@ -268,6 +268,15 @@ void Foam::pairInteraction::buildUniverse
             );
         }
         halo_->build(anchors, x);
+        // Bins only where the anchors' pairs can be: around the anchors
+        // (those that may be own before the next build too)
+        search_->setWindow
+        (
+            emp::windowAround
+            (
+                search_->box(), anchors, search_->range() + search_->skin()
+            )
+        );
     }
     universe_.build(halo_.get(), migrants, {R_, m_, w_, id_});
     if (moveContacts_)
@@ -455,6 +464,8 @@ Foam::pairInteraction::pairInteraction
     rebuild_(true),
     time_(0),
     nEvaluations_(0),
+    maxBins_(0),
+    maxSlots_(0),
     historyIO_()
 {
     readLaws(dict);
@@ -678,24 +689,15 @@ void Foam::pairInteraction::evaluate
     }
     if (build)
     {
-        if (halo_.valid() && nOwn_ > 0)
-        {
-            // Cells for the part of the box this processor's particles
-            // fill (its own box), not for the whole box
-            Eigen::Vector3d lo = s[0].r, hi = s[0].r;
-            for (label i = 0; i < nOwn_; ++i)
-            {
-                lo = lo.cwiseMin(s[i].r);
-                hi = hi.cwiseMax(s[i].r);
-            }
-            const double c = search_->range() + search_->skin();
-            search_->setSpreadVolume
-            (
-                (hi - lo + Eigen::Vector3d::Constant(c)).prod()
-            );
-        }
         search_->build(x);
         rebuild_ = false;
+        maxBins_ = label(search_->nBins());
+        maxSlots_ = label(x.size());
+        if (halo_.valid())
+        {
+            reduce(maxBins_, maxOp<label>());
+            reduce(maxSlots_, maxOp<label>());
+        }
         if (later)
         {
             universe_.velocities(s, v);
@@ -798,7 +800,9 @@ void Foam::pairInteraction::info(Ostream& os) const
 {
     os  << ", pair evaluations " << nEvaluations_ << " (list builds "
         << search_->nBuilds() << "), pair lists: " << universe_.nBuilds()
-        << " builds, own particles changed at " << nChanged_ << " steps";
+        << " builds, own particles changed at " << nChanged_ << " steps"
+        << ", neighbour bins " << maxBins_ << " for " << maxSlots_
+        << " particles (the last build, largest per processor)";
     if (!halo_.valid())
     {
         return;

@@ -35,7 +35,12 @@ Description
     particle has moved more than skin/2 since the last build, or when a
     particle is own where it was not expected (injected, or come where
     this processor had no particle near it). Particles changing processor
-    or the cloud's order do not rebuild them.
+    or the cloud's order do not rebuild them. The neighbour search's bins
+    span only the window around the anchors (emp::windowAround: their
+    bounding box grown by range + skin, unwrapped across periodic faces,
+    the whole box in a direction where that is not shorter): O(N/P + halo)
+    bins per processor, not O(N). The log's 'neighbour bins' is the
+    largest number of the last build on any processor.
 
     Laws with a contact history (tangentialSpring): the motion tells the
     pair interaction when an evaluation is at a step's start state, when a
@@ -237,6 +242,11 @@ class pairInteraction
 
         //- Evaluations so far (each a pass over the pairs)
         label nEvaluations_;
+
+        //- Largest number of neighbour-search bins of the last build on
+        //  any processor, and of universe slots
+        label maxBins_;
+        label maxSlots_;
 
         //- Writes the laws' contact history with every write time (only
         //  when a law has one)
