@@ -27,6 +27,12 @@ Description
     1e-10 and the pair lists are built as often as in the serial run
     (after skin/2 of motion), not at each change of processor.
 
+    binsDivideOverProcessors: 3000 close particles, contact only, on
+    4 ranks (4 1 1) and (2 2 1): each processor's neighbour-search grid
+    has fewer bins than its universe has particles and the largest less
+    than half the serial grid (it spans the processor's window, not the
+    box); the trajectories equal the serial run's to 1e-10.
+
     shearedMeshEqualsBox: the same particles on a sheared block (x from
     0.5 y to 2 + 0.5 y, cyclic in x by the translation (2 0 0): the
     bounding box is 2.5 long in x) and on the 2 x 1 x 1 box: a pair that
@@ -92,17 +98,25 @@ long haloSent(const std::string& log)
 }
 
 
+//- Uniform numbers in [0, 1) from a fixed linear congruential sequence
+struct uniformSequence
+{
+    unsigned long state;
+
+    double operator()()
+    {
+        state = (6364136223846793005UL*state + 1442695040888963407UL);
+        return double((state >> 11) & ((1UL << 53) - 1))/double(1UL << 53);
+    }
+};
+
+
 //- 120 particles on a jittered 10 x 4 x 3 lattice in the 2 x 1 x 1 box,
 //  radius 0.06, random velocities up to 0.3 (a fixed linear congruential
 //  sequence) plus a drift along x
 std::string latticeParticles(const double drift = 0)
 {
-    unsigned long state = 12345;
-    auto uniform = [&state]()
-    {
-        state = (6364136223846793005UL*state + 1442695040888963407UL);
-        return double((state >> 11) & ((1UL << 53) - 1))/double(1UL << 53);
-    };
+    uniformSequence uniform{12345};
     std::ostringstream os;
     os.precision(17);
     for (int k = 0; k < 3; ++k)
@@ -126,6 +140,41 @@ std::string latticeParticles(const double drift = 0)
 }
 
 
+//- nx x ny x nz particles on a lattice filling the 2 x 1 x 1 box, each
+//  moved by up to +-jitter/2 per coordinate, random velocities up to 0.3
+//  (the same linear congruential sequence)
+std::string jitteredLattice
+(
+    const int nx,
+    const int ny,
+    const int nz,
+    const double jitter
+)
+{
+    uniformSequence uniform{54321};
+    std::ostringstream os;
+    os.precision(17);
+    for (int k = 0; k < nz; ++k)
+    {
+        for (int j = 0; j < ny; ++j)
+        {
+            for (int i = 0; i < nx; ++i)
+            {
+                const double x = (i + 0.5)*2.0/nx + jitter*(uniform() - 0.5);
+                const double y = (j + 0.5)/ny + jitter*(uniform() - 0.5);
+                const double z = (k + 0.5)/nz + jitter*(uniform() - 0.5);
+                const double u = 0.6*(uniform() - 0.5);
+                const double v = 0.6*(uniform() - 0.5);
+                const double w = 0.6*(uniform() - 0.5);
+                os  << "{ position (" << x << ' ' << y << ' ' << z
+                    << "); U (" << u << ' ' << v << ' ' << w << "); }\n";
+            }
+        }
+    }
+    return os.str();
+}
+
+
 const std::string pairLaws =
     "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
     " friction { model tangentialSpring; kt 300; etat 0.5; muS 0.4;"
@@ -135,12 +184,15 @@ const std::string pairLaws =
 
 //- The lattice scene's case files to endTime: the particles drifting
 //  along x, cyclic in x, rebounding walls, no fluid force, the given pair
-//  interactions
+//  interactions; or the given particles of the given defaults
 std::map<std::string, std::pair<std::string, std::string>> latticeFiles
 (
     const std::string& endTime,
     const double drift,
-    const std::string& pairs
+    const std::string& pairs,
+    const std::string& particles = "",
+    const std::string& defaults =
+        "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
 )
 {
     return withStillFluid
@@ -150,9 +202,9 @@ std::map<std::string, std::pair<std::string, std::string>> latticeFiles
             cloudProperties
             (
                 "dynamic",
-                latticeParticles(drift),
+                particles.empty() ? latticeParticles(drift) : particles,
                 "walls { type rebound; e 1; }",
-                "radius 0.06; density 1000; charge 0; gamma 0; species 1;"
+                defaults
             )
           + "integration { phi 0.5; tolerance 1e-13; maxIterations 100; }\n"
             "forces {}\n"
@@ -250,6 +302,90 @@ TEST(pairHalo, haloEqualsSerial)
         {
             EXPECT_LT(sent, 120*(d.first - 1)) << log;
         }
+    }
+}
+
+
+//- The solver's last 'neighbour bins B for S particles': the largest
+//  number of bins and of universe slots on a processor at the last build
+std::pair<long, long> neighbourBins(const std::string& log)
+{
+    const std::string key = "neighbour bins ";
+    const std::size_t at = log.rfind(key);
+    if (at == std::string::npos)
+    {
+        return {-1, -1};
+    }
+    const std::string rest = log.substr(at + key.size());
+    const std::size_t slots = rest.find(" for ");
+    return
+    {
+        std::stol(rest),
+        slots == std::string::npos ? -1 : std::stol(rest.substr(slots + 5))
+    };
+}
+
+
+// The bin grid divides over the processors: 3000 particles (radius 0.02,
+// a 30 x 10 x 10 lattice jittered by +-0.01, gaps from 0.007), contact
+// only (range + skin 0.044). Serial: cells of max(0.044, (2/3000)^(1/3)
+// = 0.087) over the 2 x 1 x 1 box, 22 x 11 x 11 = 2662. On 4 ranks a
+// processor bins only the window around its anchors: its part of the
+// box grown by 2 (range + skin) along the cuts. 'simple' splits the 250
+// cells (10 x 5 x 5) by count, 62.5 a processor, so a part spans up to
+// 4 of the 10 columns of cells (0.8 x 1 x 1 in (4 1 1); 1 x 0.6 x 1 in
+// (2 2 1)). Each processor has at most as many bins as universe slots
+// (its cells are at least (window volume/slots)^(1/3) wide), and the
+// largest less than half the serial number (by the volumes about 0.44
+// and 0.33 of it). The trajectories equal the serial run's (windows
+// across the cyclic x faces in (4 1 1), along y in (2 2 1))
+TEST(pairHalo, binsDivideOverProcessors)
+{
+    const double dt = 1e-3;
+    auto files = latticeFiles
+    (
+        "0.02", 0,
+        "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
+        " }\n",
+        jitteredLattice(30, 10, 10, 0.02),
+        "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
+    );
+    testCase serial("binsSerial", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    const auto a = trajectories(serial.dir(), dt);
+    ASSERT_EQ(a.size(), 3000u*3u);
+    const std::string serialLog = fileText(serial.dir()/"log.test");
+    const auto serialBins = neighbourBins(serialLog);
+    std::cout << "    serial: " << serialBins.first << " bins for "
+        << serialBins.second << " particles\n";
+    EXPECT_EQ(serialBins.first, 22*11*11) << serialLog;
+    EXPECT_EQ(serialBins.second, 3000);
+
+    int run = 0;
+    for (const std::string n : {"(4 1 1)", "(2 2 1)"})
+    {
+        files["system/decomposeParDict"] =
+        {
+            "dictionary",
+            "numberOfSubdomains 4; method simple; simpleCoeffs { n " + n
+          + "; delta 0.001; }"
+        };
+        testCase parallel("binsRanks" + std::to_string(run++), files);
+        ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
+            << fileText(parallel.dir()/"log.test");
+        const auto b = trajectories(parallel.dir(), dt);
+        ASSERT_EQ(a.size(), b.size());
+        const double worst = largestDifference(a, b);
+        const std::string log = fileText(parallel.dir()/"log.test");
+        const auto bins = neighbourBins(log);
+        std::cout << "    4 ranks " << n << ": at most " << bins.first
+            << " bins and " << bins.second << " universe slots on a"
+            << " processor, trajectories differ by " << worst << '\n';
+        EXPECT_LT(worst, 1e-10) << n;
+        EXPECT_GT(bins.first, 0) << log;
+        EXPECT_LE(bins.first, bins.second) << n;
+        EXPECT_LT(2*bins.first, serialBins.first) << n;
     }
 }
 
