@@ -60,6 +60,9 @@ Usage
     \verbatim
     const emp::Box box(lower, upper, {true, false, true});
     emp::NeighbourSearch search(box, range, skin);
+    // optional, a processor of a decomposed run: bins only around the
+    // points whose pairs it needs (its anchors)
+    search.setWindow(emp::windowAround(box, anchors, range + skin));
 
     // each evaluation
     search.update(x);
