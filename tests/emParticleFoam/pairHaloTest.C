@@ -306,6 +306,29 @@ TEST(pairHalo, haloEqualsSerial)
 }
 
 
+//- The case 'files' run on nProcs ranks as case 'name': its log, and the
+//  largest difference of its trajectories from the serial run's, a
+std::pair<double, std::string> runRanks
+(
+    const std::string& name,
+    const std::map<std::string, std::pair<std::string, std::string>>& files,
+    const int nProcs,
+    const std::map<std::pair<long, int>, std::vector<double>>& a,
+    const double dt
+)
+{
+    testCase parallel(name, files);
+    if (runParallel(parallel.dir(), nProcs) != 0)
+    {
+        ADD_FAILURE() << fileText(parallel.dir()/"log.test");
+        return {1e300, ""};
+    }
+    const auto b = trajectories(parallel.dir(), dt);
+    EXPECT_EQ(a.size(), b.size());
+    return {largestDifference(a, b), fileText(parallel.dir()/"log.test")};
+}
+
+
 //- The solver's last 'neighbour bins B for S particles': the largest
 //  number of bins and of universe slots on a processor at the last build
 std::pair<long, long> neighbourBins(const std::string& log)
@@ -371,13 +394,10 @@ TEST(pairHalo, binsDivideOverProcessors)
             "numberOfSubdomains 4; method simple; simpleCoeffs { n " + n
           + "; delta 0.001; }"
         };
-        testCase parallel("binsRanks" + std::to_string(run++), files);
-        ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
-            << fileText(parallel.dir()/"log.test");
-        const auto b = trajectories(parallel.dir(), dt);
-        ASSERT_EQ(a.size(), b.size());
-        const double worst = largestDifference(a, b);
-        const std::string log = fileText(parallel.dir()/"log.test");
+        const auto ranks =
+            runRanks("binsRanks" + std::to_string(run++), files, 4, a, dt);
+        const double worst = ranks.first;
+        const std::string& log = ranks.second;
         const auto bins = neighbourBins(log);
         std::cout << "    4 ranks " << n << ": at most " << bins.first
             << " bins and " << bins.second << " universe slots on a"
@@ -549,13 +569,10 @@ TEST(pairHalo, migrationKeepsLists)
     {
         files["system/decomposeParDict"] =
             {"dictionary", "numberOfSubdomains 4; " + d};
-        testCase parallel("migrateRanks" + std::to_string(run++), files);
-        ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
-            << fileText(parallel.dir()/"log.test");
-        const auto b = trajectories(parallel.dir(), dt);
-        ASSERT_EQ(a.size(), b.size());
-        const double worst = largestDifference(a, b);
-        const std::string log = fileText(parallel.dir()/"log.test");
+        const auto ranks =
+            runRanks("migrateRanks" + std::to_string(run++), files, 4, a, dt);
+        const double worst = ranks.first;
+        const std::string& log = ranks.second;
         const auto builds = listBuilds(log);
         std::cout << "    4 ranks, " << d << ": trajectories differ by "
             << worst << ", " << builds.first << " builds, particles changed"

@@ -522,6 +522,23 @@ pairMap pairsWithSeparation
 }
 
 
+//- The pairs of a search over window w (default: the whole box)
+pairMap searchPairs
+(
+    const emp::Box& box,
+    const double range,
+    const double skin,
+    const vectorList& x,
+    const emp::SearchWindow& w = emp::SearchWindow()
+)
+{
+    emp::NeighbourSearch search(box, range, skin);
+    search.setWindow(w);
+    search.build(x);
+    return pairsWithSeparation(search, x);
+}
+
+
 //- Is x at least margin inside window w in its active directions? (The
 //  test's own unwrapping: u - lower = (x - lower) mod L in a periodic
 //  direction)
@@ -568,14 +585,10 @@ std::size_t expectCorePairs
     const emp::SearchWindow& w
 )
 {
-    emp::NeighbourSearch whole(box, range, skin);
-    whole.build(x);
-    const pairMap all = pairsWithSeparation(whole, x);
-
+    const pairMap all = searchPairs(box, range, skin, x);
+    const pairMap found = searchPairs(box, range, skin, x, w);
     emp::NeighbourSearch windowed(box, range, skin);
     windowed.setWindow(w);
-    windowed.build(x);
-    const pairMap found = pairsWithSeparation(windowed, x);
 
     for (const auto& pair : found)
     {
@@ -769,13 +782,8 @@ TEST(neighbourSearch, windowAroundUnwrapsAcrossPeriodicFaces)
     vectorList x = randomPositions(6000, box, 3);
     const std::size_t nOthers = x.size();
     x.insert(x.end(), cluster.begin(), cluster.end());
-    emp::NeighbourSearch whole(box, range, skin);
-    whole.build(x);
-    const pairMap all = pairsWithSeparation(whole, x);
-    emp::NeighbourSearch windowed(box, range, skin);
-    windowed.setWindow(w);
-    windowed.build(x);
-    const pairMap found = pairsWithSeparation(windowed, x);
+    const pairMap all = searchPairs(box, range, skin, x);
+    const pairMap found = searchPairs(box, range, skin, x, w);
     std::size_t nCluster = 0;
     for (const auto& pair : all)
     {
@@ -787,6 +795,10 @@ TEST(neighbourSearch, windowAroundUnwrapsAcrossPeriodicFaces)
             EXPECT_EQ(it->second, pair.second);
         }
     }
+    emp::NeighbourSearch whole(box, range, skin), windowed(box, range, skin);
+    windowed.setWindow(w);
+    whole.build(x);
+    windowed.build(x);
     std::cout << "    cluster across the x faces: window " << w.width[0]
         << " x (whole) x " << w.width[2] << ", " << nCluster << " pairs, "
         << windowed.nBins() << " cells (whole box " << whole.nBins() << ")\n";
