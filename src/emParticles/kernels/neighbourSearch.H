@@ -219,29 +219,6 @@ struct SearchWindow
         const double L = box.length()[dir];
         return lower[dir] + (d - L*std::floor(d/L));
     }
-
-    //- Is x at least margin inside the window in every active direction?
-    bool inCore
-    (
-        const Box& box,
-        const Eigen::Vector3d& x,
-        const double margin
-    ) const
-    {
-        for (int dir = 0; dir < 3; ++dir)
-        {
-            if (!active[dir])
-            {
-                continue;
-            }
-            const double u = unwrapped(box, x, dir);
-            if (u < lower[dir] + margin || u > lower[dir] + width[dir] - margin)
-            {
-                return false;
-            }
-        }
-        return true;
-    }
 };
 
 
