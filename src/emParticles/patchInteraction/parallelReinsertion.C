@@ -128,10 +128,13 @@ void Foam::reinsertPending
                 p.Ustep() /= left;
             }
         }
-        while (waiting.size())
+        // The newcomers behind the others, and the whole list handed back
+        // to the cloud: O(newcomers), not a pass over every particle
+        while (cloud.size())
         {
-            cloud.addParticle(waiting.removeHead());
+            waiting.append(cloud.removeHead());
         }
+        static_cast<IDLList<emParticle>&>(cloud).transfer(waiting);
     }
 }
 
