@@ -281,7 +281,9 @@ bool Foam::phiSchemeMotion::iterateParticle
 )
 {
     // The particle's iterates one after the other, its data in cache; the
-    // same iterates as a sweep over the cloud per iterate would take
+    // same iterates as a sweep over the cloud per iterate would take. The
+    // first starts from the sub-step's start
+    next_[i] = s0;
     scalar first = 0;
     scalar last = 0;
     label k = 0;
@@ -703,10 +705,16 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         }
     }
 
-    next_.assign(start_.begin(), start_.end());
+    // The iterates start from the state at t: without pair forces each
+    // particle's own pass sets its first (iterateParticle)
     if (pairs_.valid())
     {
+        next_.assign(start_.begin(), start_.end());
         pairs_->restoreStepStart();
+    }
+    else
+    {
+        next_.resize(n);
     }
     F1_.resize(n);
     coupled1_.resize(twoWay_ ? n : 0);
