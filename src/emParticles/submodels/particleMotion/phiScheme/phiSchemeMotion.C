@@ -188,6 +188,16 @@ void Foam::phiSchemeMotion::linearize
 }
 
 
+inline Foam::scalar Foam::phiSchemeMotion::omegaH
+(
+    const label i,
+    const scalar h
+) const
+{
+    return mag(F1_[i].Q)*F1_[i].B.norm()*h/particles_[i]->mass();
+}
+
+
 inline Foam::scalar Foam::phiSchemeMotion::roundOff
 (
     const label i,
@@ -197,9 +207,7 @@ inline Foam::scalar Foam::phiSchemeMotion::roundOff
     // The update's own round-off, relative to |v|: a few eps, times
     // 1 + omega h along B (particleUpdate.H), so that a tolerance near
     // machine precision is not asked of an iteration that cannot reach it
-    const scalar omegaH =
-        mag(F1_[i].Q)*F1_[i].B.norm()*h/particles_[i]->mass();
-    return 16*std::numeric_limits<scalar>::epsilon()*(1 + omegaH);
+    return 16*std::numeric_limits<scalar>::epsilon()*(1 + omegaH(i, h));
 }
 
 
@@ -224,7 +232,7 @@ inline void Foam::phiSchemeMotion::addToReport
     const scalar p = 2;
     report_.iterations = max(report_.iterations, k);
     const scalar m = particles_[i]->mass();
-    report_.omegaH = max(report_.omegaH, mag(F1_[i].Q)*F1_[i].B.norm()*h/m);
+    report_.omegaH = max(report_.omegaH, omegaH(i, h));
     report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
     if (k > 2 && e1 > tol && ek > 0)
     {
@@ -346,13 +354,13 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
     }
 
     // With pair forces the whole cloud iterates, a pair evaluation per
-    // iterate, every particle at every iterate. Per particle: its relative
-    // change at the first iterate (the step's own increment) and at the
-    // last, for the step control, and its iteration count
+    // iterate, every particle at every iterate (so all take the same
+    // count). Per particle: its relative change at the first iterate (the
+    // step's own increment) and at the last, for the step control
     firstChange_.assign(std::size_t(n), 0);
     lastChange_.assign(std::size_t(n), 0);
-    iterations_.assign(std::size_t(n), 0);
     label iter = 0;
+    label done = 0;
     bool more = true;
     while (more && iter++ < controls_.maxIterations)
     {
@@ -367,12 +375,12 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
                 firstChange_[i] = it.relativeChange;
             }
             lastChange_[i] = it.relativeChange;
-            iterations_[i] = iter;
             if (!it.converged)
             {
                 ++nUnconverged;
             }
         }
+        done = iter;
         // Every processor iterates alike (each evaluation exchanges the
         // particles), and at least twice: the first iterate is the start
         // state, so only the second sees the pair forces at the new
@@ -382,7 +390,7 @@ void Foam::phiSchemeMotion::iterateSubStep(const label sub, const scalar h)
     report_.notConverged += nUnconverged;
     for (label i = 0; i < n; ++i)
     {
-        addToReport(i, iterations_[i], firstChange_[i], lastChange_[i], h);
+        addToReport(i, done, firstChange_[i], lastChange_[i], h);
     }
 }
 

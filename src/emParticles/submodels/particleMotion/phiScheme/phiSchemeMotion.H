@@ -241,12 +241,12 @@ private:
             //- Mean fluid velocity over each particle at t + dt
             List<vector> Uf1_;
 
-        //- With pair forces (the cloud iterates as a whole), per particle
-        //  in the current sub-step: the relative change of its first and
-        //  of its last iterate, and the iterations it took (without pair
-        //  forces: empty, each particle's own loop)
+        //- With pair forces (the cloud iterates as a whole, every
+        //  particle the same number of iterates), per particle in the
+        //  current sub-step: the relative change of its first and of its
+        //  last iterate (without pair forces: empty, each particle's own
+        //  loop)
         std::vector<scalar> firstChange_, lastChange_;
-        std::vector<label> iterations_;
 
         //- What the last solve did, for the step control and the summary
         iterationChange report_;
@@ -353,6 +353,9 @@ private:
 
         //- Iterate sub-step 'sub' to convergence (or maxIterations)
         void iterateSubStep(const label sub, const scalar h);
+
+        //- omega h = |Q| |B| h/m of particle i's current iterate
+        scalar omegaH(const label i, const scalar h) const;
 
         //- The relative round-off floor of particle i's update at step h
         scalar roundOff(const label i, const scalar h) const;
