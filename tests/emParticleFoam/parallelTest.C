@@ -17,6 +17,9 @@ Description
 #include <fstream>
 #include <sstream>
 #include <vector>
+#include <map>
+#include <string>
+#include <utility>
 
 using namespace emptest;
 
@@ -210,19 +213,17 @@ TEST(parallel, tangentialSpringHistoryEqualsSerial)
 namespace
 {
 
-//- Four charged particles gyrate through re-insertion pairs (x and y) and
-//  rebound from walls (z) in the 2 x 1 x 1 box of 10 x 6 x 5 cells graded
-//  by 'grading' (blockMesh's); 4 ranks (2 2 1) must equal the serial run
-//  (trajectory rows every 10 steps to 1e-9), and the log must say how a
-//  leaving particle finds its cell ('faces')
-void expectReinsertionEqualsSerial
+//- The 2 x 1 x 1 box of 10 x 6 x 5 cells graded by 'grading' (blockMesh's)
+//  with re-insertion pairs (x and y) and rebound walls (z), the fluid at
+//  rest, 4 ranks (2 2 1), 300 steps of 0.01 s; each step checks the move's
+//  cell-order count against a pass (DebugSwitches). The cloud's keys:
+//  'cloud', with the patch interactions appended
+std::map<std::string, std::pair<std::string, std::string>> reinsertionBox
 (
-    const std::string& name,
     const std::string& grading,
-    const std::string& faces
+    const std::string& cloud
 )
 {
-    const auto npos = std::string::npos;
     const std::string blockMesh =
         "scale 1;\n"
         "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
@@ -238,7 +239,7 @@ void expectReinsertionEqualsSerial
     const std::string fixedU =
         "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n"
         "boundaryField { \".*\" { type fixedValue; value uniform (0 0 0); } }";
-    const std::map<std::string, std::pair<std::string, std::string>> files
+    return
     {
         {"system/blockMeshDict", {"dictionary", blockMesh}},
         {"system/controlDict", {"dictionary",
@@ -246,7 +247,8 @@ void expectReinsertionEqualsSerial
             "stopAt endTime; endTime 3; deltaT 0.01;\n"
             "writeControl runTime; writeInterval 3; writeFormat ascii;\n"
             "writePrecision 17; timeFormat general; timePrecision 10;\n"
-            "runTimeModifiable false; logInterval 100;\n"}},
+            "runTimeModifiable false; logInterval 100;\n"
+            "DebugSwitches { emParticleCloud 1; }\n"}},
         {"system/decomposeParDict", {"dictionary",
             "numberOfSubdomains 4; method simple;\n"
             "simpleCoeffs { n (2 2 1); delta 0.001; }\n"}},
@@ -256,20 +258,7 @@ void expectReinsertionEqualsSerial
         {"0/p", {"volScalarField",
             "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
             "boundaryField { \".*\" { type zeroGradient; } }"}},
-        {"constant/emCloudProperties", {"dictionary",
-            "motion dynamic;\n"
-            "integration { phi 0.5; tolerance 1e-14; maxIterations 50; }\n"
-            "forces { lorentz {} }\n"
-            "magneticField { type uniform; value constant (0 0 2); }\n"
-            "trajectories { interval 10; }\n"
-            "initialParticles { radius 0.01; density 1000; specificCharge 1;"
-            " gamma 0; species 1;\n"
-            " particles (\n"
-            "  { position (1.9 0.5 0.5); U (1.2 0.3 0.05); }\n"
-            "  { position (0.2 0.9 0.3); U (-0.8 0.9 -0.02); }\n"
-            "  { position (1.1 0.1 0.7); U (0.4 -1.5 0); }\n"
-            "  { position (0.6 0.4 0.5); U (-1 -1 0.1); }\n"
-            " ); }\n"
+        {"constant/emCloudProperties", {"dictionary", cloud +
             "patchInteraction {\n"
             " xMin { type reinsert; neighbourPatch xMax; }\n"
             " xMax { type reinsert; neighbourPatch xMin; }\n"
@@ -278,6 +267,59 @@ void expectReinsertionEqualsSerial
             " walls { type rebound; e 1; }\n"
             "}\n"}}
     };
+}
+
+
+//- The cloud's report of the cell-order check: the steps checked (the
+//  fewest of any processor) and the descents they held (all processors'),
+//  from the last report of the log; -1 -1 if none
+std::pair<int, int> cellOrderChecked(const std::string& log)
+{
+    const std::string checked = "cell order checked in ";
+    const std::size_t at = log.rfind(checked);
+    if (at == std::string::npos)
+    {
+        return {-1, -1};
+    }
+    std::istringstream is(log.substr(at + checked.size()));
+    int steps = -1;
+    std::string word;
+    char paren;
+    int descents = -1;
+    is >> steps >> word >> paren >> descents;
+    return {steps, descents};
+}
+
+
+//- Four charged particles gyrate through the re-insertion box
+//  (reinsertionBox) graded by 'grading'; 4 ranks must equal the serial run
+//  (trajectory rows every 10 steps to 1e-9), and the log must say how a
+//  leaving particle finds its cell ('faces')
+void expectReinsertionEqualsSerial
+(
+    const std::string& name,
+    const std::string& grading,
+    const std::string& faces
+)
+{
+    const auto npos = std::string::npos;
+    const auto files = reinsertionBox
+    (
+        grading,
+        "motion dynamic;\n"
+        "integration { phi 0.5; tolerance 1e-14; maxIterations 50; }\n"
+        "forces { lorentz {} }\n"
+        "magneticField { type uniform; value constant (0 0 2); }\n"
+        "trajectories { interval 10; }\n"
+        "initialParticles { radius 0.01; density 1000; specificCharge 1;"
+        " gamma 0; species 1;\n"
+        " particles (\n"
+        "  { position (1.9 0.5 0.5); U (1.2 0.3 0.05); }\n"
+        "  { position (0.2 0.9 0.3); U (-0.8 0.9 -0.02); }\n"
+        "  { position (1.1 0.1 0.7); U (0.4 -1.5 0); }\n"
+        "  { position (0.6 0.4 0.5); U (-1 -1 0.1); }\n"
+        " ); }\n"
+    );
     testCase serial(name + "Serial", files);
     testCase parallel(name + "Ranks", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
@@ -319,6 +361,9 @@ void expectReinsertionEqualsSerial
             << log;
         EXPECT_NE(log.find("re-insertion yMin <-> yMax: " + faces), npos)
             << log;
+        // The move's count of the list's cell order equalled a pass's at
+        // every step after the first (the first has no move before it)
+        EXPECT_EQ(cellOrderChecked(log).first, 299) << log;
     }
 }
 
@@ -351,6 +396,55 @@ TEST(parallel, reinsertWithoutMatchingFacesEqualsSerial)
         "edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1)",
         "faces do not match"
     );
+}
+
+
+// The move counts the cell order of the list it leaves (moveParticles.H),
+// which decides when the cloud is sorted: 300 charged particles placed by
+// emPlaceParticles drift and gyrate through the re-insertion box, in
+// serial and on 4 ranks. At every step the move's count equals a pass
+// over the list: particles that arrive from other processors and those
+// re-inserted join the list's end in the order they were counted. Fails
+// if a kept particle is not counted, or is counted out of its list place;
+// the lists did go out of cell order (descents counted), and particles
+// crossed processors and re-insertion pairs.
+TEST(parallel, moveCountsTheCellOrderOfItsList)
+{
+    auto files = reinsertionBox
+    (
+        "simpleGrading (1 1 1)",
+        "motion dynamic;\n"
+        "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+        "forces { lorentz {} }\n"
+        "electricField { type uniform; value constant (0.3 0.2 0); }\n"
+        "magneticField { type uniform; value constant (0 0 2); }\n"
+        "initialParticles { density 1000; chargeDensity 1000; gamma 0;"
+        " species 1; }\n"
+    );
+    files["system/emPlaceParticlesDict"] =
+    {
+        "dictionary",
+        "nParticles 300; seed 11; radius { type constant; value 0.01; }\n"
+        "velocity (1.2 0.3 0); periodic (true true false); output cloud;\n"
+    };
+    testCase serial("moveCountSerial", files);
+    testCase parallel("moveCountRanks", files);
+    ASSERT_EQ(runInCase(serial.dir(),
+        "emPlaceParticles > log.place 2>&1 && emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.place")
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runInCase(parallel.dir(), "emPlaceParticles"), 0)
+        << fileText(parallel.dir()/"log.test");
+    ASSERT_EQ(runParallel(parallel.dir(), 4), 0)
+        << fileText(parallel.dir()/"log.test");
+    for (const testCase* c : {&serial, &parallel})
+    {
+        const std::string log = fileText(c->dir()/"log.test");
+        const std::pair<int, int> checked = cellOrderChecked(log);
+        EXPECT_EQ(checked.first, 299) << log;
+        EXPECT_GT(checked.second, 0) << log;
+        EXPECT_EQ(log.find(" 0 re-inserted"), std::string::npos) << log;
+    }
 }
 
 

@@ -65,8 +65,9 @@ private:
 
     //- Cells inside each particle at the step's start, in cloud order:
     //  particle i's are cells_[cellStart_[i]] ... cells_[cellStart_[i+1]-1]
-    //  (one flat list: no allocation per particle and step)
-    labelList cellStart_;
+    //  (flat lists that keep their memory: no allocation per particle and
+    //  step)
+    DynamicList<label> cellStart_;
     DynamicList<label> cells_;
 
     //- Work lists of the walk over a particle's cells

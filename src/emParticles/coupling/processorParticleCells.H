@@ -61,8 +61,9 @@ class processorParticleCells
         List<DynamicList<point>> sentImages_;
 
         //- Per particle of this processor: its index into remoteV_ and
-        //  remoteU_, -1 when all its cells are here (empty in serial)
-        labelList remote_;
+        //  remoteU_, -1 when all its cells are here (empty in serial; keeps
+        //  its memory when the count falls)
+        DynamicList<label> remote_;
 
         //- The other processors' volume inside each particle sent, and
         //  their sum of V U of the last shared field

@@ -12,6 +12,7 @@
 #include "parallelReinsertion.H"
 #include "checkedRead.H"
 #include "cellOrder.H"
+#include "moveParticles.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -119,6 +120,18 @@ void Foam::emParticleCloud::describe() const
 }
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineDebugSwitchWithName(emParticleCloud, "emParticleCloud", 0);
+    registerDebugSwitchWithName
+    (
+        emParticleCloud, emParticleCloud, "emParticleCloud"
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::emParticleCloud::emParticleCloud
@@ -156,7 +169,9 @@ Foam::emParticleCloud::emParticleCloud
     fastCells_(),
     nLazyMoves_(0),
     movedDescents_(0),
-    movedSize_(-1)
+    movedSize_(-1),
+    nOrderChecks_(0),
+    checkedDescents_(0)
 {
     // Build the geometry the particles use lazily on every processor now:
     // the cell-centre field exchanges processor-patch values, and a
@@ -226,6 +241,19 @@ void Foam::emParticleCloud::beginStep()
     // restarted run sorts at the same steps
     const bool counted = movedSize_ >= 0 && movedSize_ == size();
     movedSize_ = -1;
+    if (debug && counted)
+    {
+        const label passed = cellOrderDescents(*this);
+        if (passed != movedDescents_)
+        {
+            FatalErrorInFunction
+                << "The move counted " << movedDescents_ << " cell-order"
+                << " descents of " << size() << " particles, a pass "
+                << passed << abort(FatalError);
+        }
+        ++nOrderChecks_;
+        checkedDescents_ += passed;
+    }
     keepInCellOrder
     (
         *this, counted ? movedDescents_ : cellOrderDescents(*this)
@@ -248,40 +276,18 @@ void Foam::emParticleCloud::endStep()
     (
         *this, patchInteraction_, false, fastCells_.get()
     );
+    // One pass over the cloud (moveParticles.H): each particle's tracking
+    // velocities set as the move reaches it, the cell order of the
+    // particles kept counted on the way (then the re-inserted ones')
+    motion_->acceptStep();
+    cellOrderCount order;
+    moveParticles(*this, td, dt, motion_.get(), order);
     if (Pstream::parRun())
     {
-        motion_->setTrackingVelocities();
-        Cloud<emParticle>::move(*this, td, dt);
-        reinsertPending(*this, patchInteraction_, dt);
+        reinsertPending(*this, patchInteraction_, dt, order);
     }
-    else
-    {
-        // What Cloud::move does in serial, in one pass over the cloud
-        // instead of three (the tracking velocities, the step fractions
-        // zeroed, the move): each particle's velocities set as it is
-        // moved. The cloud's cached global positions, which Cloud::move
-        // clears, are not kept by this solver (no mesh changes)
-        // The cell order of the particles kept is counted on the way
-        motion_->acceptStep();
-        cellOrderCount order;
-        label i = 0;
-        for (emParticle& p : *this)
-        {
-            motion_->setTrackingVelocity(i, p);
-            ++i;
-            p.stepFraction() = 0;
-            if (p.move(*this, td, dt))
-            {
-                order.add(p.cell());
-            }
-            else
-            {
-                deleteParticle(p);
-            }
-        }
-        movedDescents_ = order.descents();
-        movedSize_ = size();
-    }
+    movedDescents_ = order.descents();
+    movedSize_ = size();
     nLazyMoves_ += td.lazyMoves;
     patchInteraction_.depositAtSurface(*this);
     functions_->postMove();
@@ -325,6 +331,13 @@ void Foam::emParticleCloud::info() const
         << returnReduce(patchInteraction_.nReinserted(), sumOp<label>())
         << " re-inserted";
     motion_->info(Info);
+    if (debug)
+    {
+        Info<< ", cell order checked in "
+            << returnReduce(nOrderChecks_, minOp<label>()) << " steps ("
+            << returnReduce(checkedDescents_, sumOp<label>())
+            << " descents)";
+    }
     Info<< endl;
 }
 

@@ -60,6 +60,15 @@ Usage
     (emParticle.H, doc/numerics.md Sec. 10); always: every move is tracked
     (the same particles, cells and patch events to round-off).
 
+    A check for development, in system/controlDict:
+    \verbatim
+    DebugSwitches { emParticleCloud 1; }
+    \endverbatim
+    compares, at every step, the cell-order count the move took on its way
+    (moveParticles.H) with a pass over the list of its own, and stops on a
+    difference; the cloud's report then counts the steps checked and the
+    descents they held.
+
 SourceFiles
     emParticleCloud.C
 
@@ -94,6 +103,9 @@ class emParticleCloud
 {
 public:
 
+    //- DebugSwitches emParticleCloud: 1 checks the move's cell-order count
+    static int debug;
+
     typedef particleMotion::iterationChange iterationChange;
 
     typedef cloudStatistics statistics;
@@ -125,11 +137,15 @@ private:
         //- Moves that skipped tracking, since construction
         label nLazyMoves_;
 
-        //- The list's cell-order descents as the last serial move left
-        //  it, and its size then (-1: not counted, or the list changed
-        //  since)
+        //- The list's cell-order descents as the last move left it, and
+        //  its size then (-1: not counted, or the list changed since)
         label movedDescents_;
         label movedSize_;
+
+        //- Steps whose count was checked against a pass, and the
+        //  descents they counted (debug)
+        label nOrderChecks_;
+        label checkedDescents_;
 
 
     // Private Member Functions

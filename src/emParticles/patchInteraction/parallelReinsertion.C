@@ -7,6 +7,7 @@
 #include "parallelReinsertion.H"
 #include "gatherAll.H"
 #include "Map.H"
+#include "moveParticles.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -70,7 +71,8 @@ void Foam::reinsertPending
 (
     Cloud<emParticle>& cloud,
     particlePatchInteraction& patches,
-    const scalar dt
+    const scalar dt,
+    cellOrderCount& order
 )
 {
     typedef particlePatchInteraction::pendingParticle pendingParticle;
@@ -119,7 +121,7 @@ void Foam::reinsertPending
         }
 
         emParticle::trackingData td(cloud, patches);
-        cloud.move(cloud, td, dt);
+        moveParticles(cloud, td, dt, nullptr, order);
         for (emParticle& p : cloud)
         {
             const scalar left = remaining.lookup(p.id(), 1);

@@ -24,17 +24,20 @@ SourceFiles
 #include "emParticle.H"
 #include "Cloud.H"
 #include "particlePatchInteraction.H"
+#include "cellOrder.H"
 
 namespace Foam
 {
 
 //- Hand the pending re-insertions of the last move to the processors that
-//  hold their new positions and track them for the rest of the step dt
+//  hold their new positions and track them for the rest of the step dt;
+//  the cells of those kept are added to order (they join the list's end)
 void reinsertPending
 (
     Cloud<emParticle>& cloud,
     particlePatchInteraction& patches,
-    const scalar dt
+    const scalar dt,
+    cellOrderCount& order
 );
 
 } // End namespace Foam

@@ -48,18 +48,6 @@ Foam::autoPtr<Foam::particleMotion> Foam::particleMotion::New
 }
 
 
-void Foam::particleMotion::setTrackingVelocities()
-{
-    acceptStep();
-    label i = 0;
-    for (emParticle& p : cloud_.particles)
-    {
-        setTrackingVelocity(i, p);
-        ++i;
-    }
-}
-
-
 void Foam::particleMotion::describeEffects(Ostream& os) const
 {
     os  << "    not simulated:";

@@ -20,9 +20,8 @@ Description
     The staggered iteration calls beginStep() once per step, solve() once
     per fluid iterate (with the fluid frozen at that iterate), and, when
     the step is accepted, acceptStep() and setTrackingVelocity() of each
-    particle before the cloud tracks it along Ustep (in serial as the
-    cloud's move reaches it, in one pass; setTrackingVelocities() does
-    both for the whole cloud).
+    particle before the cloud tracks it along Ustep (as the cloud's move
+    reaches it, in one pass: moveParticles.H).
 
 SourceFiles
     particleMotion.C
@@ -169,9 +168,6 @@ public:
         //  cloud (in the order of beginStep), after acceptStep()
         virtual void setTrackingVelocity(const label i, emParticle& p)
         const = 0;
-
-        //- acceptStep(), then every particle's U and Ustep
-        void setTrackingVelocities();
 
         //- The force of the given name, nullptr if none
         virtual const particleForce* force(const word& name) const

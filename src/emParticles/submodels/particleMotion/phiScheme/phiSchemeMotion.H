@@ -197,10 +197,12 @@ private:
         const bool twoWay_;
 
 
-        // State of the step, in cloud order
+        // State of the step, in cloud order (lists that keep their
+        // memory when a processor's particle count falls: no reallocation
+        // and first touch of fresh pages per step, as std::vector)
 
             //- The particles (their properties) of the step
-            List<const emParticle*> particles_;
+            DynamicList<const emParticle*> particles_;
 
             //- State at t, and the accepted iterate at t + dt
             std::vector<emp::ParticleState> start_, end_;
@@ -209,7 +211,7 @@ private:
             std::vector<emp::LinearizedForce> F0_, coupled0_;
 
             //- Mean fluid velocity over each particle at t
-            List<vector> Uf0_;
+            DynamicList<vector> Uf0_;
 
             //- Does particle i see the fluid velocity interpolated at its
             //  iterates (else the mean over its cells)?
@@ -239,7 +241,7 @@ private:
             std::vector<Eigen::Vector3d> stepCoupled_;
 
             //- Mean fluid velocity over each particle at t + dt
-            List<vector> Uf1_;
+            DynamicList<vector> Uf1_;
 
         //- With pair forces (the cloud iterates as a whole, every
         //  particle the same number of iterates), per particle in the

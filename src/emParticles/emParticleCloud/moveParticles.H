@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The cloud's move over a step, serial and parallel, in one pass over the
+    list (doc/numerics.md Sec. 11).
+
+    The protocol is OpenFOAM's Cloud::move: each particle is tracked until
+    its step fraction reaches 1, it leaves the domain, or it reaches a
+    processor boundary; those at a processor boundary are streamed to the
+    neighbour, which tracks them on, in rounds until no processor sends.
+    Cloud::move spends two or more passes over the whole list per step on
+    top of the move (the step fractions zeroed first; after each exchange
+    every particle again, the moved ones to return at once), and the
+    caller a third to set the tracking velocities. At 1e5 particles a pass
+    that reads one word per particle costs 50-75 ns per particle (the
+    list's links are followed from particle to particle), so here:
+      - one pass sets each particle's tracking velocities (the motion's,
+        by its list index at the step's start), zeroes its step fraction
+        and moves it;
+      - after an exchange only the newcomers are tracked, then the next
+        round's;
+      - the cell order of the particles kept is counted on the way
+        (cellOrder.H): newcomers join the list's end in the order they are
+        counted, so the count is the list's.
+    Particles are moved in the same order with the same operations as
+    Cloud::move moves them: the results are the same bit for bit.
+
+SourceFiles
+    moveParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef moveParticles_H
+#define moveParticles_H
+
+#include "emParticle.H"
+#include "Cloud.H"
+#include "cellOrder.H"
+
+namespace Foam
+{
+
+class particleMotion;
+
+//- Move every particle of the cloud over trackTime and transfer across
+//  processors as Cloud::move does. With a motion, each particle's tracking
+//  velocities are its (particleMotion::setTrackingVelocity, by list index)
+//  as the pass reaches it; without, they are the particles' own. The kept
+//  particles' cells are added to order in the order of the list after the
+//  move
+void moveParticles
+(
+    Cloud<emParticle>& cloud,
+    emParticle::trackingData& td,
+    const scalar trackTime,
+    const particleMotion* motion,
+    cellOrderCount& order
+);
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
