@@ -61,8 +61,8 @@ bool Foam::emParticle::move
     td.keepParticle = true;
     if (stepFraction() >= 1)
     {
-        // Moved already (Cloud::move passes every particle again after a
-        // parallel transfer)
+        // Moved already (OpenFOAM's Cloud::move passes every particle
+        // again after a parallel transfer; moveParticles does not)
         return true;
     }
 

@@ -222,16 +222,92 @@ struct SearchWindow
 };
 
 
+//- The interval of coordinate dir that holds the points x (not empty),
+//  as (lower, upper, found). In a non-periodic direction their least and
+//  greatest coordinate. In a periodic one the complement of the largest
+//  gap between them: the points are binned into bins about 'resolution'
+//  wide around the period, the longest circular run of empty bins found,
+//  and the points unwrapped from the middle of that run, so that a group
+//  of points straddling the periodic face gets its short interval (upper
+//  may then lie beyond the box; upper - lower < L, the period). found is
+//  false when no bin is empty (the points go round the period)
+struct PointsInterval
+{
+    double lower;
+    double upper;
+    bool found;
+};
+
+inline PointsInterval pointsInterval
+(
+    const Box& box,
+    const std::vector<Eigen::Vector3d>& x,
+    const int dir,
+    const double resolution
+)
+{
+    if (!box.periodic(dir))
+    {
+        double a = x[0][dir];
+        double b = a;
+        for (const Eigen::Vector3d& p : x)
+        {
+            a = std::min(a, p[dir]);
+            b = std::max(b, p[dir]);
+        }
+        return {a, b, true};
+    }
+
+    // Occupied bins around the period
+    const double L = box.length()[dir];
+    const double lo = box.lower()[dir];
+    const int nb = static_cast<int>
+    (
+        std::min(std::max(std::floor(L/resolution), 1.0), 4096.0)
+    );
+    std::vector<char> occupied(nb, 0);
+    for (const Eigen::Vector3d& p : x)
+    {
+        double t = (p[dir] - lo)/L;
+        t -= std::floor(t);
+        occupied[std::min(static_cast<int>(t*nb), nb - 1)] = 1;
+    }
+    // The longest circular run of empty bins; it ends before 'start'
+    int bestLength = 0, start = 0, run = 0;
+    for (int k = 0; k < 2*nb; ++k)
+    {
+        run = occupied[k % nb] ? 0 : run + 1;
+        if (run > bestLength && run <= nb)
+        {
+            bestLength = run;
+            start = (k + 1) % nb;
+        }
+    }
+    if (bestLength == 0 || bestLength >= nb)
+    {
+        return {lo, lo + L, false};
+    }
+    // Unwrapped from the middle of the gap, far from every point
+    SearchWindow from;
+    from.lower[dir] = lo + (start - 0.5*bestLength)*(L/nb);
+    double a = from.unwrapped(box, x[0], dir);
+    double b = a;
+    for (const Eigen::Vector3d& p : x)
+    {
+        const double u = from.unwrapped(box, p, dir);
+        a = std::min(a, u);
+        b = std::max(b, u);
+    }
+    return {a, b, true};
+}
+
+
 //- The window holding the points x with 'grow' to spare on every side
 //  (their bounding box grown by grow), active only in the directions where
 //  it is shorter than the box: in a non-periodic direction cut to the box,
 //  in a periodic one at most L - grow long (see NeighbourSearch::setWindow).
-//  In a periodic direction the points' interval is the complement of the
-//  largest gap between them: the points are binned into bins about grow
-//  wide around the period, the longest circular run of empty bins found,
-//  and the points unwrapped from the end of that run, so that a group of
-//  points straddling the periodic face gets its short interval. None:
-//  the whole box
+//  In a periodic direction the points' interval is pointsInterval's, on
+//  bins about grow wide. None: the whole box
 inline SearchWindow windowAround
 (
     const Box& box,
@@ -250,18 +326,11 @@ inline SearchWindow windowAround
         const double lo = box.lower()[dir];
         // Round-off of the unwrapping: the window grows by it too
         const double eps = 1e-9*(L + std::abs(lo));
-        double a = 0, b = 0;
+        const PointsInterval in = pointsInterval(box, x, dir, grow);
         if (!box.periodic(dir))
         {
-            a = x[0][dir];
-            b = a;
-            for (const Eigen::Vector3d& p : x)
-            {
-                a = std::min(a, p[dir]);
-                b = std::max(b, p[dir]);
-            }
-            a = std::max(a - grow - eps, lo);
-            b = std::min(b + grow + eps, lo + L);
+            const double a = std::max(in.lower - grow - eps, lo);
+            const double b = std::min(in.upper + grow + eps, lo + L);
             if (b - a > 0 && b - a < L)
             {
                 w.active[dir] = true;
@@ -270,50 +339,15 @@ inline SearchWindow windowAround
             }
             continue;
         }
-
-        // Occupied bins around the period
-        const int nb = static_cast<int>
-        (
-            std::min(std::max(std::floor(L/grow), 1.0), 4096.0)
-        );
-        std::vector<char> occupied(nb, 0);
-        for (const Eigen::Vector3d& p : x)
-        {
-            double t = (p[dir] - lo)/L;
-            t -= std::floor(t);
-            occupied[std::min(static_cast<int>(t*nb), nb - 1)] = 1;
-        }
-        // The longest circular run of empty bins; it ends before 'start'
-        int bestLength = 0, start = 0, run = 0;
-        for (int k = 0; k < 2*nb; ++k)
-        {
-            run = occupied[k % nb] ? 0 : run + 1;
-            if (run > bestLength && run <= nb)
-            {
-                bestLength = run;
-                start = (k + 1) % nb;
-            }
-        }
-        if (bestLength == 0 || bestLength >= nb)
+        if (!in.found)
         {
             continue;
         }
-        // Unwrapped from the middle of the gap, far from every point
-        SearchWindow from;
-        from.lower[dir] = lo + (start - 0.5*bestLength)*(L/nb);
-        a = from.unwrapped(box, x[0], dir);
-        b = a;
-        for (const Eigen::Vector3d& p : x)
-        {
-            const double u = from.unwrapped(box, p, dir);
-            a = std::min(a, u);
-            b = std::max(b, u);
-        }
-        const double width = b - a + 2*(grow + eps);
+        const double width = in.upper - in.lower + 2*(grow + eps);
         if (width <= L - grow)
         {
             w.active[dir] = true;
-            w.lower[dir] = a - grow - eps;
+            w.lower[dir] = in.lower - grow - eps;
             w.width[dir] = width;
         }
     }

@@ -143,21 +143,22 @@ void Foam::pairHalo::build
     const label n = label(x.size());
     const label nAnchors = label(anchors.size());
 
-    // 1. Every processor's box of its anchors: (any, lower, upper)
+    // 1. Every processor's box of its anchors: (any, lower, upper). In a
+    // periodic direction the anchors' short interval around the period
+    // (emp::pointsInterval): a plain bounding box of a group that
+    // straddles the periodic face, or of a layer on both of its sides,
+    // spans the whole period, and every particle of a neighbour would be
+    // a candidate at every build
     scalarList mine(7, 0.0);
     if (nAnchors)
     {
-        Eigen::Vector3d lo = anchors[0], hi = anchors[0];
-        for (const Eigen::Vector3d& xi : anchors)
-        {
-            lo = lo.cwiseMin(xi);
-            hi = hi.cwiseMax(xi);
-        }
         mine[0] = 1;
         for (int dir = 0; dir < 3; ++dir)
         {
-            mine[1 + dir] = lo[dir];
-            mine[4 + dir] = hi[dir];
+            const emp::PointsInterval in =
+                emp::pointsInterval(box_, anchors, dir, cut_);
+            mine[1 + dir] = in.lower;
+            mine[4 + dir] = in.upper;
         }
     }
     label offset;

@@ -19,7 +19,13 @@ Description
     cut of (its own particles; pairUniverse.H adds the ones it may own
     before the next build), and:
       1. every processor's bounding box of its anchors is gathered
-         (7 numbers per processor);
+         (7 numbers per processor); in a periodic direction the box is
+         the anchors' short interval around the period
+         (emp::pointsInterval), not their least and greatest coordinate:
+         a processor whose anchors lie on both sides of a periodic face
+         (or whose anchors include one that crossed it since the last
+         build) would otherwise span the whole period, and every
+         particle of its neighbours would become a candidate;
       2. processors p and q whose boxes come closer than cut (periodic
          images included) are candidates of each other; p sends q the bins
          of a global bin grid (bins over the search box, at least cut wide,
