@@ -736,6 +736,53 @@ TEST(neighbourSearch, windowThatDoesNotFitFallsBack)
 }
 
 
+// The points' interval around a periodic direction (what the pair halo
+// gathers as a processor's anchor box): a layer on both sides of the
+// periodic face x = 0 = 40 gets its short interval (upper beyond the
+// box), not [0, 40]; points all round the period have none; a
+// non-periodic direction gets the least and greatest coordinate
+TEST(neighbourSearch, pointsIntervalIsShortAcrossPeriodicFaces)
+{
+    const emp::Box box({0, 0, 0}, {40, 30, 20}, {{true, true, false}});
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    vectorList layer;
+    for (int i = 0; i < 200; ++i)
+    {
+        // x in [38.5, 40) or [0, 1.5), y all round, z in [2, 7]
+        const double t = 3*u(gen) - 1.5;
+        layer.push_back
+        (
+            Eigen::Vector3d(t < 0 ? t + 40 : t, 30*u(gen), 2 + 5*u(gen))
+        );
+    }
+    const emp::PointsInterval x = emp::pointsInterval(box, layer, 0, 1.1);
+    ASSERT_TRUE(x.found);
+    EXPECT_GT(x.lower, 38.5 - 1e-12);
+    EXPECT_LT(x.upper, 41.5 + 1e-12);
+    EXPECT_GT(x.upper - x.lower, 2.5);
+    EXPECT_LT(x.upper - x.lower, 3 + 1e-12);
+    // Each point lies in it, unwrapped by one period at most
+    for (const Eigen::Vector3d& p : layer)
+    {
+        const double y = p.x() < x.lower ? p.x() + 40 : p.x();
+        EXPECT_GE(y, x.lower);
+        EXPECT_LE(y, x.upper);
+    }
+    EXPECT_FALSE(emp::pointsInterval(box, layer, 1, 1.1).found);
+    const emp::PointsInterval z = emp::pointsInterval(box, layer, 2, 1.1);
+    ASSERT_TRUE(z.found);
+    double lo = 20, hi = 0;
+    for (const Eigen::Vector3d& p : layer)
+    {
+        lo = std::min(lo, p.z());
+        hi = std::max(hi, p.z());
+    }
+    EXPECT_EQ(z.lower, lo);
+    EXPECT_EQ(z.upper, hi);
+}
+
+
 // windowAround: a cluster straddling the periodic x faces (x in
 // [L - 3, L) and [0, 2), shifted by periods) gets the window of its short
 // interval, 5 + 2 (range + skin) long, not the whole period; the pairs of
