@@ -289,6 +289,7 @@ TEST(lazyTracking, inCellTestAgreesWithTracking)
     meshCase m(tc.dir());
     const Foam::convexCells cells(m.mesh);
     EXPECT_EQ(cells.nConvex(), m.mesh.nCells());
+    EXPECT_EQ(cells.nBoxes(), m.mesh.nCells()) << "the box test's path";
     const pointCounts c = samplePoints(m.mesh, cells, 2000, 7);
     std::cout << "    box: " << c.accepted << " accepted, " << c.inside
         << " tracked inside of 2000\n";
@@ -296,6 +297,94 @@ TEST(lazyTracking, inCellTestAgreesWithTracking)
     EXPECT_EQ(c.missed, 0);
     EXPECT_GT(c.accepted, 400) << "a weak test";
     EXPECT_LT(c.accepted, 1900) << "a weak test";
+}
+
+
+// The box cells' test (six plane coordinates) gives the clearance of the
+// face-plane walk: on a graded box mesh (cells 0.05-0.4 long, coordinates
+// not exact in binary), for 4000 points in and around random cells, the
+// clearance equals min over the cell's faces of the distance behind the
+// face plane, less the margin, to 1e-12 m, and both refuse the same
+// points (away from the margin by 1e-12); a parallelepiped mesh (planar,
+// convex, not axis-aligned) has no box cells
+TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
+{
+    testCase tc
+    (
+        "gradedBox",
+        {{"system/blockMeshDict", {"dictionary",
+            "scale 1;\n"
+            "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+            " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+            "blocks (hex (0 1 2 3 4 5 6 7) (9 7 5) simpleGrading (3 0.3 2));\n"
+            "boundary ();\n"
+            "defaultPatch { name walls; type wall; }\n"}}}
+    );
+    meshCase m(tc.dir());
+    const Foam::polyMesh& mesh = m.mesh;
+    const Foam::convexCells cells(mesh);
+    ASSERT_EQ(cells.nBoxes(), mesh.nCells());
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::uniform_int_distribution<int> pick(0, mesh.nCells() - 1);
+    int accepted = 0;
+    for (int k = 0; k < 4000; ++k)
+    {
+        const Foam::label celli = pick(gen);
+        const Foam::boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+        const Foam::vector span = bb.span();
+        const Foam::point x
+        (
+            bb.min().x() + span.x()*(1.2*u(gen) - 0.1),
+            bb.min().y() + span.y()*(1.2*u(gen) - 0.1),
+            bb.min().z() + span.z()*(1.2*u(gen) - 0.1)
+        );
+        double nearest = 1e300;
+        for (const Foam::label facei : mesh.cells()[celli])
+        {
+            const Foam::vector S =
+                mesh.faceOwner()[facei] == celli
+              ? mesh.faceAreas()[facei] : -mesh.faceAreas()[facei];
+            nearest = std::min
+            (
+                nearest,
+                -emp::planeDistance
+                (
+                    Foam::toEigen(x),
+                    Foam::toEigen(mesh.faceCentres()[facei]),
+                    Foam::toEigen(S)
+                )
+            );
+        }
+        const double reference = nearest - cells.margin();
+        const double clearance = cells.clearance(celli, x);
+        if (reference > 1e-12)
+        {
+            EXPECT_NEAR(clearance, reference, 1e-12) << "cell " << celli;
+            ++accepted;
+        }
+        else if (reference < -1e-12)
+        {
+            EXPECT_EQ(clearance, -1) << "cell " << celli;
+        }
+    }
+    EXPECT_GT(accepted, 1500) << "a weak test";
+    EXPECT_LT(accepted, 3800) << "a weak test";
+
+    testCase sheared
+    (
+        "parallelepiped",
+        {{"system/blockMeshDict", {"dictionary", boxMesh
+            (
+                "(6 3 3)",
+                "(0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+                " (0.3 0 1) (2.3 0 1) (2.3 1 1) (0.3 1 1)"
+            )}}}
+    );
+    meshCase p(sheared.dir());
+    const Foam::convexCells skewed(p.mesh);
+    EXPECT_EQ(skewed.nConvex(), p.mesh.nCells());
+    EXPECT_EQ(skewed.nBoxes(), 0);
 }
 
 
@@ -329,6 +418,7 @@ TEST(lazyTracking, warpedCellsAreTracked)
     EXPECT_FALSE(cells.convex(corner));
     EXPECT_TRUE(cells.convex(far));
     EXPECT_EQ(cells.nConvex(), 18) << "the first block's cells";
+    EXPECT_EQ(cells.nBoxes(), 18) << "the first block's cells";
     // Independent of the decision: a cell whose face points lie off the
     // face's own plane by more than the tolerance is never on the path
     Foam::label warped = 0;

@@ -17,7 +17,8 @@ Foam::convexCells::convexCells(const polyMesh& mesh)
     convex_(std::size_t(mesh.nCells()), 0),
     tolerance_(0),
     margin_(0),
-    nConvex_(0)
+    nConvex_(0),
+    nBoxes_(0)
 {
     const boundBox& bb = mesh.bounds();
     const scalar size = max(mag(bb.min()), mag(bb.max()));
@@ -62,6 +63,64 @@ Foam::convexCells::convexCells(const polyMesh& mesh)
         convex_[celli] = convex;
         nConvex_ += convex;
     }
+
+    // The axis-aligned boxes among them, their planes in one flat list
+    double planes[6];
+    forAll(cells, celli)
+    {
+        if (convex_[celli] && boxPlanes(celli, planes))
+        {
+            if (boxes_.empty())
+            {
+                boxes_.resize(6*std::size_t(cells.size()), 0);
+            }
+            std::copy(planes, planes + 6, boxes_.begin() + 6*celli);
+            convex_[celli] = 2;
+            ++nBoxes_;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+bool Foam::convexCells::boxPlanes(const label celli, double planes[6]) const
+{
+    const labelList& faces = cells_[celli];
+    if (faces.size() != 6)
+    {
+        return false;
+    }
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelList& owner = mesh_.faceOwner();
+    // Each of the six outward directions exactly once
+    bool seen[6] = {false, false, false, false, false, false};
+    for (const label facei : faces)
+    {
+        const vector S(owner[facei] == celli ? Sf[facei] : -Sf[facei]);
+        const scalar area = mag(S);
+        direction along = 0;
+        for (direction d = 1; d < 3; ++d)
+        {
+            along = mag(S[d]) > mag(S[along]) ? d : along;
+        }
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (d != along && !(mag(S[d]) <= 1e-12*area))
+            {
+                return false;
+            }
+        }
+        const label k = along + (S[along] > 0 ? 3 : 0);
+        if (seen[k])
+        {
+            return false;
+        }
+        seen[k] = true;
+        planes[k] = Cf[facei][along];
+    }
+    return true;
 }
 
 
@@ -76,6 +135,17 @@ Foam::scalar Foam::convexCells::clearance
     if (!convex_[celli])
     {
         return -1;
+    }
+    if (convex_[celli] == 2)
+    {
+        // The distances from the six planes, at least margin behind each
+        const double* b = boxes_.data() + 6*celli;
+        scalar nearest = GREAT;
+        for (direction d = 0; d < 3; ++d)
+        {
+            nearest = min(nearest, min(x[d] - b[d], b[3 + d] - x[d]));
+        }
+        return nearest > margin_ ? nearest - margin_ : -1;
     }
     const vector* Cf = mesh_.faceCentres().cdata();
     const vector* Sf = mesh_.faceAreas().cdata();

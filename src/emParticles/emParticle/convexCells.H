@@ -20,6 +20,16 @@ Description
     1e-10, margin 1e-9 of it. One byte per cell; the face centres and
     area vectors are the mesh's own.
 
+    An axis-aligned box cell (six faces whose outward area vectors point
+    along -x, +x, -y, +y, -z, +z, the other components within 1e-12 of
+    the face's area) keeps its six face-plane coordinates (48 B per cell,
+    for every cell once the mesh has one): its test is six subtractions on
+    one cache line instead of a walk over the cell's faces through the
+    mesh's face lists (about 280 instructions and six scattered reads per
+    call on the rve mesh). The plane of such a face departs from the
+    axis-aligned one by at most 1e-12 of the cell's size, far inside the
+    margin.
+
 SourceFiles
     convexCells.C
 
@@ -43,14 +53,27 @@ class convexCells
         //- The mesh's cells (faces of each)
         const cellList& cells_;
 
-        //- 1: planar faces and convex, the in-cell test is exact
+        //- 1: planar faces and convex, the in-cell test is exact; 2: an
+        //  axis-aligned box as well
         std::vector<unsigned char> convex_;
+
+        //- Per cell (when any cell is a box): the planes of its faces
+        //  along -x, -y, -z, then +x, +y, +z (box cells only)
+        std::vector<double> boxes_;
 
         //- Lengths of the decision and of the in-cell test [m]
         scalar tolerance_;
         scalar margin_;
 
         label nConvex_;
+
+        label nBoxes_;
+
+
+    // Private Member Functions
+
+        //- The face planes of celli if it is an axis-aligned box
+        bool boxPlanes(const label celli, double planes[6]) const;
 
 
 public:
@@ -75,6 +98,12 @@ public:
         label nConvex() const
         {
             return nConvex_;
+        }
+
+        //- Number of those that are axis-aligned boxes
+        label nBoxes() const
+        {
+            return nBoxes_;
         }
 
         scalar margin() const

@@ -109,8 +109,9 @@ void Foam::emParticleCloud::describe() const
         Info<< "    tracking lazy: "
             << returnReduce(fastCells_->nConvex(), sumOp<label>()) << " of "
             << returnReduce(mesh_.nCells(), sumOp<label>())
-            << " cells planar and convex (a move inside one is not tracked)"
-            << nl;
+            << " cells planar and convex (a move inside one is not tracked; "
+            << returnReduce(fastCells_->nBoxes(), sumOp<label>())
+            << " of them axis-aligned boxes)" << nl;
     }
     else
     {
