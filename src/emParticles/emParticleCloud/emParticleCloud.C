@@ -236,7 +236,7 @@ void Foam::emParticleCloud::start()
 
 void Foam::emParticleCloud::beginStep()
 {
-    // The count of the last serial move, if the list is still the one it
+    // The count of the last move, if the list is still the one it
     // left (only a removal changes it until here: deposits at surfaces);
     // else a pass of its own. The count is exact either way, so that a
     // restarted run sorts at the same steps

@@ -302,21 +302,37 @@ inline PointsInterval pointsInterval
 }
 
 
-//- The window holding the points x with 'grow' to spare on every side
-//  (their bounding box grown by grow), active only in the directions where
-//  it is shorter than the box: in a non-periodic direction cut to the box,
-//  in a periodic one at most L - grow long (see NeighbourSearch::setWindow).
-//  In a periodic direction the points' interval is pointsInterval's, on
-//  bins about grow wide. None: the whole box
-inline SearchWindow windowAround
+//- pointsInterval of each direction
+inline std::array<PointsInterval, 3> pointsIntervals
 (
     const Box& box,
     const std::vector<Eigen::Vector3d>& x,
+    const double resolution
+)
+{
+    return
+    {{
+        pointsInterval(box, x, 0, resolution),
+        pointsInterval(box, x, 1, resolution),
+        pointsInterval(box, x, 2, resolution)
+    }};
+}
+
+
+//- The window holding points whose intervals (pointsIntervals, on bins
+//  about grow wide) are 'in', with 'grow' to spare on every side, active
+//  only in the directions where it is shorter than the box: in a
+//  non-periodic direction cut to the box, in a periodic one at most
+//  L - grow long (see NeighbourSearch::setWindow). None: the whole box
+inline SearchWindow windowAround
+(
+    const Box& box,
+    const std::array<PointsInterval, 3>& in,
     const double grow
 )
 {
     SearchWindow w;
-    if (x.empty() || !(grow > 0))
+    if (!(grow > 0))
     {
         return w;
     }
@@ -326,11 +342,10 @@ inline SearchWindow windowAround
         const double lo = box.lower()[dir];
         // Round-off of the unwrapping: the window grows by it too
         const double eps = 1e-9*(L + std::abs(lo));
-        const PointsInterval in = pointsInterval(box, x, dir, grow);
         if (!box.periodic(dir))
         {
-            const double a = std::max(in.lower - grow - eps, lo);
-            const double b = std::min(in.upper + grow + eps, lo + L);
+            const double a = std::max(in[dir].lower - grow - eps, lo);
+            const double b = std::min(in[dir].upper + grow + eps, lo + L);
             if (b - a > 0 && b - a < L)
             {
                 w.active[dir] = true;
@@ -339,19 +354,36 @@ inline SearchWindow windowAround
             }
             continue;
         }
-        if (!in.found)
+        if (!in[dir].found)
         {
             continue;
         }
-        const double width = in.upper - in.lower + 2*(grow + eps);
+        const double width = in[dir].upper - in[dir].lower + 2*(grow + eps);
         if (width <= L - grow)
         {
             w.active[dir] = true;
-            w.lower[dir] = in.lower - grow - eps;
+            w.lower[dir] = in[dir].lower - grow - eps;
             w.width[dir] = width;
         }
     }
     return w;
+}
+
+
+//- The window holding the points x with 'grow' to spare on every side
+//  (the same from their intervals). None (the whole box) for no points
+inline SearchWindow windowAround
+(
+    const Box& box,
+    const std::vector<Eigen::Vector3d>& x,
+    const double grow
+)
+{
+    if (x.empty() || !(grow > 0))
+    {
+        return SearchWindow();
+    }
+    return windowAround(box, pointsIntervals(box, x, grow), grow);
 }
 
 

@@ -110,7 +110,8 @@ Foam::pairHalo::pairHalo
     haloProc_(),
     domains_(),
     nBuilds_(0),
-    sizes_{0, 0, 0}
+    sizes_{0, 0, 0},
+    anchorIntervals_()
 {
     scalarList mine(6);
     for (direction dir = 0; dir < 3; ++dir)
@@ -153,12 +154,11 @@ void Foam::pairHalo::build
     if (nAnchors)
     {
         mine[0] = 1;
+        anchorIntervals_ = emp::pointsIntervals(box_, anchors, cut_);
         for (int dir = 0; dir < 3; ++dir)
         {
-            const emp::PointsInterval in =
-                emp::pointsInterval(box_, anchors, dir, cut_);
-            mine[1 + dir] = in.lower;
-            mine[4 + dir] = in.upper;
+            mine[1 + dir] = anchorIntervals_[dir].lower;
+            mine[4 + dir] = anchorIntervals_[dir].upper;
         }
     }
     label offset;

@@ -119,6 +119,10 @@ private:
 
         sizes sizes_;
 
+        //- The intervals of this processor's anchors at the last build
+        //  (emp::pointsIntervals on bins cut wide; none without anchors)
+        std::array<emp::PointsInterval, 3> anchorIntervals_;
+
 
     // Private Member Functions
 
@@ -214,6 +218,14 @@ public:
         const sizes& lastSizes() const
         {
             return sizes_;
+        }
+
+        //- The intervals of this processor's anchors at the last build,
+        //  on bins cut wide (the neighbour search's window is built from
+        //  them: emp::windowAround); not set when it had none
+        const std::array<emp::PointsInterval, 3>& anchorIntervals() const
+        {
+            return anchorIntervals_;
         }
 };
 

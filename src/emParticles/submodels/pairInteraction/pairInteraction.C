@@ -269,12 +269,17 @@ void Foam::pairInteraction::buildUniverse
         }
         halo_->build(anchors, x);
         // Bins only where the anchors' pairs can be: around the anchors
-        // (those that may be own before the next build too)
+        // (those that may be own before the next build too), from the
+        // intervals the halo found for them (its cut is range + skin)
         search_->setWindow
         (
-            emp::windowAround
+            anchors.empty()
+          ? emp::SearchWindow()
+          : emp::windowAround
             (
-                search_->box(), anchors, search_->range() + search_->skin()
+                search_->box(),
+                halo_->anchorIntervals(),
+                search_->range() + search_->skin()
             )
         );
     }
