@@ -22,11 +22,11 @@ Foam::particleCellSearch::particleCellSearch(const fvMesh& mesh)
 :
     MeshObject<fvMesh, TopologicalMeshObject, particleCellSearch>(mesh),
     coupledCell_(mesh.nCells()),
-    stamp_(mesh.nCells(), 0),
-    walk_(0),
     procPatches_(),
     procBounds_(),
     sameImage2_(sqr(1e-9*mag(mesh.bounds().span()))),
+    stamp_(mesh.nCells(), 0),
+    walk_(0),
     begin_(0)
 {
     DynamicList<label> procPatches;
