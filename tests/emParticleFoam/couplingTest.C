@@ -318,6 +318,85 @@ TEST(coupling, terminalVelocityInStillFluid)
 }
 
 
+// F(t) held from the step before (phiSchemeMotion.H): with Stokes drag and
+// the Lorentz force in constant uniform fields the linearization depends
+// on neither the iterate's position nor its velocity, so a particle that
+// sees at t the fluid velocity it saw at the previous t + dt takes that
+// step's end force. Two-way coupled in the periodic box with the fluid
+// solved by the staggered iteration (the fluid velocity changes every
+// step), one particle larger than a cell (the mean over 7 cells). The
+// debug switch emParticleCloud makes every held force be compared with
+// its linearization, bit for bit, and stop the run on a difference: the
+// run must end, with forces held. With a field that changes in time
+// (a table) nothing may be held: a held force would be that of the
+// previous time, which the same check stops.
+TEST(coupling, heldStartForcesAreTheLinearization)
+{
+    const std::string fields[] =
+    {
+        "value constant (0 0.5 0);",
+        "value table ((0 (0 0 0)) (1 (0 1 0)));"
+    };
+    for (const std::string& E : fields)
+    {
+        const bool steady = E.find("table") == std::string::npos;
+        caseFiles files
+        {
+            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+            {"system/controlDict", controlDictFile("0.2", "0.01")},
+            {"system/fvSolution", fvSolutionFile
+            (
+                "staggered { tolerance 1e-8; Kd 10; maxDeltaT 0.02; }\n"
+            )},
+            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+                "(0.1 0 0)")},
+            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1e-2; rho 1000;"}},
+            {"constant/emCloudProperties", {"dictionary",
+                "motion dynamic; coupling twoWay;\n"
+                "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+                "forces { drag { law Stokes; } lorentz {} }\n"
+                "fluidVelocity { interpolation cell; }\n"
+                "electricField { type uniform; " + E + " }\n"
+                "magneticField { type uniform; value constant (0 0 2); }\n"
+                "initialParticles { density 5000; specificCharge 0.01;"
+                " gamma 0; species 1;\n"
+                " particles (\n"
+                "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2);"
+                " radius 0.25; }\n"
+                "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2);"
+                " radius 0.05; }\n"
+                "  { position (1.7 0.8 0.3); U (0.2 0 0.1);"
+                " radius 0.03; }\n"
+                " ); }\n"
+                "patchInteraction {}\n"}}
+        };
+        files["system/controlDict"].second +=
+            "DebugSwitches { emParticleCloud 1; }\n";
+        testCase tc(steady ? "heldSteady" : "heldInTime", files);
+        ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+            << fileText(tc.dir()/"log.test");
+        const std::string log = fileText(tc.dir()/"log.test");
+        const std::pair<long, long> held = heldStartForces(log);
+        if (steady)
+        {
+            // Every particle-step after the first can hold its force
+            EXPECT_GT(held.first, 0) << log;
+            EXPECT_LE(held.first, held.second - 3) << log;
+            EXPECT_NE(log.find("held from the step before (checked)"),
+                std::string::npos) << log;
+        }
+        else
+        {
+            EXPECT_EQ(held.first, -1) << log;
+        }
+        std::cout << "    E " << E << ": F(t) held for " << held.first
+            << " of " << held.second << " particle-steps\n";
+    }
+}
+
+
 // A restart restores the step's start exactly: run A starts with a dt too
 // large for TOL and restarts its first step (fluid U, p, phi, the particle
 // force and the particles go back to t = 0); run B starts directly with the

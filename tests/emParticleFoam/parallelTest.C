@@ -444,6 +444,19 @@ TEST(parallel, moveCountsTheCellOrderOfItsList)
         EXPECT_EQ(checked.first, 299) << log;
         EXPECT_GT(checked.second, 0) << log;
         EXPECT_EQ(log.find(" 0 re-inserted"), std::string::npos) << log;
+        // The Lorentz force in constant uniform fields: the step's start
+        // forces are held from the step before, each checked against its
+        // linearization through the transfers and re-insertions; the
+        // particles a processor keeps find theirs past those that left
+        // (all but the first step's, the arrivals' and those of steps
+        // after a sort; 89-92 % measured, 40 % if only a particle at the
+        // same place in the list could hold)
+        const std::pair<long, long> held = heldStartForces(log);
+        EXPECT_GT(held.first, 0.8*(held.second - 300)) << log;
+        EXPECT_NE(log.find("held from the step before (checked)"),
+            std::string::npos) << log;
+        std::cout << "    F(t) held for " << held.first << " of "
+            << held.second << " particle-steps\n";
     }
 }
 

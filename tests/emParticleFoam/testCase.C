@@ -358,4 +358,20 @@ std::string emptest::cloudProperties
 }
 
 
+std::pair<long, long> emptest::heldStartForces(const std::string& log)
+{
+    const std::string key = "F(t) of ";
+    const std::size_t at = log.rfind(key);
+    if (at == std::string::npos)
+    {
+        return {-1, -1};
+    }
+    std::istringstream is(log.substr(at + key.size()));
+    long held = -1, total = -1;
+    std::string of;
+    is >> held >> of >> total;
+    return {held, total};
+}
+
+
 // ************************************************************************* //

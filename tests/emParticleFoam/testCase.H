@@ -65,6 +65,11 @@ std::map<std::pair<long, int>, std::vector<double>> trajectories
 //- The whole text of a file (empty if it cannot be read)
 std::string fileText(const Foam::fileName& path);
 
+//- The start forces held over a run (phiSchemeMotion.H), from the last
+//  cloud line of a log: (held, evaluated) of "F(t) of N of M
+//  particle-steps held from the step before"; (-1, -1) if there is none
+std::pair<long, long> heldStartForces(const std::string& log);
+
 class testCase
 {
     Foam::fileName dir_;

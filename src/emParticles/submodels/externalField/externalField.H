@@ -142,6 +142,12 @@ public:
             return false;
         }
 
+        //- Is the field the same at every time (setTime changes nothing)?
+        virtual bool steady() const
+        {
+            return true;
+        }
+
         //- One line for the log
         virtual void describe(Ostream& os) const = 0;
 };

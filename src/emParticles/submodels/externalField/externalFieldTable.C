@@ -55,16 +55,29 @@ Foam::externalField& Foam::externalFieldTable::require
 }
 
 
-bool Foam::externalFieldTable::uniformInSpace() const
+template<class Property>
+bool Foam::externalFieldTable::all(const Property& property) const
 {
     forAllConstIters(fields_, iter)
     {
-        if (!iter.val()->uniformInSpace())
+        if (!property(*iter.val()))
         {
             return false;
         }
     }
     return true;
+}
+
+
+bool Foam::externalFieldTable::uniformInSpace() const
+{
+    return all([](const externalField& f) { return f.uniformInSpace(); });
+}
+
+
+bool Foam::externalFieldTable::steady() const
+{
+    return all([](const externalField& f) { return f.steady(); });
 }
 
 

@@ -35,6 +35,10 @@ class externalFieldTable
 
     HashPtrTable<externalField> fields_;
 
+    //- Does every constructed field have the property?
+    template<class Property>
+    bool all(const Property& property) const;
+
 public:
 
     externalFieldTable(const fvMesh& mesh, const dictionary& properties);
@@ -72,6 +76,9 @@ public:
 
         //- Is every constructed field uniform in space?
         bool uniformInSpace() const;
+
+        //- Is every constructed field the same at every time?
+        bool steady() const;
 
         void setTime(const scalar t);
 

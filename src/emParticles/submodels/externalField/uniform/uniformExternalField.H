@@ -69,6 +69,11 @@ public:
         return true;
     }
 
+    virtual bool steady() const
+    {
+        return valueFunction_->type() == "constant";
+    }
+
     virtual void describe(Ostream& os) const
     {
         os  << name_ << ": uniform " << valueFunction_->type()

@@ -76,6 +76,11 @@ public:
         scale_ = scaleFunction_.valid() ? scaleFunction_->value(t) : 1;
     }
 
+    virtual bool steady() const
+    {
+        return !scaleFunction_.valid() || scaleFunction_->type() == "constant";
+    }
+
     virtual vector value(const vector& x, const label celli) const
     {
         return scale_*interpolation_.value(x, celli);

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "phiSchemeMotion.H"
+#include "emParticleCloud.H"
 #include "eigenVector.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
@@ -501,14 +502,79 @@ void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
 }
 
 
+namespace
+{
+
+//- How far past the last particle found the held forces are searched:
+//  the particles removed in a row between two kept ones
+const Foam::label heldWindow = 64;
+
+
+bool sameVector(const Foam::vector& a, const Foam::vector& b)
+{
+    // Bit for bit (VectorSpace's == allows a difference of VSMALL)
+    return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+}
+
+
+bool sameForce(const emp::LinearizedForce& a, const emp::LinearizedForce& b)
+{
+    return
+        a.Q == b.Q && a.B == b.B && a.beta == b.beta && a.u == b.u
+     && a.Fexplicit == b.Fexplicit;
+}
+
+} // End anonymous namespace
+
+
 void Foam::phiSchemeMotion::startForce
 (
     const label i,
-    const volVectorField& U0
+    const volVectorField& U0,
+    const label from
 )
 {
     Uf0_[i] = cloud_.exchange.meanFluidVelocity(U0, i);
+    ++nStartForces_;
+    if (from >= 0 && sameVector(Uf0_[i], Uf1_[from]))
+    {
+        // Its inputs are those of the previous step's end force, which
+        // F0_[from] holds: the particle, the fluid velocity, and fields
+        // that do not change in time (holdEndForce_). from >= i: the
+        // list only lost particles before it, so its entry moves down
+        F0_[i] = F0_[from];
+        if (twoWay_)
+        {
+            coupled0_[i] = coupled0_[from];
+        }
+        ++nHeld_;
+        if (emParticleCloud::debug)
+        {
+            checkHeldForce(i);
+        }
+        return;
+    }
     linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
+}
+
+
+void Foam::phiSchemeMotion::checkHeldForce(const label i) const
+{
+    emp::LinearizedForce F, Fcoupled;
+    linearize(i, start_[i], 0, F, twoWay_ ? &Fcoupled : nullptr);
+    if
+    (
+        !sameForce(F, F0_[i])
+     || (twoWay_ && !sameForce(Fcoupled, coupled0_[i]))
+    )
+    {
+        FatalErrorInFunction
+            << "Particle " << particles_[i]->id() << " holds F(t) "
+            << toFoam(F0_[i].Fexplicit) << " (beta " << F0_[i].beta
+            << ", u " << toFoam(F0_[i].u) << ") from the step before; its"
+            << " linearization gives " << toFoam(F.Fexplicit) << " (beta "
+            << F.beta << ", u " << toFoam(F.u) << ")" << abort(FatalError);
+    }
 }
 
 
@@ -560,6 +626,14 @@ Foam::phiSchemeMotion::phiSchemeMotion
      && forces_.velocityIndependentLinearization()
     ),
     twoWay_(cloud.exchange.twoWay()),
+    holdEndForce_
+    (
+        // The force breakdown records each evaluation
+        firstIterateExact_ && cloud.fields.steady() && !breakdown_.enabled()
+    ),
+    endForceHeld_(false),
+    nHeld_(0),
+    nStartForces_(0),
     report_(),
     nAccepted_(0),
     stepError_(),
@@ -599,10 +673,29 @@ void Foam::phiSchemeMotion::beginStep()
     const scalarField& V = cloud_.fluid.mesh().V();
     const label n = cloud_.particles.size();
 
+    // The last solve's end forces (F0_ takes them) and the ids of their
+    // particles (ids_), in the list's order then: the move removes
+    // particles and appends arrivals, so a particle kept is found at or
+    // after its new place, within a few entries past the previous one
+    // found (startForce then compares its fluid velocity). The lists keep
+    // the old entries until the pass has read them
+    const label nHeld =
+        endForceHeld_
+      ? min(min(label(F1_.size()), Uf1_.size()), ids_.size())
+      : 0;
+    endForceHeld_ = false;
+    if (nHeld > 0)
+    {
+        std::swap(F0_, F1_);
+        std::swap(coupled0_, coupled1_);
+    }
+    const label nRead = max(n, nHeld);
+    ids_.setSize(holdEndForce_ ? nRead : 0);
+
     particles_.setSize(n);
     start_.resize(n);
-    F0_.resize(n);
-    coupled0_.resize(twoWay_ ? n : 0);
+    F0_.resize(nRead);
+    coupled0_.resize(twoWay_ ? nRead : 0);
     end_.resize(n);
     Uf0_.setSize(n);
     pointwise_.assign(n, false);
@@ -632,6 +725,7 @@ void Foam::phiSchemeMotion::beginStep()
     deferred_.clear();
     cloud_.exchange.beginFindCells(n);
     label i = 0;
+    label nextHeld = 0;
     for (emParticle& p : cloud_.particles)
     {
         particles_[i] = &p;
@@ -647,11 +741,29 @@ void Foam::phiSchemeMotion::beginStep()
         start_[i] = {toEigen(x0), toEigen(p.U())};
         end_[i] = start_[i];
         cloud_.exchange.findCells(i, p, x0);
+        label from = -1;
+        if (holdEndForce_)
+        {
+            // Ids are unique over the run; a particle not found within
+            // the window (arrived, or the list was sorted) is linearized
+            const label id = p.id();
+            const label end = min(nextHeld + heldWindow, nHeld);
+            for (label k = nextHeld; k < end; ++k)
+            {
+                if (ids_[k] == id)
+                {
+                    from = k;
+                    nextHeld = k + 1;
+                    break;
+                }
+            }
+            ids_[i] = id;
+        }
         if (!withPairs)
         {
             if (cloud_.exchange.allCellsHere(i))
             {
-                startForce(i, U0);
+                startForce(i, U0, from);
             }
             else
             {
@@ -660,6 +772,9 @@ void Foam::phiSchemeMotion::beginStep()
         }
         ++i;
     }
+    F0_.resize(n);
+    coupled0_.resize(twoWay_ ? n : 0);
+    ids_.setSize(holdEndForce_ ? n : 0);
     cloud_.exchange.endFindCells();
 
     // With pair forces, F(t) of every particle after their evaluation
@@ -766,6 +881,10 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
     {
         cloud_.exchange.setReverseForce(stepCoupled_);
     }
+
+    // F1_, coupled1_ and Uf1_ hold the end of this solve, the particles
+    // those of ids_
+    endForceHeld_ = holdEndForce_;
 
     reduce(report_.change, sumOp<scalar>());
     reduce(report_.magnitude, sumOp<scalar>());
@@ -888,6 +1007,16 @@ void Foam::phiSchemeMotion::info(Ostream& os) const
     // report_ is already reduced: this prints what the accepted solve did
     os  << ", iterations <= " << report_.iterations << ", omega h <= "
         << report_.omegaH << ", h/tau_p <= " << report_.hOverTau;
+    if (holdEndForce_)
+    {
+        os  << ", F(t) of " << returnReduce(nHeld_, sumOp<label>())
+            << " of " << returnReduce(nStartForces_, sumOp<label>())
+            << " particle-steps held from the step before";
+        if (emParticleCloud::debug)
+        {
+            os  << " (checked)";
+        }
+    }
     if (pairs_.valid())
     {
         pairs_->info(os);

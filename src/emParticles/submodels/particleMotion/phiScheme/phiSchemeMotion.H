@@ -196,6 +196,17 @@ private:
         //  per-particle lists stay empty and nothing is averaged
         const bool twoWay_;
 
+        //- Is the force at a step's end the next step's F(t)? So when the
+        //  first iterate is exact (the linearization depends on neither
+        //  the iterate's position nor its velocity), no field changes in
+        //  time and writeForces is off (its breakdown records each
+        //  evaluation): a particle at the same place in the list that sees
+        //  at t the mean fluid velocity it saw at the previous t + dt takes
+        //  that step's end force instead of a new linearization
+        //  (doc/numerics.md Sec. 11; the debug switch emParticleCloud
+        //  checks each such force against the linearization)
+        const bool holdEndForce_;
+
 
         // State of the step, in cloud order (lists that keep their
         // memory when a processor's particle count falls: no reallocation
@@ -220,6 +231,17 @@ private:
             //- The particles whose F(t) waits for the other processors'
             //  part of their mean fluid velocity (without pair forces)
             DynamicList<label> deferred_;
+
+            //- With holdEndForce_: the particles' ids in the list's order
+            //  of the step (unique over the run), and do F1_, coupled1_
+            //  and Uf1_ hold the last solve's end for them?
+            DynamicList<label> ids_;
+            bool endForceHeld_;
+
+            //- Forces F(t) taken from the step before, and evaluated,
+            //  over the run on this processor
+            label nHeld_;
+            label nStartForces_;
 
 
         // Work arrays of one sub-solve
@@ -386,8 +408,19 @@ private:
         void estimateError();
 
         //- Particle i's mean fluid velocity at t (from U0) and its force
-        //  F(t) at the step's start
-        void startForce(const label i, const volVectorField& U0);
+        //  F(t) at the step's start; from >= i: F0_[from] holds the
+        //  previous step's end force of this particle (its place in the
+        //  list then), valid if the fluid velocity it sees is the same
+        void startForce
+        (
+            const label i,
+            const volVectorField& U0,
+            const label from = -1
+        );
+
+        //- Stop if the held F(t) of particle i is not what a
+        //  linearization gives (debug)
+        void checkHeldForce(const label i) const;
 
         //- Close the sub-step of size h: its coupled force into the step
         //  mean, the force at its end as F(t) of the next
