@@ -30,6 +30,7 @@ Foam::particleFluidExchange::particleFluidExchange
             "coupling", cloudProperties, couplingType::oneWay
         )
     ),
+    V_(fluid.mesh().V()),
     cellStart_(),
     cells_(),
     work_(),
@@ -120,14 +121,13 @@ Foam::vector Foam::particleFluidExchange::meanFluidVelocity
     {
         return U[cells_[begin]];
     }
-    const scalarField& V = fluid_.mesh().V();
     vector sum(Zero);
     scalar Vsum = 0;
     for (label k = begin; k < end; ++k)
     {
         const label c = cells_[k];
-        sum += V[c]*U[c];
-        Vsum += V[c];
+        sum += V_[c]*U[c];
+        Vsum += V_[c];
     }
     if (r >= 0)
     {

@@ -63,6 +63,9 @@ private:
 
     const couplingType coupling_;
 
+    //- The cell volumes (the mesh is static), not looked up per particle
+    const scalarField& V_;
+
     //- Cells inside each particle at the step's start, in cloud order:
     //  particle i's are cells_[cellStart_[i]] ... cells_[cellStart_[i+1]-1]
     //  (flat lists that keep their memory: no allocation per particle and
@@ -131,7 +134,7 @@ public:
         {
             cellStart_[i] = cells_.size();
             const label celli = p.cell();
-            if (smallerThanCell(p.R(), fluid_.mesh().V()[celli]))
+            if (smallerThanCell(p.R(), V_[celli]))
             {
                 cells_.append(celli);
             }
