@@ -327,6 +327,7 @@ Foam::coupledSolver::coupledSolver
     particleTime_(0),
     pairTime_(0),
     outputTime_(0),
+    firstStepParticleTime_(0),
     nSteps_(0),
     nFluidSolves_(0),
     sumK_(0),
@@ -420,7 +421,10 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
         cloud_.endStep();
     }
     pairTime_ += cloud_.pairTime();
-    ++nSteps_;
+    if (++nSteps_ == 1)
+    {
+        firstStepParticleTime_ = particleTime_;
+    }
     sumK_ += report.K;
     addToStatistics(report);
     return report;
@@ -554,6 +558,7 @@ void Foam::coupledSolver::writeSummary() const
         << "    fluid           " << fluidTime_ << ';' << nl
         << "    particles       " << particles << ';' << nl
         << "    pairs           " << pairTime_ << ';' << nl
+        << "    firstStepParticles " << firstStepParticleTime_ << ';' << nl
         << "    output          " << outputTime_ << ';' << nl
         << "    other           " << other << ';' << nl
         << '}' << nl;
@@ -583,7 +588,11 @@ void Foam::coupledSolver::summary() const
         << " s in " << nFluidSolves_ << " solves, particles "
         << seconds(particleTime_ - pairTime_).c_str() << " s, pairs "
         << seconds(pairTime_).c_str() << " s, output "
-        << seconds(outputTime_).c_str() << " s)" << nl;
+        << seconds(outputTime_).c_str() << " s)" << nl
+        << "first step: particle phase "
+        << seconds(firstStepParticleTime_).c_str()
+        << " s (it allocates and first touches the per-particle arrays)"
+        << nl;
     if (s.acceptedAtKd)
     {
         Info<< "Warning: " << s.acceptedAtKd << " steps were accepted at the"

@@ -73,6 +73,10 @@ private:
     scalar nextDeltaT_;
     const wallClock::time_point started_;
     double fluidTime_, particleTime_, pairTime_, outputTime_;
+
+    //- The particle phase (pairs included) of the run's first step, which
+    //  allocates and first touches the step's per-particle arrays
+    double firstStepParticleTime_;
     label nSteps_, nFluidSolves_;
     scalar sumK_;
 
