@@ -35,6 +35,15 @@ const int fluidMomentum = 18, particleMomentum = 21;
 //- Case files for a given deltaT
 typedef std::map<std::string, foamFile> caseFiles;
 
+//- Three particles in the periodic box, one larger than a cell (its drag
+//  spread over 7 cells): the end of an initialParticles dictionary
+const char* const threeParticles =
+    " particles (\n"
+    "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2); radius 0.25; }\n"
+    "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2); radius 0.05; }\n"
+    "  { position (1.7 0.8 0.3); U (0.2 0 0.1); radius 0.03; }\n"
+    " ); }\n";
+
 //- Run A at deltaT 0.2 (which must restart its first step) and B started
 //  with the dt A finally accepted; the largest relative difference of their
 //  time series rows, the restart count excluded (HUGE_VAL if a run failed)
@@ -133,14 +142,7 @@ TEST(coupling, twoWayConservesMomentumInPeriodicBox)
                     "forces { drag { law Chow; } }\n"
                     "initialParticles { density 5000; charge 0; gamma 0;"
                     " species 1;\n"
-                    " particles (\n"
-                    "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2);"
-                    " radius 0.25; }\n"
-                    "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2);"
-                    " radius 0.05; }\n"
-                    "  { position (1.7 0.8 0.3); U (0.2 0 0.1);"
-                    " radius 0.03; }\n"
-                    " ); }\n"
+                  + std::string(threeParticles) +
                     "patchInteraction {}\n"}}
             }
         );
@@ -362,14 +364,7 @@ TEST(coupling, heldStartForcesAreTheLinearization)
                 "magneticField { type uniform; value constant (0 0 2); }\n"
                 "initialParticles { density 5000; specificCharge 0.01;"
                 " gamma 0; species 1;\n"
-                " particles (\n"
-                "  { position (0.5 0.5 0.5); U (0.4 0.1 -0.2);"
-                " radius 0.25; }\n"
-                "  { position (1.3 0.2 0.7); U (-0.1 0.3 0.2);"
-                " radius 0.05; }\n"
-                "  { position (1.7 0.8 0.3); U (0.2 0 0.1);"
-                " radius 0.03; }\n"
-                " ); }\n"
+              + threeParticles +
                 "patchInteraction {}\n"}}
         };
         files["system/controlDict"].second +=
