@@ -246,8 +246,10 @@ inline void Foam::phiSchemeMotion::addToReport
 
 inline void Foam::phiSchemeMotion::addChange(const label i)
 {
-    // Change from the previous iterate (iterate 0: the state at t)
-    report_.change += (next_[i].v - end_[i].v).norm();
+    // Change from the previous iterate (the first solve's: the state at t)
+    const std::vector<emp::ParticleState>& previous =
+        firstSolve_ ? start_ : end_;
+    report_.change += (next_[i].v - previous[i].v).norm();
     report_.magnitude += next_[i].v.norm();
 }
 
@@ -542,10 +544,15 @@ void Foam::phiSchemeMotion::startForce
         // F0_[from] holds: the particle, the fluid velocity, and fields
         // that do not change in time (holdEndForce_). from >= i: the
         // list only lost particles before it, so its entry moves down
-        F0_[i] = F0_[from];
-        if (twoWay_)
+        // (in place when no particle before it left: nothing to copy,
+        // and its 88 bytes are not read here at all)
+        if (from != i)
         {
-            coupled0_[i] = coupled0_[from];
+            F0_[i] = F0_[from];
+            if (twoWay_)
+            {
+                coupled0_[i] = coupled0_[from];
+            }
         }
         ++nHeld_;
         if (emParticleCloud::debug)
@@ -632,6 +639,7 @@ Foam::phiSchemeMotion::phiSchemeMotion
         firstIterateExact_ && cloud.fields.steady() && !breakdown_.enabled()
     ),
     endForceHeld_(false),
+    firstSolve_(true),
     nHeld_(0),
     nStartForces_(0),
     report_(),
@@ -684,6 +692,7 @@ void Foam::phiSchemeMotion::beginStep()
       ? min(min(label(F1_.size()), Uf1_.size()), ids_.size())
       : 0;
     endForceHeld_ = false;
+    firstSolve_ = true;
     if (nHeld > 0)
     {
         std::swap(F0_, F1_);
@@ -739,7 +748,6 @@ void Foam::phiSchemeMotion::beginStep()
         }
         const point& x0 = p.r();
         start_[i] = {toEigen(x0), toEigen(p.U())};
-        end_[i] = start_[i];
         cloud_.exchange.findCells(i, p, x0);
         label from = -1;
         if (holdEndForce_)
@@ -876,6 +884,7 @@ Foam::particleMotion::iterationChange Foam::phiSchemeMotion::solve()
         }
     }
     std::swap(end_, next_);
+    firstSolve_ = false;
 
     if (cloud_.exchange.twoWay())
     {

@@ -215,7 +215,8 @@ private:
             //- The particles (their properties) of the step
             DynamicList<const emParticle*> particles_;
 
-            //- State at t, and the accepted iterate at t + dt
+            //- State at t, and the last solve's end at t + dt (before
+            //  the step's first solve: not set)
             std::vector<emp::ParticleState> start_, end_;
 
             //- Total and coupled force at t, linearized
@@ -237,6 +238,10 @@ private:
             //  and Uf1_ hold the last solve's end for them?
             DynamicList<label> ids_;
             bool endForceHeld_;
+
+            //- No solve yet in this step: the previous iterate is start_
+            //  (end_ is not a copy of it)
+            bool firstSolve_;
 
             //- Forces F(t) taken from the step before, and evaluated,
             //  over the run on this processor
