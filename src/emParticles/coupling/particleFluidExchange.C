@@ -108,7 +108,7 @@ void Foam::particleFluidExchange::shareFluidVelocity(const volVectorField& U)
 }
 
 
-Foam::vector Foam::particleFluidExchange::meanFluidVelocity
+Foam::vector Foam::particleFluidExchange::meanOverCells
 (
     const volVectorField& U,
     const label i
@@ -117,10 +117,6 @@ Foam::vector Foam::particleFluidExchange::meanFluidVelocity
     const label begin = cellStart_[i];
     const label end = cellStart_[i + 1];
     const label r = processorCells_.remote(i);
-    if (end - begin == 1 && r < 0)
-    {
-        return U[cells_[begin]];
-    }
     vector sum(Zero);
     scalar Vsum = 0;
     for (label k = begin; k < end; ++k)

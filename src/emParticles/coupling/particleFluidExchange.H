@@ -95,6 +95,9 @@ private:
         const point& x
     );
 
+    //- meanFluidVelocity of a particle over several cells or processors
+    vector meanOverCells(const volVectorField& U, const label i) const;
+
 
 public:
 
@@ -160,7 +163,17 @@ public:
         void shareFluidVelocity(const volVectorField& U);
 
         //- Mean of U over the cells inside particle i, Eq. (6.5)
-        vector meanFluidVelocity(const volVectorField& U, const label i) const;
+        vector meanFluidVelocity(const volVectorField& U, const label i) const
+        {
+            // Inside one cell of this processor (most particles, twice a
+            // step): that cell's U, without a call
+            const label begin = cellStart_[i];
+            if (cellStart_[i + 1] - begin == 1 && processorCells_.remote(i) < 0)
+            {
+                return U[cells_[begin]];
+            }
+            return meanOverCells(U, i);
+        }
 
         //- Collective: set the fluid's particleForce to minus the given
         //  force on each particle (cloud order), Eq. (6.6)

@@ -148,6 +148,12 @@ inline Eigen::Vector3d linearizedForce
     const Eigen::Vector3d& v
 )
 {
+    // Without a magnetic part (Q = 0) the cross product is not formed:
+    // the same value, to the sign of a zero component
+    if (F.Q == 0)
+    {
+        return F.beta*(F.u - v) + F.Fexplicit;
+    }
     return F.Q*v.cross(F.B) + F.beta*(F.u - v) + F.Fexplicit;
 }
 
@@ -160,6 +166,12 @@ inline Eigen::Vector3d solveShiftedCross
     const Eigen::Vector3d& rhs
 )
 {
+    if (c[0] == 0 && c[1] == 0 && c[2] == 0)
+    {
+        // No cross term (no magnetic part): the same, to the sign of a
+        // zero component, without the three divisions of c/a
+        return rhs/a;
+    }
     const Eigen::Vector3d s(c/a);
 
     return (rhs - s.cross(rhs) + s.dot(rhs)*s)/(a*(1.0 + s.squaredNorm()));

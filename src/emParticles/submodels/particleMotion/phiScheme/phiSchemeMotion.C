@@ -195,7 +195,9 @@ inline Foam::scalar Foam::phiSchemeMotion::omegaH
     const scalar h
 ) const
 {
-    return mag(F1_[i].Q)*F1_[i].B.norm()*h/particles_[i]->mass();
+    // No magnetic part: 0 without the norm and the division
+    const emp::LinearizedForce& F = F1_[i];
+    return F.Q == 0 ? 0 : mag(F.Q)*F.B.norm()*h/particles_[i]->mass();
 }
 
 
