@@ -49,10 +49,13 @@ Description
 
         neighbourSearchBenchmark -positions FILE -radius R -skin S
             -box "x0 y0 z0 x1 y1 z1" [-Kp 0.01] [-pp 2]
+            [-nearField "a1 beta1 a2 beta2 cutoff"]
 
     FILE: one "position (x y z)" per particle (emPlaceParticles' output
     includeFile), all of radius R, in a box periodic in every direction,
-    the overlap contact law alone (range 2 R, skin S). With -repeat K it
+    the overlap contact law alone (range 2 R, skin S), or with -nearField
+    also the near-field force of those coefficients (range: the larger of
+    2 R and the cutoff; the scale benchmark's pairs scene). With -repeat K it
     only builds the list and runs K checks and evaluations, untimed, for
     an instruction count (valgrind --tool=callgrind: the difference of two
     K). Otherwise it prints one line of
@@ -466,6 +469,8 @@ int cloud(int argc, char* argv[])
     double radius = 0, skin = 0, Kp = 0.01, pp = 2;
     long repeat = -1;
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    double near[5] = {0, 0, 0, 0, 0};
+    bool withNear = false;
     for (int a = 1; a + 1 < argc; a += 2)
     {
         const std::string key(argv[a]);
@@ -475,6 +480,16 @@ int cloud(int argc, char* argv[])
         else if (key == "-Kp") Kp = std::atof(argv[a + 1]);
         else if (key == "-pp") pp = std::atof(argv[a + 1]);
         else if (key == "-repeat") repeat = std::atol(argv[a + 1]);
+        else if (key == "-nearField")
+        {
+            std::istringstream in(argv[a + 1]);
+            withNear = bool(in >> near[0] >> near[1] >> near[2] >> near[3] >> near[4]);
+            if (!withNear || near[4] <= 0)
+            {
+                std::fprintf(stderr, "-nearField needs a1 beta1 a2 beta2 cutoff > 0\n");
+                return 1;
+            }
+        }
         else if (key == "-box")
         {
             std::istringstream in(argv[a + 1]);
@@ -501,7 +516,11 @@ int cloud(int argc, char* argv[])
     emp::PairForceCoeffs c = coeffs();
     c.overlap = {Kp, pp};
     c.withFriction = false;
-    c.withNearField = false;
+    c.withNearField = withNear;
+    if (withNear)
+    {
+        c.nearField = {near[0], near[1], near[2], near[3], near[4]};
+    }
     const emp::Box box
     (
         {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}, {{true, true, true}}
