@@ -410,3 +410,90 @@ TEST(wallContact, centreBehindTheWallRejectsTheStep)
 
 
 // ************************************************************************* //
+
+
+// The shortcut of an exact first iterate (phiSchemeMotion::exactIterate):
+// with Stokes drag and the Lorentz force in uniform steady fields, and no
+// pair forces or contact walls, a particle's first iterate is its fixed
+// point, so the iteration ends there (and F(t) is held from the step
+// before). A contact wall makes the full iteration run (its first iterate
+// is never taken as converged) and every F(t) be linearized; out of the
+// particle's reach it adds no force. So a particle gyrating in the middle
+// of the box (B (0 0 2) T, E (0.01 0 0) V/m, 5 sub-steps) in a fluid at
+// rest must follow the same path to the last bit with rebound walls (the
+// shortcut) and with contact walls (the iteration): a skipped iterate or
+// a wrong force would differ by a step's change, ~1e-4 m/s. Also with E
+// growing in time (F(t) and F(t + h) differ; none held).
+TEST(wallContact, anExactFirstIterateEndsTheIteration)
+{
+    const auto path = [](const std::string& name, const std::string& walls,
+        const std::string& E)
+    {
+        auto files = stillFluidFiles("1e-2");
+        files.insert
+        ({
+            {"system/blockMeshDict", tiltedBox(0)},
+            {"system/controlDict", controlDictFile("0.2", "0.01")},
+            {"constant/emCloudProperties", {"dictionary",
+                cloudProperties
+                (
+                    "dynamic",
+                    "{ position (1 0.5 0.5); U (0.01 0.02 0.005); }",
+                    walls,
+                    "radius " + str(R) + "; density " + str(rho)
+                  + "; specificCharge " + str(g) + "; gamma 0; species 1;"
+                )
+              + "integration { phi 0.5; tolerance 1e-12; maxIterations 50;"
+                " subSteps 5; }\n"
+                "forces { lorentz {} drag { law Stokes; } }\n"
+                "fluidVelocity { interpolation cell; }\n"
+                "electricField { type uniform; value " + E + "; }\n"
+                "magneticField { type uniform; value constant (0 0 2); }\n"}}
+        });
+        testCase tc(name, files);
+        foamCase c(tc.dir());
+        Foam::emParticleCloud cloud(c.fluid);
+        std::vector<Foam::vector> states;
+        while (c.runTime.loop())
+        {
+            c.fluid.solve();
+            cloud.evolve();
+            for (const Foam::emParticle& p : cloud)
+            {
+                states.push_back(p.r());
+                states.push_back(p.U());
+            }
+        }
+        return states;
+    };
+    for
+    (
+        const std::string E
+      : {"constant (0.01 0 0)", "table ((0 (0.01 0 0)) (1 (0.5 0 0)))"}
+    )
+    {
+        const bool steady = E.find("table") == std::string::npos;
+        const std::string tag(steady ? "Steady" : "InTime");
+        const std::vector<Foam::vector> exact =
+            path("exactIterate" + tag, "walls { type rebound; e 1; }", E);
+        const std::vector<Foam::vector> iterated = path
+        (
+            "iteratedToTheEnd" + tag,
+            "walls { type contact; law { model springDashpot; kn 1e4;"
+            " e 0.9; } }",
+            E
+        );
+        ASSERT_EQ(exact.size(), 40u) << E;
+        ASSERT_EQ(iterated.size(), exact.size()) << E;
+        for (std::size_t k = 0; k < exact.size(); ++k)
+        {
+            for (Foam::direction d = 0; d < 3; ++d)
+            {
+                EXPECT_EQ(exact[k][d], iterated[k][d])
+                    << E << ", entry " << k;
+            }
+        }
+        // It moved: the comparison is not of a particle at rest
+        EXPECT_GT(Foam::mag(exact[38] - Foam::point(1, 0.5, 0.5)), 1e-3);
+    }
+}

@@ -201,16 +201,12 @@ inline Foam::scalar Foam::phiSchemeMotion::omegaH
 }
 
 
-inline Foam::scalar Foam::phiSchemeMotion::roundOff
-(
-    const label i,
-    const scalar h
-) const
+inline Foam::scalar Foam::phiSchemeMotion::roundOff(const scalar omegaH)
 {
     // The update's own round-off, relative to |v|: a few eps, times
     // 1 + omega h along B (particleUpdate.H), so that a tolerance near
     // machine precision is not asked of an iteration that cannot reach it
-    return 16*std::numeric_limits<scalar>::epsilon()*(1 + omegaH(i, h));
+    return 16*std::numeric_limits<scalar>::epsilon()*(1 + omegaH);
 }
 
 
@@ -278,9 +274,40 @@ Foam::phiSchemeMotion::iterate
     return
     {
         (iter > 1 || !walls_.valid())
-     && change <= max(controls_.tolerance, roundOff(i, h))*scale,
+     && change <= max(controls_.tolerance, roundOff(omegaH(i, h)))*scale,
         change/max(scale, VSMALL)
     };
+}
+
+
+inline bool Foam::phiSchemeMotion::exactIterate
+(
+    const label i,
+    const emp::ParticleState& s0,
+    const emp::LinearizedForce& F0,
+    const scalar theta,
+    const scalar h
+)
+{
+    // The first iterate is the fixed point: the second would take the same
+    // forces and return the same state with a change of 0, so it is
+    // counted (k = 2), not computed, unless the first is already within
+    // the tolerance of the start (k = 1), as iterate() would find. The
+    // test in squares (no roots): it decides only the count reported
+    linearize(i, s0, theta, F1_[i], coupledOf(coupled1_, i));
+    const scalar m = particles_[i]->mass();
+    const emp::ParticleState trial =
+        controls_.scheme.step(s0, F0, F1_[i], m, h);
+    const scalar change2 = (trial.v - s0.v).squaredNorm();
+    const scalar scale2 = max(trial.v.squaredNorm(), s0.v.squaredNorm());
+    const scalar omegaH = this->omegaH(i, h);
+    const scalar tol = max(controls_.tolerance, roundOff(omegaH));
+    next_[i] = trial;
+    report_.iterations =
+        max(report_.iterations, change2 <= sqr(tol)*scale2 ? 1 : 2);
+    report_.omegaH = max(report_.omegaH, omegaH);
+    report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
+    return true;
 }
 
 
@@ -293,6 +320,11 @@ bool Foam::phiSchemeMotion::iterateParticle
     const scalar h
 )
 {
+    if (firstIterateExact_)
+    {
+        return exactIterate(i, s0, F0, theta, h);
+    }
+
     // The particle's iterates one after the other, its data in cache; the
     // same iterates as a sweep over the cloud per iterate would take. The
     // first starts from the sub-step's start
@@ -307,15 +339,6 @@ bool Foam::phiSchemeMotion::iterateParticle
         converged = it.converged;
         first = k == 1 ? it.relativeChange : first;
         last = it.relativeChange;
-        if (k == 1 && firstIterateExact_ && !converged)
-        {
-            // The second iterate would take the same forces, return this
-            // state again and converge with a change of 0: it is counted,
-            // not computed
-            converged = true;
-            last = 0;
-            k = 2;
-        }
     }
     addToReport(i, k, first, last, h);
     return converged;

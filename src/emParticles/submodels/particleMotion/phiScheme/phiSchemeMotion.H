@@ -369,6 +369,17 @@ private:
             const scalar h
         );
 
+        //- iterateParticle where the first iterate is exact
+        //  (firstIterateExact_): one iterate, converged
+        inline bool exactIterate
+        (
+            const label i,
+            const emp::ParticleState& s0,
+            const emp::LinearizedForce& F0,
+            const scalar theta,
+            const scalar h
+        );
+
         //- Particle i's iterates to convergence (or maxIterations), its
         //  figures into report_; without pair forces. Has it converged?
         bool iterateParticle
@@ -386,8 +397,8 @@ private:
         //- omega h = |Q| |B| h/m of particle i's current iterate
         scalar omegaH(const label i, const scalar h) const;
 
-        //- The relative round-off floor of particle i's update at step h
-        scalar roundOff(const label i, const scalar h) const;
+        //- The relative round-off floor of an update of the given omega h
+        static scalar roundOff(const scalar omegaH);
 
         //- Particle i's iterations k, the relative changes of its first
         //  and last iterate, e1 and ek, and its stiffness into report_
