@@ -537,6 +537,31 @@ namespace
 const Foam::label heldWindow = 64;
 
 
+//- Room for n entries and an eighth more. A processor's count grows by
+//  the particles that arrive; a list that grows past its capacity
+//  reallocates (std::vector and DynamicList to twice their size) and
+//  copies into, so first touches, a new block: at 5e5 particles per
+//  processor some 200 MB at each new high of the count. Room that is
+//  reserved but not used is not touched, so it takes no memory
+template<class T>
+void reserveFor(std::vector<T>& list, const Foam::label n)
+{
+    if (Foam::label(list.capacity()) < n)
+    {
+        list.reserve(n + n/8 + 64);
+    }
+}
+
+template<class T, int SizeMin>
+void reserveFor(Foam::DynamicList<T, SizeMin>& list, const Foam::label n)
+{
+    if (list.capacity() < n)
+    {
+        list.setCapacity(n + n/8 + 64);
+    }
+}
+
+
 bool sameVector(const Foam::vector& a, const Foam::vector& b)
 {
     // Bit for bit (VectorSpace's == allows a difference of VSMALL)
@@ -724,6 +749,28 @@ void Foam::phiSchemeMotion::beginStep()
         std::swap(coupled0_, coupled1_);
     }
     const label nRead = max(n, nHeld);
+
+    // Room for the step's lists (those of the solve too, and the two
+    // that swap with them), so that a count that grows does not
+    // reallocate them
+    reserveFor(particles_, n);
+    reserveFor(start_, n);
+    reserveFor(end_, n);
+    reserveFor(next_, n);
+    reserveFor(Uf0_, n);
+    reserveFor(Uf1_, nRead);
+    reserveFor(F0_, nRead);
+    reserveFor(F1_, nRead);
+    if (holdEndForce_)
+    {
+        reserveFor(ids_, nRead);
+    }
+    if (twoWay_)
+    {
+        reserveFor(coupled0_, nRead);
+        reserveFor(coupled1_, nRead);
+        reserveFor(stepCoupled_, n);
+    }
     ids_.setSize(holdEndForce_ ? nRead : 0);
 
     particles_.setSize(n);
