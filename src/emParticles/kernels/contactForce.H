@@ -56,6 +56,7 @@ Reference
 #ifndef emp_contactForce_H
 #define emp_contactForce_H
 
+#include "powerOf.H"
 #include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
@@ -188,7 +189,7 @@ inline double overlapContactForce
 
     const double delta = normalizedSeparation(d, Ri, Rj);
 
-    return coeffs.Kp*std::pow(std::abs(delta), coeffs.pp)*A;
+    return coeffs.Kp*powerOf(std::abs(delta), coeffs.pp)*A;
 }
 
 

@@ -43,6 +43,7 @@ Reference
 #ifndef emp_nearFieldForce_H
 #define emp_nearFieldForce_H
 
+#include "powerOf.H"
 #include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
@@ -149,9 +150,13 @@ inline double nearFieldMagnitude
         return 0;
     }
 
-    return wij
-       *(coeffs.a1*std::pow(d, -coeffs.beta1)
-       - coeffs.a2*std::pow(d, -coeffs.beta2));
+    // A term of coefficient 0 (no repulsion, as in the paper's RVE) is
+    // not evaluated: the same value
+    const double attraction = coeffs.a1*powerOf(d, -coeffs.beta1);
+    return
+        coeffs.a2 == 0
+      ? wij*attraction
+      : wij*(attraction - coeffs.a2*powerOf(d, -coeffs.beta2));
 }
 
 
