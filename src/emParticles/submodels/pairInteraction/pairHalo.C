@@ -136,12 +136,13 @@ Foam::pairHalo::pairHalo
 void Foam::pairHalo::build
 (
     const std::vector<Eigen::Vector3d>& anchors,
-    const std::vector<Eigen::Vector3d>& x
+    const label nOwn
 )
 {
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
-    const label n = label(x.size());
+    const label n = nOwn;
+    const std::vector<Eigen::Vector3d>& x = anchors;
     const label nAnchors = label(anchors.size());
 
     // 1. Every processor's box of its anchors: (any, lower, upper). In a

@@ -169,13 +169,14 @@ public:
 
     // Member Functions
 
-        //- Decide which of this processor's particles (positions x) go to
-        //  which processor: those within cut of another's anchors (which
-        //  must include its particles); collective
+        //- Decide which of this processor's particles (the first nOwn
+        //  anchors) go to which processor: those within cut of another's
+        //  anchors (its own particles, then any that may become its own);
+        //  collective
         void build
         (
             const std::vector<Eigen::Vector3d>& anchors,
-            const std::vector<Eigen::Vector3d>& x
+            const label nOwn
         );
 
         //- Send lists of the particles (positions x) closer than d to

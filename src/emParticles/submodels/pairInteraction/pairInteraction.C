@@ -99,11 +99,14 @@ struct ownPairForceSum
     }
 };
 
-//- a[slots[i]] into a[i], a of the size of slots
+//- a[slots[i]] into a[i], a of the size of slots and of its room (the
+//  halo's slots are appended at the next build)
 template<class T>
 void gatherInto(std::vector<T>& a, const std::vector<int>& slots)
 {
-    std::vector<T> gathered(slots.size());
+    std::vector<T> gathered;
+    gathered.reserve(std::max(a.capacity(), slots.size()));
+    gathered.resize(slots.size());
     for (std::size_t i = 0; i < slots.size(); ++i)
     {
         gathered[i] = a[slots[i]];
@@ -236,15 +239,19 @@ void Foam::pairInteraction::buildUniverse
     std::vector<long> migrants;
     if (halo_.valid())
     {
-        std::vector<Eigen::Vector3d> x(s.size());
-        for (std::size_t i = 0; i < s.size(); ++i)
+        // The anchors: the own particles (the first s.size()) and the
+        // others' that may become own before the next build (closer than
+        // skin/2 to this processor's cells' box); then the halo of them
+        // all. Kept between builds, with the room of the last build's
+        // halo: a build allocates nothing of N
+        const std::size_t n = s.size();
+        anchors_.clear();
+        anchors_.reserve(n + std::size_t(halo_->size()) + n/8 + 64);
+        for (std::size_t i = 0; i < n; ++i)
         {
-            x[i] = s[i].r;
+            anchors_.push_back(s[i].r);
         }
-        // The anchors: the own particles and the others' that may become
-        // own before the next build (closer than skin/2 to this
-        // processor's cells' box); then the halo of them all
-        halo_->findMigrants(x, 0.5*search_->skin());
+        halo_->findMigrants(anchors_, 0.5*search_->skin());
         halo_->send
         (
             4,
@@ -253,27 +260,27 @@ void Foam::pairInteraction::buildUniverse
                 p[0] = double(id_[i]);
                 for (int c = 0; c < 3; ++c)
                 {
-                    p[1 + c] = x[i][c];
+                    p[1 + c] = anchors_[i][c];
                 }
             },
             haloBuf_
         );
-        std::vector<Eigen::Vector3d> anchors(x);
+        migrants.reserve(haloBuf_.size()/4);
         for (std::size_t k = 0; k < haloBuf_.size(); k += 4)
         {
             migrants.push_back(long(haloBuf_[k]));
-            anchors.emplace_back
+            anchors_.emplace_back
             (
                 haloBuf_[k + 1], haloBuf_[k + 2], haloBuf_[k + 3]
             );
         }
-        halo_->build(anchors, x);
+        halo_->build(anchors_, label(n));
         // Bins only where the anchors' pairs can be: around the anchors
         // (those that may be own before the next build too), from the
         // intervals the halo found for them (its cut is range + skin)
         search_->setWindow
         (
-            anchors.empty()
+            anchors_.empty()
           ? emp::SearchWindow()
           : emp::windowAround
             (

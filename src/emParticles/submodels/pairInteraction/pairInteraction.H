@@ -229,6 +229,9 @@ class pairInteraction
         //- What the halo's migrant pass receives (kept between builds)
         std::vector<double> haloBuf_;
 
+        //- The halo build's anchors (kept between builds: their room)
+        std::vector<Eigen::Vector3d> anchors_;
+
         //- Each law's own force of the last evaluation, when recorded
         bool recordLaws_;
         std::vector<std::vector<Eigen::Vector3d>> lawF_;

@@ -204,6 +204,19 @@ void Foam::pairUniverse::build
     labelList bytes;
     bufs.finishedSends(bytes);
 
+    // Room for the halo's slots: its size is known from the halo build
+    // (one allocation at most, none where the last build's room suffices)
+    const std::size_t nAll = std::size_t(n) + std::size_t(halo->size());
+    slots.id.reserve(nAll);
+    slots.R.reserve(nAll);
+    slots.m.reserve(nAll);
+    slots.w.reserve(nAll);
+    anchor_.reserve(nAll);
+    role_.reserve(nAll);
+    owner_.reserve(nAll);
+    holderStart_.reserve(nAll + 1);
+    holders_.reserve(holders_.size() + 2*std::size_t(halo->size()));
+
     const std::unordered_set<long> anchors(firstHop.begin(), firstHop.end());
     for (label q = 0; q < nProcs; ++q)
     {
