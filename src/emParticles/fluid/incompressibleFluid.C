@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "incompressibleFluid.H"
+#include "Vector2D.H"
 #include "checkedRead.H"
 #include "IOdictionary.H"
 #include "fvm.H"
@@ -251,11 +252,19 @@ bool Foam::incompressibleFluid::solveIterate()
 std::pair<Foam::scalar, Foam::scalar>
 Foam::incompressibleFluid::iterateChange()
 {
+    // One pass and one reduction (the sums of |U - U_prev| and |U| over
+    // the cells, in cell order as gSum(mag(...)) forms them, without its
+    // two temporary fields); then U_prev = U in place
     const vectorField& U = U_.primitiveField();
-    const scalar change = gSum(mag(U - Uprev_));
-    const scalar magnitude = gSum(mag(U));
-    Uprev_ = U;
-    return {change, magnitude};
+    Vector2D<scalar> sums(0, 0);
+    forAll(U, celli)
+    {
+        sums.x() += mag(U[celli] - Uprev_[celli]);
+        sums.y() += mag(U[celli]);
+        Uprev_[celli] = U[celli];
+    }
+    reduce(sums, sumOp<Vector2D<scalar>>());
+    return {sums.x(), sums.y()};
 }
 
 
