@@ -210,6 +210,7 @@ struct comparison
     double dx = 0, dU = 0;
     int cellChanges = 0, reversals = 0, cellMismatches = 0;
     Foam::label lazyMoves = 0, alwaysLazyMoves = 0, reinserted = 0;
+    Foam::label cellTests = 0;
     bool sameCounts = true;
 };
 
@@ -257,6 +258,7 @@ comparison compareRuns(const std::string& name, const std::string& U0,
         last = sa;
     }
     r.lazyMoves = ca.nLazyMoves();
+    r.cellTests = ca.nCellTests();
     r.alwaysLazyMoves = cb.nLazyMoves();
     r.reinserted = ca.patchInteraction().nReinserted();
     EXPECT_EQ(r.reinserted, cb.patchInteraction().nReinserted());
@@ -266,6 +268,7 @@ comparison compareRuns(const std::string& name, const std::string& U0,
 void report(const std::string& what, const comparison& r)
 {
     std::cout << "    " << what << ": " << r.lazyMoves << " lazy moves, "
+        << r.cellTests << " in-cell tests, "
         << r.cellChanges << " cell changes, " << r.reversals
         << " velocity reversals, " << r.reinserted << " re-insertions; lazy"
         << " - always: |dx| <= " << r.dx << " m, |dU| <= " << r.dU
@@ -358,14 +361,30 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
         }
         const double reference = nearest - cells.margin();
         const double clearance = cells.clearance(celli, x);
+        // Per axis: the nearer of the two planes normal to it, from the
+        // cell's own points; the smallest is the clearance, and the
+        // point is inside where all three are positive
+        Foam::scalar axes[3];
+        ASSERT_TRUE(cells.boxClearances(celli, x, axes));
+        double smallest = 1e300;
+        for (int d = 0; d < 3; ++d)
+        {
+            const double axis =
+                std::min(x[d] - bb.min()[d], bb.max()[d] - x[d])
+              - cells.margin();
+            EXPECT_NEAR(axes[d], axis, 1e-12) << "cell " << celli;
+            smallest = std::min(smallest, double(axes[d]));
+        }
         if (reference > 1e-12)
         {
             EXPECT_NEAR(clearance, reference, 1e-12) << "cell " << celli;
+            EXPECT_NEAR(smallest, reference, 1e-12) << "cell " << celli;
             ++accepted;
         }
         else if (reference < -1e-12)
         {
             EXPECT_EQ(clearance, -1) << "cell " << celli;
+            EXPECT_LE(smallest, 0) << "cell " << celli;
         }
     }
     EXPECT_GT(accepted, 1500) << "a weak test";
@@ -385,6 +404,9 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
     const Foam::convexCells skewed(p.mesh);
     EXPECT_EQ(skewed.nConvex(), p.mesh.nCells());
     EXPECT_EQ(skewed.nBoxes(), 0);
+    Foam::scalar axes[3] = {7, 7, 7};
+    EXPECT_FALSE(skewed.boxClearances(0, p.mesh.cellCentres()[0], axes));
+    EXPECT_EQ(axes[0], 7) << "set for a cell that is not a box";
 }
 
 
@@ -474,6 +496,39 @@ TEST(lazyTracking, ballisticSameAsAlwaysTracked)
     EXPECT_GT(r.cellChanges, 100);
     EXPECT_GT(r.reversals, 50);
     EXPECT_GT(r.reinserted, 5);
+}
+
+
+// Particles gliding along a face plane: 2 mm below the plane y = 0.4 of
+// their 0.2 m cells, at 0.1 m/s in x (5 mm a step, dt 0.05 s), for 100
+// steps, through cells and the re-insertion at x = 2. Closer to a plane
+// than a step, a single clearance (the nearest plane's) would ask the
+// in-cell test at every move; the box cells' clearance per axis asks it
+// only where the move's x component outgrows its bound along x, a few
+// times per cell crossed (at most a third of the moves here). The lazy
+// run still equals the always-tracked one as above.
+TEST(lazyTracking, aMoveAlongANearFaceIsNotTested)
+{
+    std::ostringstream rows;
+    for (int i = 0; i < 20; ++i)
+    {
+        rows<< "{ position (" << 0.05 + 0.0937*i << " 0.398 "
+            << 0.45 + 0.005*i << "); U (0.1 0 0); }\n";
+    }
+    const comparison r = compareRuns
+    (
+        "lazyGliding", "(0 0 0)",
+        cloudProperties("ballistic", rows.str(), patches), "5"
+    );
+    report("gliding", r);
+    EXPECT_TRUE(r.sameCounts);
+    EXPECT_EQ(r.cellMismatches, 0);
+    EXPECT_LT(r.dx, 1e-12);
+    EXPECT_GT(r.cellChanges, 20);
+    EXPECT_GT(r.reinserted, 0);
+    EXPECT_GT(r.lazyMoves, 20*100*9/10);
+    EXPECT_LT(3*r.cellTests, 20*100);
+    EXPECT_GT(r.cellTests, 0);
 }
 
 

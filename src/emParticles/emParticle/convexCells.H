@@ -117,6 +117,29 @@ public:
         //  tracking to it from inside celli meets no face); else -1
         scalar clearance(const label celli, const vector& x) const;
 
+        //- For an axis-aligned box cell: how far x lies behind the nearer
+        //  of its two face planes normal to each axis, less the margin
+        //  (all three > 0: x lies in celli, as clearance() > 0 decides);
+        //  false (c not set) for any other cell
+        bool boxClearances
+        (
+            const label celli,
+            const vector& x,
+            scalar c[3]
+        ) const
+        {
+            if (convex_[celli] != 2)
+            {
+                return false;
+            }
+            const double* b = boxes_.data() + 6*celli;
+            for (direction d = 0; d < 3; ++d)
+            {
+                c[d] = min(x[d] - b[d], b[3 + d] - x[d]) - margin_;
+            }
+            return true;
+        }
+
         //- Is x at least margin behind every face of celli, celli planar
         //  and convex?
         bool contains(const label celli, const vector& x) const

@@ -46,7 +46,7 @@ void Foam::emParticle::settle()
     catchUp();
     r_ = position();
     state_ = trackState::inSync;
-    clearance_ = 0;
+    forgetClearance();
 }
 
 
@@ -68,29 +68,24 @@ bool Foam::emParticle::move
 
     // Lazy tracking: an end inside a planar convex cell only moves r_.
     // The distance from a face plane changes by at most the move's
-    // length, so a move shorter than the clearance needs no test; else
-    // the test gives the clearance of the end point
+    // length (in a box cell: from the planes normal to an axis, by at
+    // most the move's component along it), so a move within the
+    // clearance needs no test; else the test gives the clearance of the
+    // end point. Either decides as the test alone would: the bounds only
+    // save the test where they suffice
     if (td.fastCells && state_ != trackState::stale)
     {
         const vector dr = (1 - stepFraction())*(trackTime*Ustep_);
-        const scalar length = mag(dr);
-        scalar left = clearance_ - length;
-        if (!(left > 0))
-        {
-            left = td.fastCells->clearance(cell(), r_ + dr);
-        }
-        if (left > 0)
+        if (lazyMove(dr, *td.fastCells, td.cellTests))
         {
             r_ += dr;
-            // Rounded down: still a lower bound in single precision
-            clearance_ = float(left*(1 - 1e-6));
             stepFraction() = 1;
             state_ = trackState::lagging;
             ++td.lazyMoves;
             return true;
         }
     }
-    clearance_ = 0;
+    forgetClearance();
     catchUp();
 
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
@@ -105,6 +100,66 @@ bool Foam::emParticle::move
     r_ = position();
     state_ = trackState::inSync;
     return td.keepParticle;
+}
+
+
+bool Foam::emParticle::lazyMove
+(
+    const vector& dr,
+    const convexCells& cells,
+    label& nTests
+)
+{
+    // Bounds rounded down: still lower bounds in single precision
+    const scalar down = 1 - 1e-6;
+    float* c = clearance_;
+    if (c[1] >= 0)
+    {
+        // Per axis (a box cell), or not known (all 0: no move fits)
+        const scalar ax = mag(dr.x()), ay = mag(dr.y()), az = mag(dr.z());
+        if (ax < c[0] && ay < c[1] && az < c[2])
+        {
+            c[0] = float((c[0] - ax)*down);
+            c[1] = float((c[1] - ay)*down);
+            c[2] = float((c[2] - az)*down);
+            return true;
+        }
+    }
+    else
+    {
+        const scalar left = c[0] - mag(dr);
+        if (left > 0)
+        {
+            c[0] = float(left*down);
+            return true;
+        }
+    }
+
+    // The test at the end point
+    ++nTests;
+    const vector end(r_ + dr);
+    scalar axes[3];
+    if (cells.boxClearances(cell(), end, axes))
+    {
+        if (axes[0] > 0 && axes[1] > 0 && axes[2] > 0)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                c[d] = float(axes[d]*down);
+            }
+            return true;
+        }
+        return false;
+    }
+    const scalar left = cells.clearance(cell(), end);
+    if (left > 0)
+    {
+        c[0] = float(left*down);
+        c[1] = -1;
+        c[2] = -1;
+        return true;
+    }
+    return false;
 }
 
 

@@ -108,11 +108,30 @@ class emParticle
 
         trackState state_;
 
-        //- A lower bound of how far r_ lies behind the nearest face plane
-        //  of its cell, less the in-cell test's margin (convexCells): a
-        //  move shorter than it stays in the cell without the test; 0
-        //  when not known
-        float clearance_;
+        //- Lower bounds of how far r_ lies behind the face planes of its
+        //  cell, less the in-cell test's margin (convexCells). In an
+        //  axis-aligned box cell one per axis (behind the nearer of the
+        //  two planes normal to x, y, z): a move whose every component is
+        //  shorter than its axis' bound stays in the cell without the
+        //  test, so a particle moving along a face it is close to is not
+        //  tested at every step. In another planar convex cell [0] bounds
+        //  the distance to the nearest plane (a move shorter than it
+        //  stays) and [1] is -1. All 0 when not known
+        float clearance_[3];
+
+        //- The clearance not known
+        inline void forgetClearance();
+
+        //- Does the move dr end inside the cell (at least the margin
+        //  behind each face plane), by the clearance or else by the
+        //  in-cell test of its end? Sets the clearance of the end when it
+        //  does (lazy tracking)
+        bool lazyMove
+        (
+            const vector& dr,
+            const convexCells& cells,
+            label& nTests
+        );
 
 
 public:
@@ -142,6 +161,10 @@ public:
 
         //- Moves that skipped tracking since construction
         label lazyMoves;
+
+        //- In-cell tests of a move's end (where the clearance did not
+        //  suffice) since construction
+        label cellTests;
 
         inline trackingData
         (

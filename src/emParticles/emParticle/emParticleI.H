@@ -21,7 +21,8 @@ inline Foam::emParticle::trackingData::trackingData
     probe(probe),
     patchHits(0),
     fastCells(fastCells),
-    lazyMoves(0)
+    lazyMoves(0),
+    cellTests(0)
 {}
 
 
@@ -50,7 +51,7 @@ inline Foam::emParticle::emParticle
     id_(id),
     r_(particle::position()),
     state_(trackState::inSync),
-    clearance_(0)
+    clearance_{0, 0, 0}
 {}
 
 
@@ -131,6 +132,12 @@ inline Foam::scalar Foam::emParticle::mass() const
 inline Foam::vector Foam::emParticle::r() const
 {
     return state_ == trackState::stale ? particle::position() : r_;
+}
+
+
+inline void Foam::emParticle::forgetClearance()
+{
+    clearance_[0] = clearance_[1] = clearance_[2] = 0;
 }
 
 

@@ -40,7 +40,7 @@ Foam::emParticle::emParticle
     id_(-1),
     r_(Zero),
     state_(trackState::stale),
-    clearance_(0)
+    clearance_{0, 0, 0}
 {
     if (readFields)
     {
@@ -119,7 +119,7 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
         p.id_ = id()[i];
         p.r_ = p.position();
         p.state_ = trackState::inSync;
-        p.clearance_ = 0;
+        p.forgetClearance();
         ++i;
     }
 }

@@ -169,6 +169,7 @@ Foam::emParticleCloud::emParticleCloud
     functions_(),
     fastCells_(),
     nLazyMoves_(0),
+    nCellTests_(0),
     movedDescents_(0),
     movedSize_(-1),
     nOrderChecks_(0),
@@ -290,6 +291,7 @@ void Foam::emParticleCloud::endStep()
     movedDescents_ = order.descents();
     movedSize_ = size();
     nLazyMoves_ += td.lazyMoves;
+    nCellTests_ += td.cellTests;
     patchInteraction_.depositAtSurface(*this);
     functions_->postMove();
 }
@@ -337,7 +339,9 @@ void Foam::emParticleCloud::info() const
         Info<< ", cell order checked in "
             << returnReduce(nOrderChecks_, minOp<label>()) << " steps ("
             << returnReduce(checkedDescents_, sumOp<label>())
-            << " descents)";
+            << " descents), " << returnReduce(nLazyMoves_, sumOp<label>())
+            << " lazy moves, " << returnReduce(nCellTests_, sumOp<label>())
+            << " in-cell tests";
     }
     Info<< endl;
 }

@@ -137,6 +137,9 @@ private:
         //- Moves that skipped tracking, since construction
         label nLazyMoves_;
 
+        //- In-cell tests of the moves' ends, since construction
+        label nCellTests_;
+
         //- The list's cell-order descents as the last move left it, and
         //  its size then (-1: not counted, or the list changed since)
         label movedDescents_;
@@ -237,6 +240,14 @@ public:
             label nLazyMoves() const
             {
                 return nLazyMoves_;
+            }
+
+            //- In-cell tests of moves' ends on this processor (the moves
+            //  whose clearance did not show them inside), since
+            //  construction
+            label nCellTests() const
+            {
+                return nCellTests_;
             }
 
 
