@@ -101,8 +101,18 @@ inline Foam::vector Foam::phiSchemeMotion::meanFluidVelocity
     const scalar theta
 ) const
 {
-    // Uf1_ is set from the first solve on: not at theta = 0
-    return theta == 0 ? Uf0_[i] : (1 - theta)*Uf0_[i] + theta*Uf1_[i];
+    // Uf1_ is set from the first solve on: not at theta = 0. At the
+    // step's end (theta = 1, every one-sub-step solve) Uf0_ is not read:
+    // 24 B per particle less of a pass whose cost is its memory traffic
+    if (theta == 0)
+    {
+        return Uf0_[i];
+    }
+    if (theta == 1)
+    {
+        return Uf1_[i];
+    }
+    return (1 - theta)*Uf0_[i] + theta*Uf1_[i];
 }
 
 
