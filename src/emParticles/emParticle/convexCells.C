@@ -136,16 +136,14 @@ Foam::scalar Foam::convexCells::clearance
     {
         return -1;
     }
-    if (convex_[celli] == 2)
+    scalar axes[3];
+    if (boxClearances(celli, x, axes))
     {
-        // The distances from the six planes, at least margin behind each
-        const double* b = boxes_.data() + 6*celli;
-        scalar nearest = GREAT;
-        for (direction d = 0; d < 3; ++d)
-        {
-            nearest = min(nearest, min(x[d] - b[d], b[3 + d] - x[d]));
-        }
-        return nearest > margin_ ? nearest - margin_ : -1;
+        // The nearest of the six planes, at least margin behind each (the
+        // margin's subtraction is monotonic: the smallest per axis is the
+        // nearest plane's, less the margin)
+        const scalar nearest = min(axes[0], min(axes[1], axes[2]));
+        return nearest > 0 ? nearest : -1;
     }
     const vector* Cf = mesh_.faceCentres().cdata();
     const vector* Sf = mesh_.faceAreas().cdata();
