@@ -7,7 +7,8 @@ Description
     Tests of neighbourSearch.H: the cell and Verlet pair lists against the
     direct all-pairs sum (Sec. 7.3, Remark 1), the rebuild policy and the
     layout of the list (partners before their particle in cell order),
-    and windowed lists (setWindow, windowAround): every pair with a
+    a listed mask (only the pairs with a listed particle), and windowed
+    lists (setWindow, windowAround): every pair with a
     particle in the window's core found once, with the whole box's rij,
     in boxes periodic in 1, 2 and 3 directions with windows across the
     periodic faces; a window too long for its periodic direction falls
@@ -297,6 +298,62 @@ TEST(neighbourSearch, rebuildsOnDisplacementCountAndInterval)
     (
         rebuilt,
         std::vector<bool>({true, false, false, true, false, false, true})
+    );
+}
+
+
+// A listed mask (a processor's anchors among its halo): the list holds
+// exactly the pairs of the full list with a listed particle, visited in
+// the full list's order (so the forces on listed particles are the same
+// sums, bit for bit), in a box periodic in x with the listed particles in
+// a slab across the periodic face; update()'s rebuild keeps the mask, a
+// mask of another size than the positions throws.
+TEST(neighbourSearch, listedMaskKeepsThePairsWithAListedParticle)
+{
+    const emp::Box box({0, 0, 0}, {20, 8, 8}, {{true, false, false}});
+    Particles p(3000, box, 17);
+    std::vector<char> listed(p.x.size());
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        listed[i] = p.x[i][0] < 3 || p.x[i][0] > 17;
+    }
+
+    emp::NeighbourSearch all(box, 2.5, 0.3);
+    emp::NeighbourSearch masked(box, 2.5, 0.3);
+    all.build(p.x);
+    masked.build(p.x, listed);
+
+    const auto visited = [&](const emp::NeighbourSearch& s, const bool keep)
+    {
+        pairList pairs;
+        s.forEachPair
+        (
+            p.x,
+            [&](const int i, const int j, const Eigen::Vector3d&)
+            {
+                if (!keep || listed[i] || listed[j])
+                {
+                    pairs.push_back(std::make_pair(i, j));
+                }
+            }
+        );
+        return pairs;
+    };
+    const pairList expected = visited(all, true);
+    EXPECT_EQ(visited(masked, false), expected);
+    EXPECT_GT(expected.size(), 1000u);
+    EXPECT_LT(2*masked.nPairs(), all.nPairs());
+
+    // A displacement past skin/2 rebuilds, with the same mask
+    p.x[0] += Eigen::Vector3d(0.2, 0, 0);
+    EXPECT_TRUE(masked.update(p.x));
+    all.build(p.x);
+    EXPECT_EQ(visited(masked, false), visited(all, true));
+
+    EXPECT_THROW
+    (
+        masked.build(p.x, std::vector<char>(p.x.size() - 1, 1)),
+        std::invalid_argument
     );
 }
 

@@ -17,7 +17,12 @@ Description
     addition every refreshInterval calls of update(), the paper's
     fixed-interval refresh; correctness never needs it. Displacements are
     measured by minimum image, so a particle the caller wraps through a
-    periodic face has not moved.
+    periodic face has not moved. build(x, listed) lists only the pairs
+    with at least one particle of listed[i] != 0: a processor's own
+    particles and those that may become its own before the next build
+    among its halo, whose pairs with each other are other processors'
+    work (3.6 % of a processor's list in benchmarks/scale's pairs scene,
+    10^5 particles on 2 ranks); the order of what is listed is unchanged.
 
     Cells. The cells span the box, or the window setWindow() gives (a
     decomposed run's processor bins only around its own particles; the
@@ -498,6 +503,12 @@ class NeighbourSearch
         std::vector<int> cellOf_;
         std::vector<int> next_;
 
+        //- Which particles have their pairs listed (build(x, listed); by
+        //  caller's index, kept for the rebuilds of update()), and the
+        //  same in cell order (scratch of a build); empty: all
+        std::vector<char> listed_;
+        std::vector<char> sortedListed_;
+
 
     // Pair list of the last build, by row over the particles in cell order
 
@@ -666,10 +677,17 @@ class NeighbourSearch
                 order_[a] = i;
                 sorted_[a] = x[i];
             }
+            sortedListed_.resize(listed_.size());
+            for (std::size_t a = 0; a < listed_.size(); ++a)
+            {
+                sortedListed_[a] = listed_[order_[a]];
+            }
         }
 
         //- List the particles b in [begin, end) closer than
-        //  sqrt(listRange2) to particle a (indices in cell order)
+        //  sqrt(listRange2) to particle a (indices in cell order); with
+        //  onlyListed, only the b that are listed (a is not)
+        template<bool onlyListed>
         void listPartners
         (
             const int a,
@@ -680,6 +698,10 @@ class NeighbourSearch
         {
             for (int b = begin; b < end; ++b)
             {
+                if (onlyListed && !sortedListed_[b])
+                {
+                    continue;
+                }
                 const Eigen::Vector3d r =
                     box_.separation(sorted_[a], sorted_[b]);
                 if (r.squaredNorm() < listRange2)
@@ -689,11 +711,34 @@ class NeighbourSearch
             }
         }
 
-        //- List the pairs closer than range + skin, cell by cell, each in
-        //  the row of its later particle in cell order
-        void findPairs()
+        //- Particle a's row: its partners in its cell before it and in
+        //  the earlier neighbouring cells
+        template<bool onlyListed>
+        void listRow
+        (
+            const int a,
+            const int begin,
+            const int nEarlier,
+            const std::array<int, 26>& neighbours
+        )
         {
             const double listRange2 = (range_ + skin_)*(range_ + skin_);
+            listPartners<onlyListed>(a, begin, a, listRange2);
+            for (int k = 0; k < nEarlier; ++k)
+            {
+                const int c = neighbours[k];
+                listPartners<onlyListed>
+                (
+                    a, cellStart_[c], cellStart_[c + 1], listRange2
+                );
+            }
+        }
+
+        //- List the pairs closer than range + skin, cell by cell, each in
+        //  the row of its later particle in cell order; with a listed
+        //  mask only those with at least one listed particle
+        void findPairs()
+        {
             const int nCells = static_cast<int>(cellStart_.size()) - 1;
 
             first_.assign(1, 0);
@@ -712,14 +757,13 @@ class NeighbourSearch
 
                 for (int a = begin; a < end; ++a)
                 {
-                    listPartners(a, begin, a, listRange2);
-                    for (int k = 0; k < nEarlier; ++k)
+                    if (sortedListed_.empty() || sortedListed_[a])
                     {
-                        const int c = neighbours[k];
-                        listPartners
-                        (
-                            a, cellStart_[c], cellStart_[c + 1], listRange2
-                        );
+                        listRow<false>(a, begin, nEarlier, neighbours);
+                    }
+                    else
+                    {
+                        listRow<true>(a, begin, nEarlier, neighbours);
                     }
                     first_.push_back(static_cast<int>(partners_.size()));
                 }
@@ -766,6 +810,32 @@ class NeighbourSearch
                     << nBuilds_ << " builds); call build() or update() first";
                 throw std::logic_error(msg.str());
             }
+        }
+
+
+        //- Build the cell and pair lists for positions x, with listed_
+        void buildLists(const std::vector<Eigen::Vector3d>& x)
+        {
+            if (x.size() >= std::size_t(INT_MAX))
+            {
+                throw std::invalid_argument
+                (
+                    "NeighbourSearch: too many particles for int indices"
+                );
+            }
+            // The last build's positions are not needed by this one: free
+            // them first (the build's scratch takes their place)
+            std::vector<Eigen::Vector3d>().swap(x0_);
+            sizeCells(static_cast<int>(x.size()));
+            sortIntoCells(x);
+            findPairs();
+            std::vector<Eigen::Vector3d>().swap(sorted_);
+            std::vector<char>().swap(sortedListed_);
+            std::vector<int>().swap(cellOf_);
+            std::vector<int>().swap(next_);
+            x0_ = x;
+            updatesSinceBuild_ = 0;
+            ++nBuilds_;
         }
 
 
@@ -855,25 +925,30 @@ public:
         //- Build the cell and pair lists for positions x
         void build(const std::vector<Eigen::Vector3d>& x)
         {
-            if (x.size() >= std::size_t(INT_MAX))
+            std::vector<char>().swap(listed_);
+            buildLists(x);
+        }
+
+        //- Build for positions x, listing only the pairs with at least
+        //  one particle i of listed[i] != 0 (a processor's own particles
+        //  among its halo's: the pairs of two halo particles are not its
+        //  work); forEachPair then visits only those. The mask holds for
+        //  the rebuilds of update() until the next build
+        void build
+        (
+            const std::vector<Eigen::Vector3d>& x,
+            const std::vector<char>& listed
+        )
+        {
+            if (listed.size() != x.size())
             {
-                throw std::invalid_argument
-                (
-                    "NeighbourSearch: too many particles for int indices"
-                );
+                std::ostringstream msg;
+                msg << "NeighbourSearch: a listed mask of " << listed.size()
+                    << " entries for " << x.size() << " particles";
+                throw std::invalid_argument(msg.str());
             }
-            // The last build's positions are not needed by this one: free
-            // them first (the build's scratch takes their place)
-            std::vector<Eigen::Vector3d>().swap(x0_);
-            sizeCells(static_cast<int>(x.size()));
-            sortIntoCells(x);
-            findPairs();
-            std::vector<Eigen::Vector3d>().swap(sorted_);
-            std::vector<int>().swap(cellOf_);
-            std::vector<int>().swap(next_);
-            x0_ = x;
-            updatesSinceBuild_ = 0;
-            ++nBuilds_;
+            listed_ = listed;
+            buildLists(x);
         }
 
         //- Rebuild if needed for positions x (see Description); true if
@@ -883,7 +958,11 @@ public:
             ++updatesSinceBuild_;
             if (needsBuild(x))
             {
-                build(x);
+                if (listed_.size() != x.size())
+                {
+                    std::vector<char>().swap(listed_);
+                }
+                buildLists(x);
                 return true;
             }
             return false;

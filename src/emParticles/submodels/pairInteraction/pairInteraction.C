@@ -699,9 +699,18 @@ void Foam::pairInteraction::evaluate
         law.setSubStep(h);
         law.beginEvaluation(atStepStart);
     }
-    if (build)
+    if (build && halo_.valid())
+    {
+        // Only the pairs with an anchor are listed: until the next build
+        // no other pair has an own particle (the visitor would skip it)
+        search_->build(x, universe_.anchors());
+    }
+    else if (build)
     {
         search_->build(x);
+    }
+    if (build)
+    {
         rebuild_ = false;
         maxBins_ = label(search_->nBins());
         maxSlots_ = label(x.size());

@@ -202,6 +202,14 @@ public:
             return role_;
         }
 
+        //- Per slot: is it an anchor (own at the build, or a particle that
+        //  may become own before the next one)? Only pairs with an anchor
+        //  can be this processor's work until the next build
+        const std::vector<char>& anchors() const
+        {
+            return anchor_;
+        }
+
         //- The processor owning the particle of slot k this step (-1:
         //  absent)
         label owner(const int k) const
