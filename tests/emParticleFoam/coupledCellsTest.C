@@ -6,7 +6,8 @@
 Description
     The cells inside a particle across cyclic and processor patches
     (particleCells.H, processorParticleCells.H, doc/physics.md Sec. 4.4):
-    the set equals a brute-force scan over the periodic images; a particle
+    the set equals a brute-force scan over the periodic images, also where
+    the walk is skipped (a sphere below its cell's reach); a particle
     straddling a cyclic boundary sees the mean fluid velocity of one in the
     middle and gives the fluid the same force, which sums to minus its own;
     and, through the solver, a two-way coupled particle straddling the
@@ -23,6 +24,7 @@ Description
 #include "eigenVector.H"
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -119,6 +121,119 @@ TEST(coupledCells, cellsAcrossCyclicPatchesEqualImageScan)
     EXPECT_GT(counts[0], 40u);
     std::cout << "    corner sphere R 0.45: " << counts[0] << " cells, "
         << "moved into the middle: " << counts[1] << '\n';
+}
+
+
+// The walk is skipped where its first ring can find no centre (a sphere
+// below its cell's reach, particleCells.H): the cells found still equal
+// the brute-force scan, for 3,000 random spheres with R from 0.02 to 0.25
+// in the periodic box of cells 0.2 wide (R < 0.05 the test by volume, up
+// to 0.1 the reach, beyond it the walk; a reach of the whole cell width
+// would miss the neighbour of every sphere within R - 0.1 of a face). On
+// a graded, sheared block of planar cells the walk itself departs from
+// the scan now and then (a centre inside that only a cell with its centre
+// outside touches): there 3,000 spheres with R from 0.02 to 0.3 are also
+// walked below the reach (the debug switch), which stops if the walk
+// finds another cell there.
+TEST(coupledCells, aWalkIsSkippedOnlyWhereItFindsNothing)
+{
+    Foam::FatalError.throwExceptions();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    Foam::DynamicList<Foam::label> cells;
+    const auto check = [&]
+    (
+        const Foam::fvMesh& mesh,
+        const Foam::point& x,
+        const double R,
+        const Foam::vector& L
+    )
+    {
+        const Foam::label celli = mesh.findCell(x);
+        if (celli < 0)
+        {
+            return 0;
+        }
+        Foam::cellsInsideParticle(mesh, x, R, celli, cells);
+        if (L == Foam::vector::zero)
+        {
+            return cells.size() > 1 ? 1 : 0;
+        }
+        std::set<Foam::label> expected = scanImages(mesh, x, R, L);
+        if (expected.empty())
+        {
+            expected.insert(celli);
+        }
+        const std::set<Foam::label> found(cells.begin(), cells.end());
+        EXPECT_TRUE(found == expected && found.size() == cells.size())
+            << "at " << x << " R " << R << ": " << found.size()
+            << " cells found, " << expected.size() << " by the scan";
+        return found.size() > 1 ? 1 : 0;
+    };
+
+    testCase box
+    (
+        "cellsSkipWalkBox",
+        {
+            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+                "(0 0 0)")},
+            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")}
+        }
+    );
+    foamCase c(box.dir());
+    int several = 0;
+    for (int k = 0; k < 3000; ++k)
+    {
+        const Foam::point x(2*u(rng), u(rng), u(rng));
+        several += check(c.mesh, x, 0.02 + 0.23*u(rng), {2, 1, 1});
+    }
+    EXPECT_GT(several, 300);
+
+    testCase sheared
+    (
+        "cellsSkipWalkSheared",
+        {{"system/blockMeshDict", {"dictionary",
+            "scale 1;\n"
+            "vertices ((0 0 0) (2 0 0) (2.4 1 0) (0.3 1 0)"
+            " (0 0 1) (2 0 1) (2.4 1 1) (0.3 1 1));\n"
+            "blocks (hex (0 1 2 3 4 5 6 7) (12 7 5)"
+            " edgeGrading (2 2 2 2  3 3 3 3  1 1 1 1));\n"
+            "boundary (\n"
+            " left { type patch; faces ((0 4 7 3)); }\n"
+            " right { type patch; faces ((1 2 6 5)); }\n"
+            " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
+            " (4 5 6 7)); }\n"
+            ");\n"}}}
+    );
+    const Foam::fileName dir(sheared.dir());
+    Foam::Time runTime
+    (
+        Foam::Time::controlDictName, dir.path(), Foam::fileName(dir.name())
+    );
+    const Foam::fvMesh mesh
+    (
+        Foam::IOobject
+        (
+            Foam::fvMesh::defaultRegion,
+            runTime.timeName(),
+            runTime,
+            Foam::IOobject::MUST_READ
+        )
+    );
+    several = 0;
+    Foam::particleCellSearch::debug = 1;
+    EXPECT_NO_THROW
+    (
+        for (int k = 0; k < 3000; ++k)
+        {
+            const Foam::point x(2.4*u(rng), u(rng), u(rng));
+            several += check(mesh, x, 0.02 + 0.28*u(rng), Foam::Zero);
+        }
+    );
+    Foam::particleCellSearch::debug = 0;
+    EXPECT_GT(several, 300);
+    Foam::FatalError.dontThrowExceptions();
 }
 
 

@@ -7,6 +7,7 @@
 #include "particleCells.H"
 #include "cyclicPolyPatch.H"
 #include "processorPolyPatch.H"
+#include "convexCells.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,7 +28,9 @@ Foam::particleCellSearch::particleCellSearch(const fvMesh& mesh)
     sameImage2_(sqr(1e-9*mag(mesh.bounds().span()))),
     stamp_(mesh.nCells(), 0),
     walk_(0),
-    begin_(0)
+    begin_(0),
+    reach_(),
+    tolerance_(convexCells::relativeTolerance*convexCells::coordinateSize(mesh))
 {
     DynamicList<label> procPatches;
     DynamicList<boundBox> procBounds;
@@ -64,6 +67,70 @@ void Foam::particleCellSearch::reset(const point& x) const
     }
     visitedImage_.clear();
     next_.clear();
+}
+
+
+Foam::scalar Foam::particleCellSearch::cellReach(const label celli) const
+{
+    const fvMesh& mesh = this->mesh();
+    if (!convexCells::planarAndConvex(mesh, celli, tolerance_))
+    {
+        return 0;
+    }
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const vectorField& C = mesh.C();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& Sf = mesh.faceAreas();
+    const labelList& owner = mesh.faceOwner();
+    const labelList& neighbour = mesh.faceNeighbour();
+
+    // The smallest distance from a face plane of the centre the walk
+    // tests across that face: (centre - face centre) . outward normal
+    scalar least = GREAT;
+    for (const label facei : mesh.cells()[celli])
+    {
+        const bool out = owner[facei] == celli;
+        const vector n((out ? Sf[facei] : -Sf[facei])/mag(Sf[facei]));
+        vector across(Zero);
+        if (facei < mesh.nInternalFaces())
+        {
+            across = C[out ? neighbour[facei] : owner[facei]] - Cf[facei];
+        }
+        else
+        {
+            const polyPatch& pp = patches[patches.whichPatch(facei)];
+            const label pf = facei - pp.start();
+            if (isA<processorPolyPatch>(pp))
+            {
+                const processorPolyPatch& proc =
+                    refCast<const processorPolyPatch>(pp);
+                if (!proc.parallel())
+                {
+                    continue;
+                }
+                across =
+                    proc.neighbFaceCellCentres()[pf]
+                  - proc.neighbFaceCentres()[pf];
+            }
+            else if (isA<cyclicPolyPatch>(pp))
+            {
+                const cyclicPolyPatch& cyc =
+                    refCast<const cyclicPolyPatch>(pp);
+                if (!cyc.parallel())
+                {
+                    continue;
+                }
+                const label nbrFacei = cyc.neighbPatch().start() + pf;
+                across = C[owner[nbrFacei]] - Cf[nbrFacei];
+            }
+            else
+            {
+                continue;   // the walk ends at other patches
+            }
+        }
+        least = min(least, across & n);
+    }
+    return max(least - tolerance_, scalar(0));
 }
 
 
@@ -236,6 +303,14 @@ void Foam::particleCellSearch::find
         cells.append(celli);
         return;
     }
+    // Below the cell's reach the walk would find no other cell; with the
+    // debug switch it walks and checks that
+    const bool withinReach = R < reachOf(celli);
+    if (withinReach && !debug)
+    {
+        cells.append(celli);
+        return;
+    }
 
     // Walk outwards while the cells reached have centres inside; the walk
     // starts from the containing cell even when its own centre is outside
@@ -253,6 +328,19 @@ void Foam::particleCellSearch::find
     if (cells.empty() && !(reach && reach->size()))
     {
         cells.append(celli);
+    }
+    if
+    (
+        withinReach
+     && (cells.size() != 1 || cells[0] != celli || (reach && reach->size()))
+    )
+    {
+        FatalErrorInFunction
+            << "The walk from cell " << celli << " found " << cells.size()
+            << " cells (and " << (reach ? reach->size() : 0)
+            << " processors) inside the sphere at " << x << " of radius "
+            << R << ", below the cell's reach " << reachOf(celli)
+            << exit(FatalError);
     }
 }
 

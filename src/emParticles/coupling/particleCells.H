@@ -31,6 +31,20 @@ Description
     walk that meets none of them costs what it did before cyclics were
     crossed.
 
+    No walk where none can find a centre: a sphere centred in a planar
+    convex cell (convexCells.H) lies behind each of the cell's face
+    planes, so it reaches no centre across a face (the neighbour's, or
+    across a cyclic or processor face the one behind it as the walk sees
+    it) while R is below that centre's distance from the face's plane,
+    less the convexity tolerance. Below the smallest over the cell's faces
+    (the cell's reach, computed when a particle first needs it and kept:
+    8 bytes per cell of the mesh) the walk's first ring finds nothing, so
+    the result is {celli}, as the walk would give. In a uniform box mesh
+    of width h the reach is h/2, against the h/4 of the test by volume
+    (smallerThanCell) that needs no geometry. With the debug switch
+    (DebugSwitches { particleCellSearch 1; }) such a sphere is walked
+    too, and a walk that finds another cell stops the run.
+
 SourceFiles
     particleCells.C
 
@@ -105,6 +119,14 @@ private:
     //- Where the walked sphere's cells start in the result list
     mutable label begin_;
 
+    //- Per cell: its reach (a sphere of smaller radius centred in it
+    //  reaches no other centre; 0: none known, the cell not planar and
+    //  convex), -1 not computed yet; empty until a particle needs it
+    mutable std::vector<double> reach_;
+
+    //- The convexity decision's tolerance on this mesh [m]
+    const scalar tolerance_;
+
 
     // Private Member Functions
 
@@ -141,6 +163,23 @@ private:
 
         //- Clear the images and visited sets; image 0 at x
         void reset(const point& x) const;
+
+        //- The reach of celli, computed
+        scalar cellReach(const label celli) const;
+
+        //- The reach of celli (computed once)
+        scalar reachOf(const label celli) const
+        {
+            if (reach_.empty())
+            {
+                reach_.assign(std::size_t(mesh().nCells()), -1);
+            }
+            if (reach_[celli] < 0)
+            {
+                reach_[celli] = cellReach(celli);
+            }
+            return reach_[celli];
+        }
 
 
 public:

@@ -35,6 +35,7 @@ Foam::particleFluidExchange::particleFluidExchange
     cells_(),
     work_(),
     reach_(),
+    search_(nullptr),
     processorCells_(fluid.mesh()),
     fRemote_()
 {
@@ -53,6 +54,7 @@ void Foam::particleFluidExchange::beginFindCells(const label n)
     cellStart_.setSize(n + 1);
     cells_.clear();
     processorCells_.clear(n);
+    search_ = &particleCellSearch::New(fluid_.mesh());
 }
 
 
@@ -66,10 +68,7 @@ void Foam::particleFluidExchange::findCellsInside
     const label celli = p.cell();
     DynamicList<particleCellSearch::processorReach>* reach =
         Pstream::parRun() ? &reach_ : nullptr;
-    particleCellSearch::New(fluid_.mesh()).find
-    (
-        x, p.R(), celli, work_, reach
-    );
+    search_->find(x, p.R(), celli, work_, reach);
     cells_.append(work_);
     if (reach && reach->size())
     {

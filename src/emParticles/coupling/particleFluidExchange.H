@@ -77,6 +77,9 @@ private:
     DynamicList<label> work_;
     DynamicList<particleCellSearch::processorReach> reach_;
 
+    //- The mesh's cell search, looked up once per pass (beginFindCells)
+    const particleCellSearch* search_;
+
     //- The cells inside this processor's particles on the others, and
     //  theirs here
     processorParticleCells processorCells_;

@@ -10,6 +10,51 @@
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
+Foam::scalar Foam::convexCells::coordinateSize(const polyMesh& mesh)
+{
+    const boundBox& bb = mesh.bounds();
+    return max(mag(bb.min()), mag(bb.max()));
+}
+
+
+bool Foam::convexCells::planarAndConvex
+(
+    const polyMesh& mesh,
+    const label celli,
+    const scalar tolerance
+)
+{
+    const pointField& points = mesh.points();
+    const faceList& faces = mesh.faces();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& Sf = mesh.faceAreas();
+    const labelList& owner = mesh.faceOwner();
+    const cell& c = mesh.cells()[celli];
+
+    const labelList cellPoints(c.labels(faces));
+    for (const label facei : c)
+    {
+        const Eigen::Vector3d centre(toEigen(Cf[facei]));
+        const Eigen::Vector3d S
+        (
+            toEigen(owner[facei] == celli ? Sf[facei] : -Sf[facei])
+        );
+        for (const label pointi : cellPoints)
+        {
+            if
+            (
+                emp::planeDistance(toEigen(points[pointi]), centre, S)
+              > tolerance
+            )
+            {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+
 Foam::convexCells::convexCells(const polyMesh& mesh)
 :
     mesh_(mesh),
@@ -20,59 +65,25 @@ Foam::convexCells::convexCells(const polyMesh& mesh)
     nConvex_(0),
     nBoxes_(0)
 {
-    const boundBox& bb = mesh.bounds();
-    const scalar size = max(mag(bb.min()), mag(bb.max()));
+    const scalar size = coordinateSize(mesh);
     tolerance_ = relativeTolerance*size;
     margin_ = relativeMargin*size;
-
-    const pointField& points = mesh.points();
-    const faceList& faces = mesh.faces();
-    const cellList& cells = mesh.cells();
-    const vectorField& Cf = mesh.faceCentres();
-    const vectorField& Sf = mesh.faceAreas();
-    const labelList& owner = mesh.faceOwner();
-
-    forAll(cells, celli)
+    forAll(cells_, celli)
     {
-        const labelList cellPoints(cells[celli].labels(faces));
-        bool convex = true;
-        for (const label facei : cells[celli])
-        {
-            const Eigen::Vector3d c(toEigen(Cf[facei]));
-            const Eigen::Vector3d S
-            (
-                toEigen(owner[facei] == celli ? Sf[facei] : -Sf[facei])
-            );
-            for (const label pointi : cellPoints)
-            {
-                if
-                (
-                    emp::planeDistance(toEigen(points[pointi]), c, S)
-                  > tolerance_
-                )
-                {
-                    convex = false;
-                    break;
-                }
-            }
-            if (!convex)
-            {
-                break;
-            }
-        }
+        const bool convex = planarAndConvex(mesh, celli, tolerance_);
         convex_[celli] = convex;
         nConvex_ += convex;
     }
 
     // The axis-aligned boxes among them, their planes in one flat list
     double planes[6];
-    forAll(cells, celli)
+    forAll(cells_, celli)
     {
         if (convex_[celli] && boxPlanes(celli, planes))
         {
             if (boxes_.empty())
             {
-                boxes_.resize(6*std::size_t(cells.size()), 0);
+                boxes_.resize(6*std::size_t(cells_.size()), 0);
             }
             std::copy(planes, planes + 6, boxes_.begin() + 6*celli);
             convex_[celli] = 2;

@@ -86,6 +86,23 @@ public:
     explicit convexCells(const polyMesh& mesh);
 
 
+    // Static Member Functions
+
+        //- The size of the mesh's coordinates, the largest |x| of its
+        //  bounding box [m]: the lengths above are relative to it
+        static scalar coordinateSize(const polyMesh& mesh);
+
+        //- Are celli's faces planar and is it convex: every point of the
+        //  cell within tolerance of, or behind, the plane of each of its
+        //  faces?
+        static bool planarAndConvex
+        (
+            const polyMesh& mesh,
+            const label celli,
+            const scalar tolerance
+        );
+
+
     // Member Functions
 
         //- Is celli planar and convex?
