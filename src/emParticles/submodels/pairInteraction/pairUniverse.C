@@ -99,6 +99,7 @@ Foam::pairUniverse::pairUniverse()
     role_(),
     owner_(),
     ownSlot_(),
+    hints_(),
     sendTo_(Pstream::nProcs()),
     receiveInto_(Pstream::nProcs()),
     nBuilds_(0)
@@ -288,11 +289,33 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
             }
         }
     }
+    // The last step's slots in its cloud order as hints: the move removes
+    // particles and appends arrivals, so a particle kept has its slot a
+    // few entries after the previous one matched (two reads, not a binary
+    // search of about 16 scattered ones); else it is found by id
+    const std::vector<long>& slotIds = *ids_;
+    std::vector<int> hints;
+    hints.swap(hints_);
+    hints.assign(ownSlot_.begin(), ownSlot_.end());
+    std::size_t next = 0;
     ownSlot_.resize(ids.size());
     bool fits = true;
     for (std::size_t i = 0; i < ids.size(); ++i)
     {
-        const int k = find(ids[i]);
+        int k = -1;
+        for (std::size_t h = next; h < std::min(next + 4, hints.size()); ++h)
+        {
+            if (hints[h] >= 0 && slotIds[hints[h]] == ids[i])
+            {
+                k = hints[h];
+                next = h + 1;
+                break;
+            }
+        }
+        if (k < 0)
+        {
+            k = find(ids[i]);
+        }
         ownSlot_[i] = k;
         if (k < 0 || !anchor_[k])
         {
@@ -305,6 +328,7 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
             owner_[k] = me;
         }
     }
+    hints_.swap(hints);
     return fits;
 }
 

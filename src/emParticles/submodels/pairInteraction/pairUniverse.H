@@ -110,6 +110,10 @@ private:
         //- Slot of each own particle, in cloud order
         std::vector<int> ownSlot_;
 
+        //- Work list of assign (the previous ownSlot_; kept, so that a
+        //  step allocates nothing)
+        std::vector<int> hints_;
+
         //- Per processor: the own particles sent there, the slots received
         List<std::vector<int>> sendTo_;
         List<std::vector<int>> receiveInto_;
