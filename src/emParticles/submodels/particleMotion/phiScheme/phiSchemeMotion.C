@@ -201,13 +201,23 @@ void Foam::phiSchemeMotion::linearize
 
 inline Foam::scalar Foam::phiSchemeMotion::omegaH
 (
+    const emp::LinearizedForce& F,
     const label i,
     const scalar h
 ) const
 {
     // No magnetic part: 0 without the norm and the division
-    const emp::LinearizedForce& F = F1_[i];
     return F.Q == 0 ? 0 : mag(F.Q)*F.B.norm()*h/particles_[i]->mass();
+}
+
+
+inline Foam::scalar Foam::phiSchemeMotion::omegaH
+(
+    const label i,
+    const scalar h
+) const
+{
+    return omegaH(F1_[i], i, h);
 }
 
 
@@ -273,18 +283,23 @@ Foam::phiSchemeMotion::iterate
     const scalar h
 )
 {
-    linearize(i, next_[i], theta, F1_[i], coupledOf(coupled1_, i));
+    // The force is built in a local and stored once: built in place, the
+    // step would read back what it had just written into a line of the
+    // list not yet in cache, and wait for it
+    emp::LinearizedForce F1;
+    linearize(i, next_[i], theta, F1, coupledOf(coupled1_, i));
     const emp::ParticleState trial = controls_.scheme.step
     (
-        s0, F0, F1_[i], particles_[i]->mass(), h
+        s0, F0, F1, particles_[i]->mass(), h
     );
+    F1_[i] = F1;
     const scalar scale = max(trial.v.norm(), s0.v.norm());
     const scalar change = (trial.v - next_[i].v).norm();
     next_[i] = trial;
     return
     {
         (iter > 1 || !walls_.valid())
-     && change <= max(controls_.tolerance, roundOff(omegaH(i, h)))*scale,
+     && change <= max(controls_.tolerance, roundOff(omegaH(F1, i, h)))*scale,
         change/max(scale, VSMALL)
     };
 }
@@ -304,19 +319,22 @@ inline bool Foam::phiSchemeMotion::exactIterate
     // counted (k = 2), not computed, unless the first is already within
     // the tolerance of the start (k = 1), as iterate() would find. The
     // test in squares (no roots): it decides only the count reported
-    linearize(i, s0, theta, F1_[i], coupledOf(coupled1_, i));
+    // In a local, stored once (as in iterate)
+    emp::LinearizedForce F1;
+    linearize(i, s0, theta, F1, coupledOf(coupled1_, i));
     const scalar m = particles_[i]->mass();
     const emp::ParticleState trial =
-        controls_.scheme.step(s0, F0, F1_[i], m, h);
+        controls_.scheme.step(s0, F0, F1, m, h);
+    F1_[i] = F1;
     const scalar change2 = (trial.v - s0.v).squaredNorm();
     const scalar scale2 = max(trial.v.squaredNorm(), s0.v.squaredNorm());
-    const scalar omegaH = this->omegaH(i, h);
+    const scalar omegaH = this->omegaH(F1, i, h);
     const scalar tol = max(controls_.tolerance, roundOff(omegaH));
     next_[i] = trial;
     report_.iterations =
         max(report_.iterations, change2 <= sqr(tol)*scale2 ? 1 : 2);
     report_.omegaH = max(report_.omegaH, omegaH);
-    report_.hOverTau = max(report_.hOverTau, F1_[i].beta*h/m);
+    report_.hOverTau = max(report_.hOverTau, F1.beta*h/m);
     return true;
 }
 
@@ -621,7 +639,10 @@ void Foam::phiSchemeMotion::startForce
         }
         return;
     }
-    linearize(i, start_[i], 0, F0_[i], coupledOf(coupled0_, i));
+    // In a local, stored once (as in iterate)
+    emp::LinearizedForce F;
+    linearize(i, start_[i], 0, F, coupledOf(coupled0_, i));
+    F0_[i] = F;
 }
 
 

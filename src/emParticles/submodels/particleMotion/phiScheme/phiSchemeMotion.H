@@ -394,8 +394,15 @@ private:
         //- Iterate sub-step 'sub' to convergence (or maxIterations)
         void iterateSubStep(const label sub, const scalar h);
 
-        //- omega h = |Q| |B| h/m of particle i's current iterate
+        //- omega h = |Q| |B| h/m of particle i's current iterate (of its
+        //  force F)
         scalar omegaH(const label i, const scalar h) const;
+        scalar omegaH
+        (
+            const emp::LinearizedForce& F,
+            const label i,
+            const scalar h
+        ) const;
 
         //- The relative round-off floor of an update of the given omega h
         static scalar roundOff(const scalar omegaH);
