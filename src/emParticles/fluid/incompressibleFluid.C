@@ -268,15 +268,30 @@ Foam::incompressibleFluid::iterateChange()
 }
 
 
+Foam::vector Foam::incompressibleFluid::volumeIntegralU() const
+{
+    // The sum gSum(V*U) forms, in cell order, without its temporary field
+    // (these are taken at every step for the time series)
+    const scalarField& V = mesh_.V().field();
+    const vectorField& U = U_.primitiveField();
+    vector sum(Zero);
+    forAll(U, celli)
+    {
+        sum += V[celli]*U[celli];
+    }
+    return returnReduce(sum, sumOp<vector>());
+}
+
+
 Foam::vector Foam::incompressibleFluid::momentum() const
 {
-    return rho_*gSum(mesh_.V().field()*U_.primitiveField());
+    return rho_*volumeIntegralU();
 }
 
 
 Foam::vector Foam::incompressibleFluid::meanU() const
 {
-    return gSum(mesh_.V().field()*U_.primitiveField())/gSum(mesh_.V().field());
+    return volumeIntegralU()/gSum(mesh_.V().field());
 }
 
 

@@ -182,6 +182,9 @@ public:
             //  state at t; updates U^(K-1)
             std::pair<scalar, scalar> iterateChange();
 
+        //- sum(U V) over the cells of all processors [m^4/s]
+        vector volumeIntegralU() const;
+
         //- Fluid momentum, rho sum(U V) [kg m/s]
         vector momentum() const;
 
