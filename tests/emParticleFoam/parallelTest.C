@@ -540,3 +540,103 @@ TEST(parallel, fluidVelocityAtTrackedIteratesEqualsSerial)
         << " over " << a.size() << " steps\n";
     EXPECT_LT(worst, 1e-12);
 }
+
+
+// The initial cloud's checks divide over the processors (initialOverlaps.H,
+// initialCloud.C): no processor gathers the cloud. On 2 ranks (x1 = 1 the
+// processor boundary, the cyclic pair x1 = 0 / 2 between the two) two
+// overlapping pairs, one across the processor boundary and one across
+// the cyclic pair, are both found, each once, as in the serial run, and
+// the run stops before it writes anything. A placed cloud (emPlaceParticles)
+// decomposed, with one id of processor 0 given to a particle of
+// processor 1: the repeat is found and named.
+TEST(parallel, initialCloudChecksDivideOverProcessors)
+{
+    const std::string particles =
+        "{ position (0.999 0.5 0.5); U (0 0 0); }\n"
+        "{ position (1.003 0.5 0.5); U (0 0 0); }\n"
+        "{ position (0.002 0.3 0.3); U (0 0 0); }\n"
+        "{ position (1.997 0.3 0.3); U (0 0 0); }\n"
+        "{ position (0.5 0.7 0.7); U (0 0 0); }\n"
+        "{ position (1.5 0.7 0.7); U (0 0 0); }";
+    auto files = withStillFluid
+    ({
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/emCloudProperties", {"dictionary",
+            cloudProperties
+            (
+                "ballistic", particles, "walls { type rebound; e 1; }",
+                "radius 0.005; density 1000; charge 0; gamma 0; species 1;"
+            )}}
+    });
+    testCase serial("overlapsSerial", files);
+    testCase parallel("overlapsRanks", files);
+    EXPECT_NE(runInCase(serial.dir(), "emParticleFoam"), 0);
+    EXPECT_NE(runParallel(parallel.dir(), 2), 0);
+    for (const testCase* c : {&serial, &parallel})
+    {
+        const std::string log = fileText(c->dir()/"log.test");
+        EXPECT_NE(log.find("2 overlapping pairs of initial particles"),
+            std::string::npos) << log;
+        EXPECT_NE(log.find("particles 0 and 1"), std::string::npos) << log;
+        EXPECT_NE(log.find("particles 2 and 3"), std::string::npos) << log;
+        EXPECT_EQ(log.find("particles 1 and 0"), std::string::npos) << log;
+        EXPECT_EQ(log.find("particles 3 and 2"), std::string::npos) << log;
+    }
+    EXPECT_NE(fileText(parallel.dir()/"log.test").find("nProcs : 2"),
+        std::string::npos);
+    for (const char* written : {"0.05", "processor0/0.05", "processor1/0.05"})
+    {
+        EXPECT_FALSE(Foam::isDir(parallel.dir()/written)) << written;
+    }
+
+    // A placed cloud with an id repeated across the processors
+    files["constant/emCloudProperties"] =
+    {
+        "dictionary",
+        "motion ballistic;\n"
+        "initialParticles { density 1000; charge 0; gamma 0; species 1; }\n"
+        "patchInteraction { walls { type rebound; e 1; } }\n"
+    };
+    files["system/emPlaceParticlesDict"] =
+    {
+        "dictionary",
+        "nParticles 60; seed 5; radius { type constant; value 0.005; }\n"
+        "velocity (0 0 0); periodic (true false false); output cloud;\n"
+    };
+    testCase placed("repeatedIdRanks", files);
+    ASSERT_EQ(runInCase(placed.dir(), "emPlaceParticles"), 0)
+        << fileText(placed.dir()/"log.test");
+    ASSERT_EQ(runInCase(placed.dir(), "decomposePar"), 0)
+        << fileText(placed.dir()/"log.test");
+    // The first id of each processor's list (ascii: N, then one per line)
+    const auto firstId = [](const std::string& text)
+    {
+        const std::size_t open = text.find("\n(\n");
+        return open == std::string::npos
+          ? std::string()
+          : text.substr(open + 3, text.find('\n', open + 3) - open - 3);
+    };
+    const Foam::fileName id0 =
+        placed.dir()/"processor0/0/lagrangian/emCloud/id";
+    const Foam::fileName id1 =
+        placed.dir()/"processor1/0/lagrangian/emCloud/id";
+    std::string text1 = fileText(id1);
+    const std::string a = firstId(fileText(id0));
+    const std::string b = firstId(text1);
+    ASSERT_FALSE(a.empty()) << fileText(id0);
+    ASSERT_FALSE(b.empty()) << text1;
+    ASSERT_NE(a, b);
+    text1.replace(text1.find("\n(\n" + b + "\n") + 3, b.size(), a);
+    {
+        std::ofstream os(id1.c_str());
+        os << text1;
+    }
+    EXPECT_NE(runInCase(placed.dir(), "mpirun --allow-run-as-root"
+        " --oversubscribe -np 2 emParticleFoam -parallel"), 0);
+    const std::string log = fileText(placed.dir()/"log.test");
+    EXPECT_NE(log.find("have id " + a + " in"), std::string::npos) << log;
+    EXPECT_NE(log.find("ids must be unique"), std::string::npos) << log;
+}

@@ -7,8 +7,10 @@
 #include "initialCloud.H"
 #include "initialOverlaps.H"
 #include "Time.H"
-#include "HashSet.H"
-#include "ListListOps.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -100,34 +102,70 @@ void Foam::checkInitialCloud
         ++i;
     }
 
-    // Ids unique over all processors (trajectories and messages use them)
-    labelList ids(cloud.size());
-    i = 0;
-    for (const emParticle& p : cloud)
-    {
-        ids[i++] = p.id();
-    }
-    labelList all(ids);
+    // Ids unique over all processors (trajectories and messages use them).
+    // Each id goes to processor (id mod nProcs), which sorts what it gets:
+    // a repeat is then next to itself. O(N/P) per processor, no list of
+    // all ids anywhere
+    const label nProcs = Pstream::nProcs();
+    labelList mine;
     if (Pstream::parRun())
     {
-        List<labelList> parts(Pstream::nProcs());
-        parts[Pstream::myProcNo()] = ids;
-        Pstream::gatherList(parts);
-        Pstream::scatterList(parts);
-        all = ListListOps::combine<labelList>(parts, accessOp<labelList>());
-    }
-    labelHashSet seen(2*all.size());
-    for (const label id : all)
-    {
-        if (!seen.insert(id))
+        List<DynamicList<label>> toProc(nProcs);
+        for (const emParticle& p : cloud)
         {
-            FatalErrorInFunction
-                << "Two particles of the initial cloud have id " << id
-                << " in "
-                << (cloud.db().time().timePath()/cloud::prefix/cloud.name()
-                   /"id")
-                << ": ids must be unique" << exit(FatalError);
+            const label q = ((p.id() % nProcs) + nProcs) % nProcs;
+            toProc[q].append(p.id());
         }
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        forAll(toProc, q)
+        {
+            if (q != Pstream::myProcNo() && toProc[q].size())
+            {
+                UOPstream os(q, bufs);
+                os << toProc[q];
+            }
+        }
+        labelList bytes;
+        bufs.finishedSends(bytes);
+        DynamicList<label> got(toProc[Pstream::myProcNo()]);
+        forAll(bytes, q)
+        {
+            if (q != Pstream::myProcNo() && bytes[q])
+            {
+                UIPstream is(q, bufs);
+                const labelList theirs(is);
+                got.append(theirs);
+            }
+        }
+        mine.transfer(got);
+    }
+    else
+    {
+        mine.setSize(cloud.size());
+        i = 0;
+        for (const emParticle& p : cloud)
+        {
+            mine[i++] = p.id();
+        }
+    }
+    std::sort(mine.begin(), mine.end());
+    label repeated = labelMax;
+    for (label k = 1; k < mine.size() && repeated == labelMax; ++k)
+    {
+        if (mine[k] == mine[k - 1])
+        {
+            repeated = mine[k];
+        }
+    }
+    reduce(repeated, minOp<label>());
+    if (repeated != labelMax)
+    {
+        FatalErrorInFunction
+            << "Two particles of the initial cloud have id " << repeated
+            << " in "
+            << (cloud.db().time().timePath()/cloud::prefix/cloud.name()
+               /"id")
+            << ": ids must be unique" << exit(FatalError);
     }
 
     checkInitialOverlaps

@@ -5,10 +5,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "initialOverlaps.H"
-#include "gatherAll.H"
+#include "pairHalo.H"
 #include "volMesh.H"
 #include "eigenVector.H"
 #include "neighbourSearch.H"
+#include <sstream>
 
 void Foam::checkInitialOverlaps
 (
@@ -18,29 +19,31 @@ void Foam::checkInitialOverlaps
     const fileName& source
 )
 {
-    List<vector> centres(cloud.size());
-    scalarList radii(cloud.size());
-    labelList ids(cloud.size());
-    label n = 0;
+    // This processor's particles first, then (in parallel) the halo: the
+    // others' particles within 2 Rmax of its own (pairHalo.H). Memory and
+    // work O(N/P + halo) per processor; no processor gathers the cloud
+    std::vector<Eigen::Vector3d> x;
+    std::vector<scalar> R;
+    std::vector<label> id;
+    x.reserve(cloud.size());
+    R.reserve(cloud.size());
+    id.reserve(cloud.size());
+    scalar Rmax = 0;
     for (const emParticle& p : cloud)
     {
-        centres[n] = p.r();
-        radii[n] = p.R();
-        ids[n] = p.id();
-        ++n;
+        x.push_back(toEigen(p.r()));
+        R.push_back(p.R());
+        id.push_back(p.id());
+        Rmax = max(Rmax, p.R());
     }
-    const List<vector> x(masterGather(centres));
-    const scalarList R(masterGather(radii));
-    const labelList id(masterGather(ids));
+    reduce(Rmax, maxOp<scalar>());
+    const label nOwn = label(x.size());
+    const scalar range = max(2*Rmax, SMALL);
 
     // Periodic images only when the mesh fills its bounding box
     const boundBox& bb = mesh.bounds();
     const bool boxMesh =
         mag(gSum(mesh.V()) - bb.volume()) <= 1e-9*bb.volume();
-    if (!Pstream::master())
-    {
-        return;
-    }
     const emp::Box box
     (
         toEigen(bb.min()),
@@ -51,18 +54,50 @@ void Foam::checkInitialOverlaps
             boxMesh && periodic.z()
         }
     );
-    std::vector<Eigen::Vector3d> xe(x.size());
-    scalar Rmax = 0;
-    forAll(x, i)
+    if (Pstream::parRun())
     {
-        xe[i] = toEigen(x[i]);
-        Rmax = max(Rmax, R[i]);
+        pairHalo halo(box, range, boundBox(mesh.points(), false));
+        halo.build(x, nOwn);
+        std::vector<double> received;
+        halo.send
+        (
+            5,
+            [&](const label i, double* p)
+            {
+                p[0] = double(id[i]);
+                p[1] = R[i];
+                for (int c = 0; c < 3; ++c)
+                {
+                    p[2 + c] = x[i][c];
+                }
+            },
+            received
+        );
+        for (std::size_t k = 0; k < received.size(); k += 5)
+        {
+            id.push_back(label(received[k]));
+            R.push_back(received[k + 1]);
+            x.emplace_back(received[k + 2], received[k + 3], received[k + 4]);
+        }
     }
 
+    // A pair of an own and a halo particle is found on both processors:
+    // counted on the one whose particle has the smaller id
     label nOverlaps = 0;
     OStringStream pairs;
     auto visit = [&](const int i, const int j, const Eigen::Vector3d& rij)
     {
+        const bool ownI = i < nOwn;
+        const bool ownJ = j < nOwn;
+        if
+        (
+            (!ownI && !ownJ)
+         || (!ownJ && id[j] < id[i])
+         || (!ownI && id[i] < id[j])
+        )
+        {
+            return;
+        }
         const scalar d = rij.norm();
         if (d < R[i] + R[j] && nOverlaps++ < 10)
         {
@@ -71,15 +106,16 @@ void Foam::checkInitialOverlaps
                 << nl;
         }
     };
-    const scalar range = max(2*Rmax, SMALL);
     bool searched = false;
     if (x.size() > 1000)
     {
         try
         {
+            std::vector<char> own(x.size(), 0);
+            std::fill(own.begin(), own.begin() + nOwn, 1);
             emp::NeighbourSearch search(box, range, 0);
-            search.build(xe);
-            search.forEachPair(xe, visit);
+            search.build(x, own);
+            search.forEachPair(x, visit);
             searched = true;
         }
         catch (const std::invalid_argument&)
@@ -89,14 +125,33 @@ void Foam::checkInitialOverlaps
     }
     if (!searched)
     {
-        emp::forEachPairDirect(box, range, xe, visit);
+        emp::forEachPairDirect(box, range, x, visit);
     }
 
-    if (nOverlaps)
+    // The count over all processors, and the first processors' pairs (up
+    // to ten in all) in the message every processor stops with
+    const label total = returnReduce(nOverlaps, sumOp<label>());
+    if (total)
     {
+        List<string> parts(Pstream::nProcs());
+        parts[Pstream::myProcNo()] = nOverlaps ? pairs.str() : string();
+        Pstream::gatherList(parts);
+        Pstream::scatterList(parts);
+        string listed;
+        label nListed = 0;
+        for (const string& part : parts)
+        {
+            std::istringstream is(part);
+            std::string line;
+            while (nListed < 10 && std::getline(is, line))
+            {
+                listed += line + '\n';
+                ++nListed;
+            }
+        }
         FatalErrorInFunction
-            << nOverlaps << " overlapping pairs of initial particles in "
-            << source << nl << pairs.str() << exit(FatalError);
+            << total << " overlapping pairs of initial particles in "
+            << source << nl << listed.c_str() << exit(FatalError);
     }
 }
 

@@ -6,9 +6,14 @@
 Description
     The check that no two initial particles overlap (|r_j - r_i| < R_i +
     R_j), by minimum image across the periodic (cyclic, reinsert)
-    directions when the mesh fills its bounding box; over the particles
-    gathered on the master, with the bin-list search of
-    kernels/neighbourSearch.H for more than 1000 particles.
+    directions when the mesh fills its bounding box. Each processor
+    checks the pairs of its own particles, against its own and against
+    the others' within 2 Rmax of them (the halo of pairHalo.H, periodic
+    images included): memory and work O(N/P + halo), no processor
+    gathers the cloud. A pair across processors is counted on the
+    processor of its particle with the smaller id. The bin-list search of
+    kernels/neighbourSearch.H for more than 1000 particles (own and
+    halo), else the direct sum.
 
 SourceFiles
     initialOverlaps.C
