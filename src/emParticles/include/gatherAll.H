@@ -7,8 +7,8 @@ Description
     The one helper for collecting per-particle lists across processors:
     every processor's list concatenated in processor order, on every
     processor (allGather) or on the master only (masterGather). In a serial
-    run both return the list itself. Used by the pair exchange, the
-    parallel re-insertion, the initial-overlap check and the trajectories.
+    run both return the list itself. Used by the pair halo (domain boxes),
+    the parallel re-insertion and the trajectories.
 
 Usage
     \verbatim
