@@ -25,34 +25,10 @@ TEST(cellLocator, findsTheCellOfFindCell)
     testCase tc
     (
         "cellLocator",
-        {{"system/blockMeshDict", {"dictionary",
-            "scale 1;\n"
-            "vertices ((0 0 0) (2 0 0) (2.4 1 0) (0.3 1 0)"
-            " (0 0 1) (2 0 1.2) (2.4 1 1) (0.3 1 1));\n"
-            "blocks (hex (0 1 2 3 4 5 6 7) (12 7 5)"
-            " edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1));\n"
-            "boundary (\n"
-            " left { type patch; faces ((0 4 7 3)); }\n"
-            " right { type patch; faces ((1 2 6 5)); }\n"
-            " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
-            " (4 5 6 7)); }\n"
-            ");\n"}}}
+        {{"system/blockMeshDict", {"dictionary", gradedShearedBlockMesh}}}
     );
-    const Foam::fileName dir(tc.dir());
-    Foam::Time runTime
-    (
-        Foam::Time::controlDictName, dir.path(), Foam::fileName(dir.name())
-    );
-    const Foam::polyMesh mesh
-    (
-        Foam::IOobject
-        (
-            Foam::polyMesh::defaultRegion,
-            runTime.timeName(),
-            runTime,
-            Foam::IOobject::MUST_READ
-        )
-    );
+    const meshCase m(tc.dir());
+    const Foam::polyMesh& mesh = m.mesh;
     const Foam::cellLocator cells(mesh);
 
     std::mt19937 rng(7);

@@ -77,16 +77,7 @@ std::set<Foam::label> scanImages
 // many cells as the same sphere moved by whole cells into the middle.
 TEST(coupledCells, cellsAcrossCyclicPatchesEqualImageScan)
 {
-    testCase tc
-    (
-        "cellsAcrossCyclics",
-        {
-            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
-                "(0 0 0)")},
-            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")}
-        }
-    );
+    testCase tc("cellsAcrossCyclics", periodicBoxFiles());
     foamCase c(tc.dir());
     const Foam::vector L(2, 1, 1);
     Foam::DynamicList<Foam::label> cells;
@@ -171,16 +162,7 @@ TEST(coupledCells, aWalkIsSkippedOnlyWhereItFindsNothing)
         return found.size() > 1 ? 1 : 0;
     };
 
-    testCase box
-    (
-        "cellsSkipWalkBox",
-        {
-            {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-            {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
-                "(0 0 0)")},
-            {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")}
-        }
-    );
+    testCase box("cellsSkipWalkBox", periodicBoxFiles());
     foamCase c(box.dir());
     int several = 0;
     for (int k = 0; k < 3000; ++k)
@@ -193,34 +175,10 @@ TEST(coupledCells, aWalkIsSkippedOnlyWhereItFindsNothing)
     testCase sheared
     (
         "cellsSkipWalkSheared",
-        {{"system/blockMeshDict", {"dictionary",
-            "scale 1;\n"
-            "vertices ((0 0 0) (2 0 0) (2.4 1 0) (0.3 1 0)"
-            " (0 0 1) (2 0 1) (2.4 1 1) (0.3 1 1));\n"
-            "blocks (hex (0 1 2 3 4 5 6 7) (12 7 5)"
-            " edgeGrading (2 2 2 2  3 3 3 3  1 1 1 1));\n"
-            "boundary (\n"
-            " left { type patch; faces ((0 4 7 3)); }\n"
-            " right { type patch; faces ((1 2 6 5)); }\n"
-            " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
-            " (4 5 6 7)); }\n"
-            ");\n"}}}
+        {{"system/blockMeshDict", {"dictionary", gradedShearedBlockMesh}}}
     );
-    const Foam::fileName dir(sheared.dir());
-    Foam::Time runTime
-    (
-        Foam::Time::controlDictName, dir.path(), Foam::fileName(dir.name())
-    );
-    const Foam::fvMesh mesh
-    (
-        Foam::IOobject
-        (
-            Foam::fvMesh::defaultRegion,
-            runTime.timeName(),
-            runTime,
-            Foam::IOobject::MUST_READ
-        )
-    );
+    const meshCase m(sheared.dir());
+    const Foam::fvMesh& mesh = m.mesh;
     several = 0;
     Foam::particleCellSearch::debug = 1;
     EXPECT_NO_THROW

@@ -95,30 +95,6 @@ const char* patches =
     "left { type reinsert; neighbourPatch right; }\n"
     "right { type reinsert; neighbourPatch left; }";
 
-//- A time of Time and mesh only (no fluid)
-struct meshCase
-{
-    Foam::Time runTime;
-    Foam::polyMesh mesh;
-
-    explicit meshCase(const Foam::fileName& dir)
-    :
-        runTime
-        (
-            Foam::Time::controlDictName, dir.path(),
-            Foam::fileName(dir.name())
-        ),
-        mesh
-        (
-            Foam::IOobject
-            (
-                Foam::polyMesh::defaultRegion, runTime.timeName(), runTime,
-                Foam::IOobject::MUST_READ
-            )
-        )
-    {}
-};
-
 //- Does OpenFOAM's tracking from the centre of celli to x stay in celli?
 bool trackedInside(const Foam::polyMesh& mesh, const Foam::label celli,
     const Foam::point& x)

@@ -173,7 +173,7 @@ emptest::testCase::testCase
 }
 
 
-emptest::foamCase::foamCase(const Foam::fileName& dir)
+emptest::meshCase::meshCase(const Foam::fileName& dir)
 :
     runTime(Foam::Time::controlDictName, dir.path(), Foam::fileName(dir.name())),
     mesh
@@ -185,7 +185,13 @@ emptest::foamCase::foamCase(const Foam::fileName& dir)
             runTime,
             Foam::IOobject::MUST_READ
         )
-    ),
+    )
+{}
+
+
+emptest::foamCase::foamCase(const Foam::fileName& dir)
+:
+    meshCase(dir),
     fluid(mesh)
 {}
 
@@ -251,6 +257,33 @@ emptest::withStillFluid
     const auto still = stillFluidFiles("1e-2");
     files.insert(still.begin(), still.end());
     return files;
+}
+
+
+const char* emptest::gradedShearedBlockMesh =
+    "scale 1;\n"
+    "vertices ((0 0 0) (2 0 0) (2.4 1 0) (0.3 1 0)"
+    " (0 0 1) (2 0 1.2) (2.4 1 1) (0.3 1 1));\n"
+    "blocks (hex (0 1 2 3 4 5 6 7) (12 7 5)"
+    " edgeGrading (2 0.5 0.5 2  3 0.3 0.3 3  1 1 1 1));\n"
+    "boundary (\n"
+    " left { type patch; faces ((0 4 7 3)); }\n"
+    " right { type patch; faces ((1 2 6 5)); }\n"
+    " walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
+    " (4 5 6 7)); }\n"
+    ");\n";
+
+
+std::map<std::string, std::pair<std::string, std::string>>
+emptest::periodicBoxFiles()
+{
+    return
+    {
+        {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+        {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+            "(0 0 0)")},
+        {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")}
+    };
 }
 
 

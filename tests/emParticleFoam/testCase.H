@@ -93,10 +93,20 @@ public:
 
 
 //- Time, mesh and fluid of a case, as the solver creates them
-struct foamCase
+//- The time and the mesh of a case (no fluid: any patches)
+struct meshCase
 {
     Foam::Time runTime;
     Foam::fvMesh mesh;
+
+    explicit meshCase(const Foam::fileName& dir);
+};
+
+
+struct foamCase
+:
+    meshCase
+{
     Foam::incompressibleFluid fluid;
 
     explicit foamCase(const Foam::fileName& dir);
@@ -150,6 +160,16 @@ std::map<std::string, std::pair<std::string, std::string>> withStillFluid
 //- A blockMeshDict body: the test case's box with cyclic pairs on all
 //  three axes (left/right, front/back, bottom/top)
 extern const char* periodicBlockMesh;
+
+//- The files of the fully periodic box: its blockMeshDict, 0/U and 0/p
+std::map<std::string, std::pair<std::string, std::string>>
+periodicBoxFiles();
+
+//- A blockMeshDict body: a graded, sheared block (hexahedra with
+//  non-parallel faces, cells of different sizes), 12 x 7 x 5 cells over
+//  x in [0, 2.4], y and z in [0, 1] (z to 1.2 at x = 2), plain patches
+//  left and right, walls around
+extern const char* gradedShearedBlockMesh;
 
 //- A field file {class, body} for the fully periodic box: uniform value,
 //  every patch cyclic
