@@ -49,15 +49,20 @@ Foam::Time& checkedDeltaT(Foam::Time& runTime)
 
 Foam::scalar Foam::coupledSolver::iterate()
 {
-    // 1. the fluid, with the particle force of iterate K-1
-    std::pair<scalar, scalar> fc;
+    // 1. the fluid, with the particle force of iterate K-1; its change
+    // only where the staggered iteration reads w (sequential coupling
+    // takes one iterate)
+    std::pair<scalar, scalar> fc(0, 0);
     {
         const scopedTimer timer(fluidTime_);
         if (fluid_.solveIterate())
         {
             ++nFluidSolves_;
         }
-        fc = fluid_.iterateChange();
+        if (staggered_.enabled)
+        {
+            fc = fluid_.iterateChange();
+        }
     }
 
     // 2. the particles, with the fluid of iterate K
