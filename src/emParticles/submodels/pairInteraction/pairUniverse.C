@@ -294,9 +294,8 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
     // few entries after the previous one matched (two reads, not a binary
     // search of about 16 scattered ones); else it is found by id
     const std::vector<long>& slotIds = *ids_;
-    std::vector<int> hints;
-    hints.swap(hints_);
-    hints.assign(ownSlot_.begin(), ownSlot_.end());
+    hints_.swap(ownSlot_);
+    const std::vector<int>& hints = hints_;
     std::size_t next = 0;
     ownSlot_.resize(ids.size());
     bool fits = true;
@@ -328,7 +327,6 @@ bool Foam::pairUniverse::assign(const std::vector<long>& ids)
             owner_[k] = me;
         }
     }
-    hints_.swap(hints);
     return fits;
 }
 

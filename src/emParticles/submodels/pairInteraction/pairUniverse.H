@@ -110,7 +110,7 @@ private:
         //- Slot of each own particle, in cloud order
         std::vector<int> ownSlot_;
 
-        //- Work list of assign (the previous ownSlot_; kept, so that a
+        //- The previous ownSlot_, assign's hints (swapped with it: a
         //  step allocates nothing)
         std::vector<int> hints_;
 
