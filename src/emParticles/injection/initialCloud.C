@@ -7,10 +7,7 @@
 #include "initialCloud.H"
 #include "initialOverlaps.H"
 #include "Time.H"
-#include "PstreamBuffers.H"
-#include "UIPstream.H"
-#include "UOPstream.H"
-#include <algorithm>
+#include "sharedId.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -102,63 +99,15 @@ void Foam::checkInitialCloud
         ++i;
     }
 
-    // Ids unique over all processors (trajectories and messages use them).
-    // Each id goes to processor (id mod nProcs), which sorts what it gets:
-    // a repeat is then next to itself. O(N/P) per processor, no list of
-    // all ids anywhere
-    const label nProcs = Pstream::nProcs();
-    labelList mine;
-    if (Pstream::parRun())
+    // Ids unique over all processors (trajectories and messages use them)
+    std::vector<label> ids;
+    ids.reserve(cloud.size());
+    for (const emParticle& p : cloud)
     {
-        List<DynamicList<label>> toProc(nProcs);
-        for (const emParticle& p : cloud)
-        {
-            const label q = ((p.id() % nProcs) + nProcs) % nProcs;
-            toProc[q].append(p.id());
-        }
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        forAll(toProc, q)
-        {
-            if (q != Pstream::myProcNo() && toProc[q].size())
-            {
-                UOPstream os(q, bufs);
-                os << toProc[q];
-            }
-        }
-        labelList bytes;
-        bufs.finishedSends(bytes);
-        DynamicList<label> got(toProc[Pstream::myProcNo()]);
-        forAll(bytes, q)
-        {
-            if (q != Pstream::myProcNo() && bytes[q])
-            {
-                UIPstream is(q, bufs);
-                const labelList theirs(is);
-                got.append(theirs);
-            }
-        }
-        mine.transfer(got);
+        ids.push_back(p.id());
     }
-    else
-    {
-        mine.setSize(cloud.size());
-        i = 0;
-        for (const emParticle& p : cloud)
-        {
-            mine[i++] = p.id();
-        }
-    }
-    std::sort(mine.begin(), mine.end());
-    label repeated = labelMax;
-    for (label k = 1; k < mine.size() && repeated == labelMax; ++k)
-    {
-        if (mine[k] == mine[k - 1])
-        {
-            repeated = mine[k];
-        }
-    }
-    reduce(repeated, minOp<label>());
-    if (repeated != labelMax)
+    label repeated = -1;
+    if (sharedId(ids, repeated))
     {
         FatalErrorInFunction
             << "Two particles of the initial cloud have id " << repeated

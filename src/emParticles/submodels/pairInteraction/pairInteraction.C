@@ -9,6 +9,7 @@
 #include "eigenVector.H"
 #include "checkedRead.H"
 #include "scopedTimer.H"
+#include "sharedId.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
@@ -398,43 +399,8 @@ void Foam::pairInteraction::checkUniqueIds
     const word& cloudName
 ) const
 {
-    // Each id to the processor id % nProcs, which looks for it twice
-    const label nProcs = Pstream::nProcs();
-    List<DynamicList<label>> to(nProcs);
-    for (const long id : ownIds)
-    {
-        to[label(std::abs(id) % nProcs)].append(label(id));
-    }
-    std::vector<label> ids(to[Pstream::myProcNo()].begin(),
-        to[Pstream::myProcNo()].end());
-    if (Pstream::parRun())
-    {
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        forAll(to, q)
-        {
-            if (q != Pstream::myProcNo() && to[q].size())
-            {
-                UOPstream os(q, bufs);
-                os << to[q];
-            }
-        }
-        labelList bytes;
-        bufs.finishedSends(bytes);
-        forAll(bytes, q)
-        {
-            if (q != Pstream::myProcNo() && bytes[q])
-            {
-                UIPstream is(q, bufs);
-                const labelList theirs(is);
-                ids.insert(ids.end(), theirs.begin(), theirs.end());
-            }
-        }
-    }
-    std::sort(ids.begin(), ids.end());
-    const auto twice = std::adjacent_find(ids.begin(), ids.end());
-    label shared = twice != ids.end() ? *twice : -1;
-    reduce(shared, maxOp<label>());
-    if (shared >= 0)
+    label shared = -1;
+    if (sharedId(ownIds, shared))
     {
         FatalErrorInFunction
             << "Two particles of cloud " << cloudName
