@@ -279,16 +279,11 @@ TEST(lazyTracking, inCellTestAgreesWithTracking)
 }
 
 
-// The box cells' test (six plane coordinates) gives the clearance of the
-// face-plane walk: on a graded box mesh (cells 0.05-0.4 long, coordinates
-// not exact in binary), for 4000 points in and around random cells, the
-// clearance equals min over the cell's faces of the distance behind the
-// face plane, less the margin, to 1e-12 m, and both refuse the same
-// points (away from the margin by 1e-12); a parallelepiped mesh (planar,
-// convex, not axis-aligned) has no box cells
-TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
+//- A box mesh graded in every direction (cells 0.05-0.4 long, coordinates
+//  not exact in binary)
+testCase gradedBox()
 {
-    testCase tc
+    return testCase
     (
         "gradedBox",
         {{"system/blockMeshDict", {"dictionary",
@@ -299,6 +294,19 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
             "boundary ();\n"
             "defaultPatch { name walls; type wall; }\n"}}}
     );
+}
+
+
+// The box cells' test (six plane coordinates) gives the clearance of the
+// face-plane walk: on a graded box mesh (cells 0.05-0.4 long, coordinates
+// not exact in binary), for 4000 points in and around random cells, the
+// clearance equals min over the cell's faces of the distance behind the
+// face plane, less the margin, to 1e-12 m, and both refuse the same
+// points (away from the margin by 1e-12); a parallelepiped mesh (planar,
+// convex, not axis-aligned) has no box cells
+TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
+{
+    const testCase tc(gradedBox());
     meshCase m(tc.dir());
     const Foam::polyMesh& mesh = m.mesh;
     const Foam::convexCells cells(mesh);
@@ -383,6 +391,84 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
     Foam::scalar axes[3] = {7, 7, 7};
     EXPECT_FALSE(skewed.boxClearances(0, p.mesh.cellCentres()[0], axes));
     EXPECT_EQ(axes[0], 7) << "set for a cell that is not a box";
+}
+
+
+// The catch-up's tet without tracking (convexCells::boxTet): for 4000
+// points inside random cells of the graded box mesh, the tet chosen is one
+// of OpenFOAM's decomposition of the cell (a face of the cell, a triangle
+// of its fan) and holds the point: its barycentric coordinates there are
+// all at least -1e-12. Every face direction and both triangles of a face
+// are chosen, from the owner's side and the neighbour's; a cell that is
+// not a box is refused
+TEST(lazyTracking, boxTetHoldsThePoint)
+{
+    const testCase tc(gradedBox());
+    meshCase m(tc.dir());
+    const Foam::polyMesh& mesh = m.mesh;
+    const Foam::convexCells cells(mesh);
+    ASSERT_EQ(cells.nBoxes(), mesh.nCells());
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0.02, 0.98);
+    std::uniform_int_distribution<int> pick(0, mesh.nCells() - 1);
+    std::map<std::pair<int, int>, int> chosen;
+    int fromNeighbour = 0;
+    for (int k = 0; k < 4000; ++k)
+    {
+        const Foam::label celli = pick(gen);
+        const Foam::boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+        const Foam::point x
+        (
+            bb.min().x() + bb.span().x()*u(gen),
+            bb.min().y() + bb.span().y()*u(gen),
+            bb.min().z() + bb.span().z()*u(gen)
+        );
+        Foam::label facei = -1;
+        Foam::label tetPti = -1;
+        ASSERT_TRUE(cells.boxTet(celli, x, facei, tetPti));
+        ASSERT_GE(mesh.cells()[celli].find(facei), 0) << "cell " << celli;
+        ASSERT_GE(tetPti, 1);
+        ASSERT_LE(tetPti, mesh.faces()[facei].size() - 2);
+        const Foam::barycentric y =
+            Foam::tetIndices(celli, facei, tetPti).tet(mesh)
+           .pointToBarycentric(x);
+        EXPECT_GE(Foam::cmptMin(y), -1e-12)
+            << "cell " << celli << ": tet (" << facei << " " << tetPti
+            << ") gives " << y.a() << " " << y.b() << " " << y.c() << " "
+            << y.d();
+        const Foam::vector S = mesh.faceAreas()[facei];
+        const bool own = mesh.faceOwner()[facei] == celli;
+        const Foam::vector out = own ? S : -S;
+        int side = 0;
+        for (int d = 1; d < 3; ++d)
+        {
+            side = std::abs(out[d]) > std::abs(out[side]) ? d : side;
+        }
+        ++chosen[{2*side + (out[side] > 0), tetPti}];
+        fromNeighbour += !own;
+    }
+    EXPECT_EQ(chosen.size(), 12u) << "six directions, two triangles each";
+    EXPECT_GT(fromNeighbour, 1000) << "a weak test";
+
+    testCase sheared
+    (
+        "parallelepiped",
+        {{"system/blockMeshDict", {"dictionary", boxMesh
+            (
+                "(6 3 3)",
+                "(0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+                " (0.3 0 1) (2.3 0 1) (2.3 1 1) (0.3 1 1)"
+            )}}}
+    );
+    meshCase p(sheared.dir());
+    const Foam::convexCells skewed(p.mesh);
+    Foam::label facei = -7;
+    Foam::label tetPti = -7;
+    EXPECT_FALSE
+    (
+        skewed.boxTet(0, p.mesh.cellCentres()[0], facei, tetPti)
+    );
+    EXPECT_EQ(facei, -7) << "set for a cell that is not a box";
 }
 
 

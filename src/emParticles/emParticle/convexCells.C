@@ -77,15 +77,18 @@ Foam::convexCells::convexCells(const polyMesh& mesh)
 
     // The axis-aligned boxes among them, their planes in one flat list
     double planes[6];
+    label faces[6];
     forAll(cells_, celli)
     {
-        if (convex_[celli] && boxPlanes(celli, planes))
+        if (convex_[celli] && boxPlanes(celli, planes, faces))
         {
             if (boxes_.empty())
             {
                 boxes_.resize(6*std::size_t(cells_.size()), 0);
+                boxFaces_.resize(6*std::size_t(cells_.size()), -1);
             }
             std::copy(planes, planes + 6, boxes_.begin() + 6*celli);
+            std::copy(faces, faces + 6, boxFaces_.begin() + 6*celli);
             convex_[celli] = 2;
             ++nBoxes_;
         }
@@ -95,7 +98,12 @@ Foam::convexCells::convexCells(const polyMesh& mesh)
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-bool Foam::convexCells::boxPlanes(const label celli, double planes[6]) const
+bool Foam::convexCells::boxPlanes
+(
+    const label celli,
+    double planes[6],
+    label boxFaces[6]
+) const
 {
     const labelList& faces = cells_[celli];
     if (faces.size() != 6)
@@ -130,6 +138,7 @@ bool Foam::convexCells::boxPlanes(const label celli, double planes[6]) const
         }
         seen[k] = true;
         planes[k] = Cf[facei][along];
+        boxFaces[k] = facei;
     }
     return true;
 }
@@ -178,6 +187,62 @@ Foam::scalar Foam::convexCells::clearance
         nearest2 = min(nearest2, d*d/S2);
     }
     return sqrt(nearest2) - margin_;
+}
+
+
+bool Foam::convexCells::boxTet
+(
+    const label celli,
+    const vector& x,
+    label& facei,
+    label& tetPti
+) const
+{
+    if (convex_[celli] != 2)
+    {
+        return false;
+    }
+
+    // The face: the ray from the centre C leaves the box by the axis along
+    // which x is farthest from C relative to the half-width there
+    const double* b = boxes_.data() + 6*celli;
+    const point& C = mesh_.cellCentres()[celli];
+    const vector dx(x - C);
+    label k = 0;
+    scalar farthest = -1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar s = dx[d]/(b[3 + d] - b[d]);
+        if (mag(s) > farthest)
+        {
+            farthest = mag(s);
+            k = d + (s > 0 ? 3 : 0);
+        }
+    }
+    facei = boxFaces_[6*celli + k];
+
+    // The triangle: OpenFOAM's t-th (t = 1 .. n - 2) spans the face's
+    // points base, base + t, base + t + 1; the planes through C, the base
+    // point and each fan point divide the face's cone in turn, so the
+    // first t with x on the side of point base + t of the plane through
+    // base + t + 1 is x's
+    const face& f = mesh_.faces()[facei];
+    const pointField& points = mesh_.points();
+    const label n = f.size();
+    const label base = max(mesh_.tetBasePtIs()[facei], 0);
+    const vector db(points[f[base]] - C);
+    tetPti = n - 2;
+    for (label t = 1; t < n - 2; ++t)
+    {
+        const vector normal(db ^ (points[f[(base + t + 1) % n]] - C));
+        const scalar side = (points[f[(base + t) % n]] - C) & normal;
+        if (side*(dx & normal) >= 0)
+        {
+            tetPti = t;
+            break;
+        }
+    }
+    return true;
 }
 
 

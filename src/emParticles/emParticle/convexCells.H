@@ -30,6 +30,10 @@ Description
     axis-aligned one by at most 1e-12 of the cell's size, far inside the
     margin.
 
+    A box cell also keeps its six faces in the planes' order (24 B per
+    cell), from which boxTet() finds the tet of OpenFOAM's decomposition
+    that holds a point without tracking to it (doc/numerics.md Sec. 10).
+
 SourceFiles
     convexCells.C
 
@@ -61,6 +65,10 @@ class convexCells
         //  along -x, -y, -z, then +x, +y, +z (box cells only)
         std::vector<double> boxes_;
 
+        //- Per cell (when any cell is a box): its faces in the order of
+        //  the planes (box cells only)
+        std::vector<label> boxFaces_;
+
         //- Lengths of the decision and of the in-cell test [m]
         scalar tolerance_;
         scalar margin_;
@@ -72,8 +80,14 @@ class convexCells
 
     // Private Member Functions
 
-        //- The face planes of celli if it is an axis-aligned box
-        bool boxPlanes(const label celli, double planes[6]) const;
+        //- The face planes of celli if it is an axis-aligned box, and
+        //  the faces in their order
+        bool boxPlanes
+        (
+            const label celli,
+            double planes[6],
+            label boxFaces[6]
+        ) const;
 
 
 public:
@@ -155,6 +169,35 @@ public:
                 c[d] = min(x[d] - b[d], b[3 + d] - x[d]) - margin_;
             }
             return true;
+        }
+
+        //- For an axis-aligned box cell: the tet of OpenFOAM's
+        //  decomposition (tetIndices: the face, the triangle of the face's
+        //  fan about its base point) that holds x, a point inside the
+        //  cell. The face is the one the ray from the cell centre through
+        //  x leaves by, the triangle the one that ray passes. Near the
+        //  boundary of two tets either may be chosen (tracking from inside
+        //  the one to x then crosses into the other); false (nothing set)
+        //  for any other cell
+        bool boxTet
+        (
+            const label celli,
+            const vector& x,
+            label& facei,
+            label& tetPti
+        ) const;
+
+        //- Ask the memory for what boxClearances(celli) reads (a move
+        //  test a few particles ahead: the list is in cell order, but the
+        //  cells that a step tests are sparse, each a cache miss)
+        void prefetch(const label celli) const
+        {
+            if (!boxes_.empty())
+            {
+                const double* b = boxes_.data() + 6*celli;
+                __builtin_prefetch(b);
+                __builtin_prefetch(b + 5);
+            }
         }
 
         //- Is x at least margin behind every face of celli, celli planar

@@ -20,11 +20,25 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::emParticle::catchUp()
+void Foam::emParticle::catchUp(const convexCells* cells)
 {
     if (state_ != trackState::lagging)
     {
         return;
+    }
+    // In a box cell the tet that holds r_ is found without tracking: the
+    // lagging barycentric coordinates, a point of any tet, are read in
+    // that tet and tracked to r_ inside it. Else the track runs from the
+    // lagging point across the tets between, each change of tet a walk
+    // over the cell's faces (the move from where the particle entered the
+    // cell to where it leaves it: a third of the drag step's tracking)
+    label facei = -1;
+    label tetPti = -1;
+    if (cells && cells->boxTet(cell(), r_, facei, tetPti))
+    {
+        tetFace() = facei;
+        tetPt() = tetPti;
+        face() = -1;
     }
     // r_ is at least the margin behind every face of the cell: the track
     // meets none (an internal face crossed by round-off would be crossed
@@ -41,9 +55,9 @@ void Foam::emParticle::catchUp()
 }
 
 
-void Foam::emParticle::settle()
+void Foam::emParticle::settle(const convexCells* cells)
 {
-    catchUp();
+    catchUp(cells);
     r_ = position();
     state_ = trackState::inSync;
     forgetClearance();
@@ -86,7 +100,7 @@ bool Foam::emParticle::move
         }
     }
     forgetClearance();
-    catchUp();
+    catchUp(td.fastCells);
 
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {

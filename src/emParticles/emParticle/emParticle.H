@@ -265,12 +265,14 @@ public:
         // Tracking
 
             //- Track the lagging barycentric state to r() (inside the
-            //  cell: no face is met); r() is unchanged
-            void catchUp();
+            //  cell: no face is met); r() is unchanged. With the lazy
+            //  cells, in a box cell from inside the tet that holds r()
+            //  (convexCells::boxTet)
+            void catchUp(const convexCells* cells = nullptr);
 
-            //- catchUp(), then r() = particle::position(): the state a
-            //  restart reads back from the written cloud
-            void settle();
+            //- catchUp(cells), then r() = particle::position(): the
+            //  state a restart reads back from the written cloud
+            void settle(const convexCells* cells = nullptr);
 
             //- Track over trackTime along trackTime*Ustep
             bool move

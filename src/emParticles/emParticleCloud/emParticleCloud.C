@@ -213,7 +213,7 @@ Foam::emParticleCloud::emParticleCloud
     motion_ = particleMotion::New
     (
         properties_,
-        {*this, fluid_, fields_, patchInteraction_, exchange_}
+        {*this, fluid_, fields_, patchInteraction_, exchange_, fastCells_.get()}
     );
     functions_.reset
     (
@@ -317,7 +317,7 @@ bool Foam::emParticleCloud::writeObject
     // continued alike, a restart equals the continuous run bit for bit
     for (emParticle& p : const_cast<emParticleCloud&>(*this))
     {
-        p.settle();
+        p.settle(fastCells_.get());
     }
     const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
     motion_->writeFields(*this);

@@ -8,6 +8,7 @@
 #include "particleMotion.H"
 #include "processorPolyPatch.H"
 #include "PstreamBuffers.H"
+#include "convexCells.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -67,9 +68,21 @@ void Foam::moveParticles
         }
     };
 
+    // The cell data of the lazy test asked for a few particles ahead
+    constexpr label ahead = 8;
+    auto next = cloud.begin();
+    for (label k = 0; k < ahead && next != cloud.end(); ++k)
+    {
+        ++next;
+    }
     label i = 0;
     for (emParticle& p : cloud)
     {
+        if (td.fastCells && next != cloud.end())
+        {
+            td.fastCells->prefetch(next().cell());
+            ++next;
+        }
         if (motion)
         {
             motion->setTrackingVelocity(i, p);

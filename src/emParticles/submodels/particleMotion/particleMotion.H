@@ -60,6 +60,9 @@ public:
         externalFieldTable& fields;
         particlePatchInteraction& patches;
         particleFluidExchange& exchange;
+
+        //- The lazy tracking's cells (nullptr: tracking always)
+        const convexCells* fastCells;
     };
 
     //- Sums over the particles for the staggered iteration's error

@@ -843,7 +843,7 @@ void Foam::phiSchemeMotion::beginStep()
         particles_[i] = &p;
         if (trackIterates_)
         {
-            p.catchUp();
+            p.catchUp(cloud_.fastCells);
         }
         if (interpolated)
         {
