@@ -190,6 +190,86 @@ Foam::scalar Foam::convexCells::clearance
 }
 
 
+Foam::label Foam::convexCells::boxFace
+(
+    const label celli,
+    const vector& x
+) const
+{
+    // The ray from the centre C leaves the box by the axis along which x
+    // is farthest from C relative to the width there
+    const double* b = boxes_.data() + 6*celli;
+    const point& C = mesh_.cellCentres()[celli];
+    label k = 0;
+    scalar farthest = -1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar s = (x[d] - C[d])/(b[3 + d] - b[d]);
+        if (mag(s) > farthest)
+        {
+            farthest = mag(s);
+            k = d + (s > 0 ? 3 : 0);
+        }
+    }
+    return boxFaces_[6*celli + k];
+}
+
+
+void Foam::convexCells::prefetchTet
+(
+    const int stage,
+    const label celli,
+    const vector& x
+) const
+{
+    if (convex_[celli] != 2)
+    {
+        return;
+    }
+    if (stage == 0)
+    {
+        const double* b = boxes_.data() + 6*celli;
+        __builtin_prefetch(b);
+        __builtin_prefetch(b + 5);
+        __builtin_prefetch(boxFaces_.data() + 6*celli);
+        __builtin_prefetch(boxFaces_.data() + 6*celli + 5);
+        __builtin_prefetch(mesh_.cellCentres().cdata() + celli);
+        return;
+    }
+    const label facei = boxFace(celli, x);
+    const face& f = mesh_.faces()[facei];
+    if (stage == 1)
+    {
+        __builtin_prefetch(&f);
+        __builtin_prefetch(mesh_.tetBasePtIs().cdata() + facei);
+        __builtin_prefetch(mesh_.faceOwner().cdata() + facei);
+        if (facei < mesh_.nInternalFaces())
+        {
+            __builtin_prefetch(mesh_.faceNeighbour().cdata() + facei);
+        }
+    }
+    else if (stage == 2)
+    {
+        __builtin_prefetch(f.cdata());
+    }
+    else
+    {
+        const pointField& points = mesh_.points();
+        for (const label pointi : f)
+        {
+            __builtin_prefetch(points.cdata() + pointi);
+        }
+        if (facei < mesh_.nInternalFaces())
+        {
+            const label owner = mesh_.faceOwner()[facei];
+            const label other =
+                owner == celli ? mesh_.faceNeighbour()[facei] : owner;
+            __builtin_prefetch(mesh_.cellCentres().cdata() + other);
+        }
+    }
+}
+
+
 bool Foam::convexCells::boxTet
 (
     const label celli,
@@ -203,23 +283,9 @@ bool Foam::convexCells::boxTet
         return false;
     }
 
-    // The face: the ray from the centre C leaves the box by the axis along
-    // which x is farthest from C relative to the half-width there
-    const double* b = boxes_.data() + 6*celli;
+    facei = boxFace(celli, x);
     const point& C = mesh_.cellCentres()[celli];
     const vector dx(x - C);
-    label k = 0;
-    scalar farthest = -1;
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar s = dx[d]/(b[3 + d] - b[d]);
-        if (mag(s) > farthest)
-        {
-            farthest = mag(s);
-            k = d + (s > 0 ? 3 : 0);
-        }
-    }
-    facei = boxFaces_[6*celli + k];
 
     // The triangle: OpenFOAM's t-th (t = 1 .. n - 2) spans the face's
     // points base, base + t, base + t + 1; the planes through C, the base

@@ -80,6 +80,10 @@ class convexCells
 
     // Private Member Functions
 
+        //- The face of box cell celli by which the ray from its centre
+        //  through x leaves it
+        label boxFace(const label celli, const vector& x) const;
+
         //- The face planes of celli if it is an axis-aligned box, and
         //  the faces in their order
         bool boxPlanes
@@ -199,6 +203,19 @@ public:
                 __builtin_prefetch(b + 5);
             }
         }
+
+        //- Ask the memory, in stages a few particles apart, for what
+        //  boxTet(celli, x) and the track from that tet across its face
+        //  read: 0 the cell's planes, faces and centre; 1 the face's
+        //  point list, base point and cells; 2 its point labels; 3 its
+        //  points and the centre of the cell behind it. Each stage reads
+        //  what the one before asked for; nothing for a cell not a box
+        void prefetchTet
+        (
+            const int stage,
+            const label celli,
+            const vector& x
+        ) const;
 
         //- Is x at least margin behind every face of celli, celli planar
         //  and convex?

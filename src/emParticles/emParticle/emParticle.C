@@ -79,7 +79,12 @@ bool Foam::emParticle::move
         // again after a parallel transfer; moveParticles does not)
         return true;
     }
+    return moveInCell(td, trackTime) || trackMove(cloud, td, trackTime);
+}
 
+
+bool Foam::emParticle::moveInCell(trackingData& td, const scalar trackTime)
+{
     // Lazy tracking: an end inside a planar convex cell only moves r_.
     // The distance from a face plane changes by at most the move's
     // length (in a box cell: from the planes normal to an axis, by at
@@ -99,6 +104,19 @@ bool Foam::emParticle::move
             return true;
         }
     }
+    return false;
+}
+
+
+bool Foam::emParticle::trackMove
+(
+    Cloud<emParticle>& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    td.switchProcessor = false;
+    td.keepParticle = true;
     forgetClearance();
     catchUp(td.fastCells);
 

@@ -274,8 +274,24 @@ public:
             //  state a restart reads back from the written cloud
             void settle(const convexCells* cells = nullptr);
 
-            //- Track over trackTime along trackTime*Ustep
+            //- Track over trackTime along trackTime*Ustep: moveInCell(),
+            //  else trackMove(); false: the particle left the domain
             bool move
+            (
+                Cloud<emParticle>&,
+                trackingData&,
+                const scalar trackTime
+            );
+
+            //- The move if its end lies inside the particle's cell (lazy
+            //  tracking, the cells td.fastCells): r() moved, the step
+            //  fraction 1. False: nothing moved, trackMove() must track
+            bool moveInCell(trackingData&, const scalar trackTime);
+
+            //- The move tracked by OpenFOAM's tracking, from the
+            //  caught-up state (patch interactions, processor
+            //  boundaries); false: the particle left the domain
+            bool trackMove
             (
                 Cloud<emParticle>&,
                 trackingData&,

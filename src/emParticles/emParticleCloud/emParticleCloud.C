@@ -168,6 +168,7 @@ Foam::emParticleCloud::emParticleCloud
     motion_(),
     functions_(),
     fastCells_(),
+    moveSpace_(),
     nLazyMoves_(0),
     nCellTests_(0),
     movedDescents_(0),
@@ -186,6 +187,11 @@ Foam::emParticleCloud::emParticleCloud
     // particles, a cloud read from a time does not): built here, in the
     // set-up, not inside the first step (0.1-0.5 s at 1e5 cells)
     (void)mesh_.cells();
+
+    // ... and the faces' tet base points (the decomposition tracking and
+    // convexCells::boxTet use), about 0.02 s at 1.3e5 cells, in the set-up
+    // rather than at the first track
+    (void)mesh_.tetBasePtIs();
 
     if
     (
@@ -283,7 +289,7 @@ void Foam::emParticleCloud::endStep()
     // particles kept counted on the way (then the re-inserted ones')
     motion_->acceptStep();
     cellOrderCount order;
-    moveParticles(*this, td, dt, motion_.get(), order);
+    moveParticles(*this, td, dt, motion_.get(), order, moveSpace_);
     if (Pstream::parRun())
     {
         reinsertPending(*this, patchInteraction_, dt, order);

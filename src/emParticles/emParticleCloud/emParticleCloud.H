@@ -89,6 +89,7 @@ SourceFiles
 #include "cloudFunctionObject.H"
 #include "cloudStatistics.H"
 #include "convexCells.H"
+#include "moveParticles.H"
 
 namespace Foam
 {
@@ -133,6 +134,10 @@ private:
 
         //- tracking lazy: the cells where a move may skip tracking
         autoPtr<convexCells> fastCells_;
+
+        //- The lists each step's move fills (kept: no allocation per
+        //  step)
+        moveWorkspace moveSpace_;
 
         //- Moves that skipped tracking, since construction
         label nLazyMoves_;

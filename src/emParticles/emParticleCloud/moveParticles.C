@@ -18,7 +18,8 @@ void Foam::moveParticles
     emParticle::trackingData& td,
     const scalar trackTime,
     const particleMotion* motion,
-    cellOrderCount& order
+    cellOrderCount& order,
+    moveWorkspace& space
 )
 {
     const polyMesh& mesh = cloud.pMesh();
@@ -41,14 +42,19 @@ void Foam::moveParticles
     List<IDLList<emParticle>> leaving(neighbourProcs.size());
     List<DynamicList<label>> leavingPatch(neighbourProcs.size());
 
-    // A particle tracked: kept (counted), deleted, or put out to leave
-    auto track = [&](emParticle& p)
+    // A particle tracked: kept (true), deleted, or put out to leave
+    auto kept = [&](emParticle& p, const bool tracked)
     {
-        if (!p.move(cloud, td, trackTime))
+        if
+        (
+            !(tracked ? p.trackMove(cloud, td, trackTime)
+              : p.move(cloud, td, trackTime))
+        )
         {
             cloud.deleteParticle(p);
+            return false;
         }
-        else if (td.switchProcessor)
+        if (td.switchProcessor)
         {
             const label patchi = p.patch();
             const label k = neighbourIndex
@@ -61,14 +67,19 @@ void Foam::moveParticles
             p.prepareForParallelTransfer();
             leaving[k].append(cloud.remove(&p));
             leavingPatch[k].append(procPatchNeighbours[patchi]);
+            return false;
         }
-        else
-        {
-            order.add(p.cell());
-        }
+        return true;
     };
 
-    // The cell data of the lazy test asked for a few particles ahead
+    // First every move that stays inside its cell (lazy tracking), the
+    // cell data of the test asked for a few particles ahead
+    const convexCells* cells = td.fastCells;
+    const label n = cloud.size();
+    space.cells.setCapacity(max(space.cells.capacity(), n));
+    space.cells.clear();
+    space.tracked.clear();
+    space.trackedAt.clear();
     constexpr label ahead = 8;
     auto next = cloud.begin();
     for (label k = 0; k < ahead && next != cloud.end(); ++k)
@@ -78,9 +89,9 @@ void Foam::moveParticles
     label i = 0;
     for (emParticle& p : cloud)
     {
-        if (td.fastCells && next != cloud.end())
+        if (cells && next != cloud.end())
         {
-            td.fastCells->prefetch(next().cell());
+            cells->prefetch(next().cell());
             ++next;
         }
         if (motion)
@@ -89,7 +100,62 @@ void Foam::moveParticles
         }
         ++i;
         p.stepFraction() = 0;
-        track(p);
+        if (p.moveInCell(td, trackTime))
+        {
+            space.cells.append(p.cell());
+        }
+        else
+        {
+            space.trackedAt.append(space.cells.size());
+            space.cells.append(-1);
+            space.tracked.append(&p);
+        }
+    }
+
+    // Then the moves that leave their cell, in the list's order (the
+    // patch interactions and the processors meet them in the order a
+    // single pass would): each is a chain of dependent reads of the mesh
+    // (the cell, its face, the face's points, the cell behind it), so the
+    // particles a few ahead have theirs asked for in stages
+    const label nTracked = space.tracked.size();
+    constexpr label stageApart = 2;
+    constexpr int nStages = 4;
+    for (label j = 0; j < nTracked; ++j)
+    {
+        if (cells)
+        {
+            const label node = j + stageApart*(nStages + 1);
+            if (node < nTracked)
+            {
+                const char* q =
+                    reinterpret_cast<const char*>(space.tracked[node]);
+                for (std::size_t b = 0; b < sizeof(emParticle); b += 64)
+                {
+                    __builtin_prefetch(q + b);
+                }
+            }
+            for (int stage = 0; stage < nStages; ++stage)
+            {
+                const label k = j + stageApart*(nStages - stage);
+                if (k < nTracked)
+                {
+                    const emParticle& q = *space.tracked[k];
+                    cells->prefetchTet(stage, q.cell(), q.r());
+                }
+            }
+        }
+        emParticle& p = *space.tracked[j];
+        if (kept(p, true))
+        {
+            space.cells[space.trackedAt[j]] = p.cell();
+        }
+    }
+    for (const label celli : space.cells)
+    {
+        if (celli >= 0)
+        {
+            order.add(celli);
+        }
     }
     if (!parallel)
     {
@@ -153,7 +219,10 @@ void Foam::moveParticles
         }
         for (emParticle* p : arrived)
         {
-            track(*p);
+            if (kept(*p, false))
+            {
+                order.add(p->cell());
+            }
         }
     }
 }

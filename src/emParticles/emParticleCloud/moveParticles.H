@@ -19,14 +19,26 @@ Description
     list's links are followed from particle to particle), so here:
       - one pass sets each particle's tracking velocities (the motion's,
         by its list index at the step's start), zeroes its step fraction
-        and moves it;
+        and moves it if its move stays inside its cell (lazy tracking,
+        emParticle::moveInCell), the test's cell data asked for eight
+        particles ahead;
+      - a second pass tracks the others (about 2 % of a drag step's), in
+        the list's order. Each track is a chain of dependent reads of the
+        mesh: the cell's planes, faces and centre, the face's point list,
+        its labels, its points and the cell behind it. Here the
+        particles a few ahead have them asked for in stages
+        (convexCells::prefetchTet), two particles per stage: at 1e5
+        particles the drag step's particle phase took 0.75 of its time
+        with one pass and no stages;
       - after an exchange only the newcomers are tracked, then the next
         round's;
-      - the cell order of the particles kept is counted on the way
-        (cellOrder.H): newcomers join the list's end in the order they are
-        counted, so the count is the list's.
-    Particles are moved in the same order with the same operations as
-    Cloud::move moves them: the results are the same bit for bit.
+      - the cell order of the particles kept is counted (cellOrder.H)
+        from each particle's cell after the move, in the list's order:
+        newcomers join the list's end in the order they are counted, so
+        the count is the list's.
+    A particle's move does not depend on another's, and the tracked ones
+    meet the patches and processor boundaries in the list's order, as
+    Cloud::move's single pass: the results are the same bit for bit.
 
 SourceFiles
     moveParticles.C
@@ -45,6 +57,20 @@ namespace Foam
 
 class particleMotion;
 
+//- The lists a move fills, kept from step to step (allocated once the
+//  cloud's size is reached)
+struct moveWorkspace
+{
+    //- Per particle of the list at the move's start: its cell after the
+    //  move (the cell order's count), -1 when it left
+    DynamicList<label> cells;
+
+    //- The particles whose move leaves their cell, and their places in
+    //  the list
+    DynamicList<emParticle*> tracked;
+    DynamicList<label> trackedAt;
+};
+
 //- Move every particle of the cloud over trackTime and transfer across
 //  processors as Cloud::move does. With a motion, each particle's tracking
 //  velocities are its (particleMotion::setTrackingVelocity, by list index)
@@ -57,7 +83,8 @@ void moveParticles
     emParticle::trackingData& td,
     const scalar trackTime,
     const particleMotion* motion,
-    cellOrderCount& order
+    cellOrderCount& order,
+    moveWorkspace& space
 );
 
 } // End namespace Foam

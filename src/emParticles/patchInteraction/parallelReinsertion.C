@@ -121,7 +121,8 @@ void Foam::reinsertPending
         }
 
         emParticle::trackingData td(cloud, patches);
-        moveParticles(cloud, td, dt, nullptr, order);
+        moveWorkspace space;
+        moveParticles(cloud, td, dt, nullptr, order, space);
         for (emParticle& p : cloud)
         {
             const scalar left = remaining.lookup(p.id(), 1);
