@@ -410,6 +410,84 @@ TEST(pairHalo, binsDivideOverProcessors)
 }
 
 
+// The universe of a processor whose domain is two slabs: on a 20 x 10 x 10
+// mesh of the 2 x 1 x 1 box, processor 0 owns the cells below y = 0.2
+// and above y = 0.8 (a manual decomposition), processor 1 those between,
+// so processor 0's cells' box is the whole box. The 3000 particles of
+// binsDivideOverProcessors (rows at y = 0.05, 0.15, ..., 0.95, 1200 of
+// them processor 0's), contact only. The particles that may become
+// processor 0's before the next build (its anchors beyond its own) are
+// those within skin/2 of its box and with one of the 27 cover bins (0.1
+// wide: the mean cell) around theirs overlapped by one of its cells: at
+// the first build the rows at y = 0.25 and 0.75, 600 of processor 1's
+// 1800, not all of them. Over 200 steps (velocities up to 0.3) particles
+// cross between the slabs, and each universe (own, anchors and their
+// halo) stays below 2,500 slots (2,059 at the last build), where the box
+// alone made processor 0's all 3000 (checked: 3000 with the cover test
+// left out); the trajectories equal the serial run's
+TEST(pairHalo, universeOfASplitDomainIsItsPart)
+{
+    const double dt = 1e-3;
+    auto files = latticeFiles
+    (
+        "0.2", 0,
+        "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
+        " }\n",
+        jitteredLattice(30, 10, 10, 0.02),
+        "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
+    );
+    files["system/blockMeshDict"] =
+    {
+        "dictionary",
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (20 10 10) simpleGrading (1 1 1));\n"
+        "boundary\n(\n"
+        "    left { type cyclic; neighbourPatch right; faces ((0 4 7 3)); }\n"
+        "    right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }\n"
+        "    walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1)"
+        " (4 5 6 7)); }\n"
+        ");\n"
+    };
+    testCase serial("splitSerial", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    const auto a = trajectories(serial.dir(), dt);
+    ASSERT_GT(a.size(), 3000u*10u);
+
+    // blockMesh numbers the cells x fastest, then y
+    std::string owners = "2000\n(\n";
+    for (int k = 0; k < 2000; ++k)
+    {
+        const int iy = (k/20) % 10;
+        owners += (iy < 2 || iy > 7) ? "0\n" : "1\n";
+    }
+    owners += ")\n";
+    files["constant/cellDecomposition"] = {"labelList", owners};
+    files["system/decomposeParDict"] =
+    {
+        "dictionary",
+        "numberOfSubdomains 2; method manual;"
+        " manualCoeffs { dataFile \"cellDecomposition\"; }"
+    };
+    const auto ranks = runRanks("splitRanks", files, 2, a, dt);
+    const std::string& log = ranks.second;
+    const auto bins = neighbourBins(log);
+    std::cout << "    2 ranks, two slabs on one: at most " << bins.second
+        << " universe slots on a processor (3000 particles), trajectories"
+        << " differ by " << ranks.first << '\n';
+    EXPECT_LT(ranks.first, 1e-10);
+    EXPECT_GE(bins.second, 1800) << log;
+    EXPECT_LT(bins.second, 2500) << log;
+    const std::string changed = "own particles changed at ";
+    const std::size_t at = log.rfind(changed);
+    ASSERT_NE(at, std::string::npos) << log;
+    EXPECT_GT(std::stol(log.substr(at + changed.size())), 10)
+        << "few steps where particles changed processor: a weak test";
+}
+
+
 TEST(pairHalo, shearedMeshEqualsBox)
 {
     const double dt = 1e-3;

@@ -56,7 +56,7 @@ void Foam::checkInitialOverlaps
     );
     if (Pstream::parRun())
     {
-        pairHalo halo(box, range, boundBox(mesh.points(), false));
+        pairHalo halo(box, range, mesh);
         halo.build(x, nOwn);
         std::vector<double> received;
         halo.send

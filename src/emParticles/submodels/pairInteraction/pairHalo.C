@@ -11,10 +11,15 @@
 #include "UOPstream.H"
 #include <algorithm>
 #include <cmath>
+#include "eigenVector.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-std::array<long, 3> Foam::pairHalo::binOf(const Eigen::Vector3d& x) const
+std::array<long, 3> Foam::pairHalo::binOf
+(
+    const Eigen::Vector3d& x,
+    const std::array<long, 3>& nBins
+) const
 {
     const Eigen::Vector3d t = box_.local(x);
     std::array<long, 3> c;
@@ -22,7 +27,7 @@ std::array<long, 3> Foam::pairHalo::binOf(const Eigen::Vector3d& x) const
     {
         const double s =
             box_.periodic(dir) ? t[dir] - std::floor(t[dir]) : t[dir];
-        const double n = double(nBins_[dir]);
+        const double n = double(nBins[dir]);
         c[dir] = long(std::min(std::max(s*n, 0.0), n - 1));
     }
     return c;
@@ -32,14 +37,15 @@ std::array<long, 3> Foam::pairHalo::binOf(const Eigen::Vector3d& x) const
 bool Foam::pairHalo::touches
 (
     const std::array<long, 3>& c,
-    const std::vector<long>& sortedBins
+    const std::vector<long>& sortedBins,
+    const std::array<long, 3>& nBins
 ) const
 {
     long k[3][3];
     int nk[3];
     for (int dir = 0; dir < 3; ++dir)
     {
-        const long n = nBins_[dir];
+        const long n = nBins[dir];
         nk[dir] = 0;
         for (long offset = -1; offset <= 1; ++offset)
         {
@@ -60,7 +66,7 @@ bool Foam::pairHalo::touches
         {
             for (int x = 0; x < nk[0]; ++x)
             {
-                const long b = binIndex({k[0][x], k[1][y], k[2][z]});
+                const long b = binIndex({k[0][x], k[1][y], k[2][z]}, nBins);
                 if
                 (
                     std::binary_search(sortedBins.begin(), sortedBins.end(), b)
@@ -100,7 +106,7 @@ Foam::pairHalo::pairHalo
 (
     const emp::Box& box,
     const double cut,
-    const boundBox& domain
+    const polyMesh& mesh
 )
 :
     box_(box),
@@ -109,10 +115,13 @@ Foam::pairHalo::pairHalo
     send_(Pstream::nProcs()),
     haloProc_(),
     domains_(),
+    nCover_{{1, 1, 1}},
+    cover_(Pstream::nProcs()),
     nBuilds_(0),
     sizes_{0, 0, 0},
     anchorIntervals_()
 {
+    const boundBox domain(mesh.points(), false);
     scalarList mine(6);
     for (direction dir = 0; dir < 3; ++dir)
     {
@@ -127,6 +136,153 @@ Foam::pairHalo::pairHalo
         // make the test coarser)
         const double fit = std::floor(box.length()[dir]/cut);
         nBins_[dir] = long(std::min(std::max(fit, 1.0), 1048576.0));
+    }
+
+    // The cover grid: bins at least cut wide (a particle moving less than
+    // cut reaches a cell in one of the 27 bins around its own) and at
+    // least the mean cell wide (the bins a processor's cells overlap are
+    // then at most about as many as its cells)
+    const label nCells = returnReduce(mesh.nCells(), sumOp<label>());
+    const Eigen::Vector3d& L = box.length();
+    const double meanCell =
+        std::cbrt(L[0]*L[1]*L[2]/double(max(nCells, label(1))));
+    const double width = std::max(cut, meanCell);
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        const double fit = std::floor(L[dir]/width);
+        nCover_[dir] = long(std::min(std::max(fit, 1.0), 1048576.0));
+    }
+    shareCover(coverBins(mesh));
+}
+
+
+std::vector<long> Foam::pairHalo::coverBins(const polyMesh& mesh) const
+{
+    const pointField& points = mesh.points();
+    const faceList& faces = mesh.faces();
+    std::vector<long> bins;
+    bins.reserve(std::size_t(mesh.nCells()));
+    for (const cell& c : mesh.cells())
+    {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL);
+        Eigen::Vector3d hi = -lo;
+        for (const label facei : c)
+        {
+            for (const label pointi : faces[facei])
+            {
+                const Eigen::Vector3d y = toEigen(points[pointi]);
+                lo = lo.cwiseMin(y);
+                hi = hi.cwiseMax(y);
+            }
+        }
+        // Bins [first, last] per direction, the box shrunk by 1e-9 of a
+        // bin (a cell whose face lies on a bin's edge does not overlap
+        // the bin beyond it; the 27 around a bin have a bin of slack)
+        const Eigen::Vector3d tlo = box_.local(lo);
+        const Eigen::Vector3d thi = box_.local(hi);
+        long first[3], last[3];
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            const double n = double(nCover_[dir]);
+            const double a = tlo[dir]*n + 1e-9;
+            const double b = thi[dir]*n - 1e-9;
+            first[dir] = long(std::min(std::max(std::floor(a), 0.0), n - 1));
+            last[dir] = long
+            (
+                std::min(std::max(std::floor(std::max(a, b)), 0.0), n - 1)
+            );
+        }
+        for (long z = first[2]; z <= last[2]; ++z)
+        {
+            for (long y = first[1]; y <= last[1]; ++y)
+            {
+                for (long x = first[0]; x <= last[0]; ++x)
+                {
+                    bins.push_back(binIndex({x, y, z}, nCover_));
+                }
+            }
+        }
+    }
+    std::sort(bins.begin(), bins.end());
+    bins.erase(std::unique(bins.begin(), bins.end()), bins.end());
+    return bins;
+}
+
+
+void Foam::pairHalo::shareCover(const std::vector<long>& mine)
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+
+    // Distance from a bin's or a box's interval [lo, hi] to another's
+    // along dir (periodic images included): the gap of lo to [lo2 - w,
+    // hi2], w the first's width
+    auto apart = [&]
+    (
+        const int dir,
+        const double lo, const double hi,
+        const double lo2, const double hi2
+    )
+    {
+        return gap(dir, lo, lo2 - (hi - lo), hi2);
+    };
+    auto within = [&](const double a[6], const double b[6])
+    {
+        double d2 = 0;
+        for (int dir = 0; dir < 3; ++dir)
+        {
+            const double g = apart(dir, a[dir], a[3 + dir], b[dir], b[3 + dir]);
+            d2 += g*g;
+        }
+        return d2 < cut_*cut_;
+    };
+
+    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        // The same test on both sides: the lower-numbered box against the
+        // other
+        const label a = min(q, me), b = max(q, me);
+        if (q == me || !within(&domains_[6*a], &domains_[6*b]))
+        {
+            continue;
+        }
+        // Of this processor's bins, those within cut of q's box
+        DynamicList<scalar> values(label(mine.size()));
+        for (const long bin : mine)
+        {
+            const long c[3] =
+            {
+                bin % nCover_[0],
+                (bin/nCover_[0]) % nCover_[1],
+                bin/(nCover_[0]*nCover_[1])
+            };
+            double bb[6];
+            for (int dir = 0; dir < 3; ++dir)
+            {
+                const double w = box_.length()[dir]/double(nCover_[dir]);
+                bb[dir] = box_.lower()[dir] + c[dir]*w;
+                bb[3 + dir] = bb[dir] + w;
+            }
+            if (within(bb, &domains_[6*q]))
+            {
+                values.append(double(bin));
+            }
+        }
+        UOPstream os(q, bufs);
+        os << values;
+    }
+    labelList bytes;
+    bufs.finishedSends(bytes);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        cover_[q].clear();
+        if (q != me && bytes[q])
+        {
+            UIPstream is(q, bufs);
+            const scalarList values(is);
+            cover_[q].assign(values.begin(), values.end());
+        }
     }
 }
 
@@ -220,7 +376,7 @@ void Foam::pairHalo::build
         {
             if (nearBox(a, q))
             {
-                bins.push_back(binIndex(binOf(a)));
+                bins.push_back(binIndex(binOf(a, nBins_), nBins_));
             }
         }
         std::sort(bins.begin(), bins.end());
@@ -256,7 +412,7 @@ void Foam::pairHalo::build
         DynamicList<label> list;
         for (const label i : near[q])
         {
-            if (touches(binOf(x[i]), theirs))
+            if (touches(binOf(x[i], nBins_), theirs, nBins_))
             {
                 list.append(i);
             }
@@ -321,6 +477,12 @@ void Foam::pairHalo::findMigrants
 )
 {
     const label me = Pstream::myProcNo();
+    if (!(d < cut_))
+    {
+        FatalErrorInFunction
+            << "A migrant distance " << d << " of at least the cut " << cut_
+            << " (the cover bins are only cut wide)" << abort(FatalError);
+    }
     forAll(send_, q)
     {
         DynamicList<label> list;
@@ -335,7 +497,7 @@ void Foam::pairHalo::findMigrants
                 );
                 d2 += g*g;
             }
-            if (d2 < d*d)
+            if (d2 < d*d && touches(binOf(x[i], nCover_), cover_[q], nCover_))
             {
                 list.append(i);
             }

@@ -60,6 +60,7 @@ SourceFiles
 #include "neighbourSearch.H"
 #include "labelList.H"
 #include "boundBox.H"
+#include "polyMesh.H"
 #include "scalarList.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
@@ -115,6 +116,15 @@ private:
         //  processor)
         scalarList domains_;
 
+        //- The cover grid's bins per direction: at least cut and the mean
+        //  cell size wide
+        std::array<long, 3> nCover_;
+
+        //- Per processor whose cells' box comes within cut of this one's:
+        //  the sorted bins of the cover grid that its cells overlap, of
+        //  those within cut of this processor's box (empty for the others)
+        List<std::vector<long>> cover_;
+
         label nBuilds_;
 
         sizes sizes_;
@@ -126,21 +136,39 @@ private:
 
     // Private Member Functions
 
-        //- Bin coordinates of position x (wrapped in periodic directions,
-        //  clamped to the grid in the others)
-        std::array<long, 3> binOf(const Eigen::Vector3d& x) const;
+        //- Bin coordinates of position x on a grid of n bins (wrapped in
+        //  periodic directions, clamped to the grid in the others)
+        std::array<long, 3> binOf
+        (
+            const Eigen::Vector3d& x,
+            const std::array<long, 3>& n
+        ) const;
 
-        long binIndex(const std::array<long, 3>& c) const
+        static long binIndex
+        (
+            const std::array<long, 3>& c,
+            const std::array<long, 3>& n
+        )
         {
-            return c[0] + nBins_[0]*(c[1] + nBins_[1]*c[2]);
+            return c[0] + n[0]*(c[1] + n[1]*c[2]);
         }
 
-        //- Does one of the 27 bins around c appear in the sorted list?
+        //- Does one of the 27 bins around c on a grid of n bins appear in
+        //  the sorted list?
         bool touches
         (
             const std::array<long, 3>& c,
-            const std::vector<long>& sortedBins
+            const std::vector<long>& sortedBins,
+            const std::array<long, 3>& n
         ) const;
+
+        //- The bins of the cover grid that this processor's cells overlap
+        //  (each cell's box, shrunk by 1e-9 of a bin), sorted
+        std::vector<long> coverBins(const polyMesh& mesh) const;
+
+        //- Share the cover bins with the processors whose cells' boxes
+        //  come within cut of this one's; collective
+        void shareCover(const std::vector<long>& mine);
 
         //- Stop unless n values of nComp each per halo particle came
         void checkReceived(const label n, const label nComp) const;
@@ -157,13 +185,13 @@ private:
 
 public:
 
-    //- Construct for the search box, the cut (range + skin) and the box
-    //  of this processor's mesh cells; collective
+    //- Construct for the search box, the cut (range + skin) and this
+    //  processor's mesh; collective
     pairHalo
     (
         const emp::Box& box,
         const double cut,
-        const boundBox& domain
+        const polyMesh& mesh
     );
 
 
@@ -179,10 +207,11 @@ public:
             const label nOwn
         );
 
-        //- Send lists of the particles (positions x) closer than d to
-        //  another processor's domain box (periodic images included):
-        //  those that may move there before a particle moves d; a halo
-        //  for send(), not a build; collective
+        //- Send lists of the particles (positions x) that may move into
+        //  another processor's cells before a particle moves d (d < cut):
+        //  closer than d to its cells' box (periodic images included) and
+        //  with one of the 27 cover bins around theirs overlapped by one
+        //  of its cells; a halo for send(), not a build; collective
         void findMigrants(const std::vector<Eigen::Vector3d>& x, double d);
 
         //- This processor's particles (indices into x) the last build

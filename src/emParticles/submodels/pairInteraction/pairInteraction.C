@@ -500,7 +500,7 @@ Foam::pairInteraction::pairInteraction
             (
                 box,
                 search_->range() + search_->skin(),
-                boundBox(mesh.points(), false)
+                mesh
             )
         );
     }
