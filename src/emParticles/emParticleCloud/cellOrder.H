@@ -68,6 +68,21 @@ public:
         previous_ = celli;
     }
 
+    //- Add a part of the sequence counted elsewhere: its descents
+    //  (including the one from the last cell added so far to its first)
+    //  and its last cell
+    void add(const label descents, const label last)
+    {
+        descents_ += descents;
+        previous_ = last;
+    }
+
+    //- The last cell added (-1: none)
+    label last() const
+    {
+        return previous_;
+    }
+
     label descents() const
     {
         return descents_;

@@ -73,13 +73,18 @@ void Foam::moveParticles
     };
 
     // First every move that stays inside its cell (lazy tracking), the
-    // cell data of the test asked for a few particles ahead
+    // cell data of the test asked for a few particles ahead. The cell
+    // order of the list after the move is counted as the pass goes where
+    // two kept particles meet; a run of particles to be tracked is a gap,
+    // noted with the cells on either side of it
     const convexCells* cells = td.fastCells;
-    const label n = cloud.size();
-    space.cells.setCapacity(max(space.cells.capacity(), n));
-    space.cells.clear();
     space.tracked.clear();
-    space.trackedAt.clear();
+    space.cells.clear();
+    space.runStart.clear();
+    space.runEnds.clear();
+    label descents = 0;
+    label last = order.last();
+    bool inRun = false;
     constexpr label ahead = 8;
     auto next = cloud.begin();
     for (label k = 0; k < ahead && next != cloud.end(); ++k)
@@ -102,14 +107,32 @@ void Foam::moveParticles
         p.stepFraction() = 0;
         if (p.moveInCell(td, trackTime))
         {
-            space.cells.append(p.cell());
+            const label celli = p.cell();
+            if (inRun)
+            {
+                space.runEnds.append(celli);
+                inRun = false;
+            }
+            else
+            {
+                descents += celli < last;
+            }
+            last = celli;
         }
         else
         {
-            space.trackedAt.append(space.cells.size());
-            space.cells.append(-1);
+            if (!inRun)
+            {
+                space.runStart.append(space.tracked.size());
+                space.runEnds.append(last);
+                inRun = true;
+            }
             space.tracked.append(&p);
         }
+    }
+    if (inRun)
+    {
+        space.runEnds.append(-1);
     }
 
     // Then the moves that leave their cell, in the list's order (the
@@ -145,18 +168,36 @@ void Foam::moveParticles
             }
         }
         emParticle& p = *space.tracked[j];
-        if (kept(p, true))
-        {
-            space.cells[space.trackedAt[j]] = p.cell();
-        }
+        space.cells.append(kept(p, true) ? p.cell() : -1);
     }
-    for (const label celli : space.cells)
+
+    // Each gap's kept particles between the cells on either side of it
+    // (-1: the list's start or end)
+    forAll(space.runStart, r)
     {
-        if (celli >= 0)
+        label previous = space.runEnds[2*r];
+        const label end =
+            r + 1 < space.runStart.size() ? space.runStart[r + 1] : nTracked;
+        for (label j = space.runStart[r]; j < end; ++j)
         {
-            order.add(celli);
+            const label celli = space.cells[j];
+            if (celli >= 0)
+            {
+                descents += celli < previous;
+                previous = celli;
+            }
+        }
+        const label after = space.runEnds[2*r + 1];
+        if (after >= 0)
+        {
+            descents += after < previous;
+        }
+        else
+        {
+            last = previous;
         }
     }
+    order.add(descents, last);
     if (!parallel)
     {
         return;

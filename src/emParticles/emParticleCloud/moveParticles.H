@@ -32,10 +32,11 @@ Description
         with one pass and no stages;
       - after an exchange only the newcomers are tracked, then the next
         round's;
-      - the cell order of the particles kept is counted (cellOrder.H)
-        from each particle's cell after the move, in the list's order:
-        newcomers join the list's end in the order they are counted, so
-        the count is the list's.
+      - the cell order of the particles kept is counted (cellOrder.H) in
+        the list's order: where two particles moved inside their cells
+        meet in the first pass, then over each run of tracked particles
+        between the cells on either side of it; newcomers join the list's
+        end in the order they are counted, so the count is the list's.
     A particle's move does not depend on another's, and the tracked ones
     meet the patches and processor boundaries in the list's order, as
     Cloud::move's single pass: the results are the same bit for bit.
@@ -57,18 +58,20 @@ namespace Foam
 
 class particleMotion;
 
-//- The lists a move fills, kept from step to step (allocated once the
-//  cloud's size is reached)
+//- The lists a move fills, kept from step to step (O(the particles
+//  tracked), not of the cloud)
 struct moveWorkspace
 {
-    //- Per particle of the list at the move's start: its cell after the
-    //  move (the cell order's count), -1 when it left
+    //- The particles whose move leaves their cell, in the list's order,
+    //  and their cells after the move (-1: deleted or sent away)
+    DynamicList<emParticle*> tracked;
     DynamicList<label> cells;
 
-    //- The particles whose move leaves their cell, and their places in
-    //  the list
-    DynamicList<emParticle*> tracked;
-    DynamicList<label> trackedAt;
+    //- Runs of consecutive such particles in the list: where each starts
+    //  in 'tracked', and the cells of the kept particles before and after
+    //  it (-1: none, the list's start or end)
+    DynamicList<label> runStart;
+    DynamicList<label> runEnds;
 };
 
 //- Move every particle of the cloud over trackTime and transfer across
