@@ -279,6 +279,23 @@ TEST(lazyTracking, inCellTestAgreesWithTracking)
 }
 
 
+//- The test box sheared along x by 0.3 over its height: planar and
+//  convex cells, none an axis-aligned box
+testCase parallelepiped()
+{
+    return testCase
+    (
+        "parallelepiped",
+        {{"system/blockMeshDict", {"dictionary", boxMesh
+            (
+                "(6 3 3)",
+                "(0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+                " (0.3 0 1) (2.3 0 1) (2.3 1 1) (0.3 1 1)"
+            )}}}
+    );
+}
+
+
 //- A box mesh graded in every direction (cells 0.05-0.4 long, coordinates
 //  not exact in binary)
 testCase gradedBox()
@@ -374,16 +391,7 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
     EXPECT_GT(accepted, 1500) << "a weak test";
     EXPECT_LT(accepted, 3800) << "a weak test";
 
-    testCase sheared
-    (
-        "parallelepiped",
-        {{"system/blockMeshDict", {"dictionary", boxMesh
-            (
-                "(6 3 3)",
-                "(0 0 0) (2 0 0) (2 1 0) (0 1 0)"
-                " (0.3 0 1) (2.3 0 1) (2.3 1 1) (0.3 1 1)"
-            )}}}
-    );
+    const testCase sheared(parallelepiped());
     meshCase p(sheared.dir());
     const Foam::convexCells skewed(p.mesh);
     EXPECT_EQ(skewed.nConvex(), p.mesh.nCells());
@@ -450,16 +458,7 @@ TEST(lazyTracking, boxTetHoldsThePoint)
     EXPECT_EQ(chosen.size(), 12u) << "six directions, two triangles each";
     EXPECT_GT(fromNeighbour, 1000) << "a weak test";
 
-    testCase sheared
-    (
-        "parallelepiped",
-        {{"system/blockMeshDict", {"dictionary", boxMesh
-            (
-                "(6 3 3)",
-                "(0 0 0) (2 0 0) (2 1 0) (0 1 0)"
-                " (0.3 0 1) (2.3 0 1) (2.3 1 1) (0.3 1 1)"
-            )}}}
-    );
+    const testCase sheared(parallelepiped());
     meshCase p(sheared.dir());
     const Foam::convexCells skewed(p.mesh);
     Foam::label facei = -7;

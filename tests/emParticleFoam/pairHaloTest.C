@@ -213,6 +213,21 @@ std::map<std::string, std::pair<std::string, std::string>> latticeFiles
     });
 }
 
+//- The 3000 particles of a jittered 30 x 10 x 10 lattice (radius 0.02,
+//  gaps from 0.007) with spring-dashpot contact only, to endTime
+std::map<std::string, std::pair<std::string, std::string>>
+contactLatticeFiles(const std::string& endTime)
+{
+    return latticeFiles
+    (
+        endTime, 0,
+        "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
+        " }\n",
+        jitteredLattice(30, 10, 10, 0.02),
+        "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
+    );
+}
+
 } // End anonymous namespace
 
 
@@ -365,14 +380,7 @@ std::pair<long, long> neighbourBins(const std::string& log)
 TEST(pairHalo, binsDivideOverProcessors)
 {
     const double dt = 1e-3;
-    auto files = latticeFiles
-    (
-        "0.02", 0,
-        "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
-        " }\n",
-        jitteredLattice(30, 10, 10, 0.02),
-        "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
-    );
+    auto files = contactLatticeFiles("0.02");
     testCase serial("binsSerial", files);
     ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
         << fileText(serial.dir()/"log.test");
@@ -428,14 +436,7 @@ TEST(pairHalo, binsDivideOverProcessors)
 TEST(pairHalo, universeOfASplitDomainIsItsPart)
 {
     const double dt = 1e-3;
-    auto files = latticeFiles
-    (
-        "0.2", 0,
-        "pairInteractions { contact { model springDashpot; kn 500; e 0.8; }"
-        " }\n",
-        jitteredLattice(30, 10, 10, 0.02),
-        "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
-    );
+    auto files = contactLatticeFiles("0.2");
     files["system/blockMeshDict"] =
     {
         "dictionary",
