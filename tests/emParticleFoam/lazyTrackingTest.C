@@ -296,6 +296,29 @@ testCase parallelepiped()
 }
 
 
+namespace
+{
+
+//- Two blocks, x in (0, 1) a box, x in (1, 2) with its corner (2 1 1)
+//  moved by (0.05 0.1 -0.15): the second block's cells are warped
+testCase warpedBox()
+{
+    return testCase
+    (
+        "warpedBox",
+        {{"system/blockMeshDict", {"dictionary",
+            "scale 1;\n"
+            "vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)"
+            " (0 0 1) (1 0 1) (1 1 1) (0 1 1)"
+            " (2 0 0) (2 1 0) (2 0 1) (2.05 1.1 0.85));\n"
+            "blocks (hex (0 1 2 3 4 5 6 7) (2 3 3) simpleGrading (1 1 1)\n"
+            " hex (1 8 9 2 5 10 11 6) (2 3 3) simpleGrading (1 1 1));\n"
+            "boundary ();\n"
+            "defaultPatch { name walls; type wall; }\n"}}}
+    );
+}
+
+
 //- A box mesh graded in every direction (cells 0.05-0.4 long, coordinates
 //  not exact in binary)
 testCase gradedBox()
@@ -312,6 +335,8 @@ testCase gradedBox()
             "defaultPatch { name walls; type wall; }\n"}}}
     );
 }
+
+} // End anonymous namespace
 
 
 // The box cells' test (six plane coordinates) gives the clearance of the
@@ -402,41 +427,52 @@ TEST(lazyTracking, boxCellsGiveTheFacePlanesClearance)
 }
 
 
-// The catch-up's tet without tracking (convexCells::boxTet): for 4000
-// points inside random cells of the graded box mesh, the tet chosen is one
-// of OpenFOAM's decomposition of the cell (a face of the cell, a triangle
-// of its fan) and holds the point: its barycentric coordinates there are
-// all at least -1e-12. Every face direction and both triangles of a face
-// are chosen, from the owner's side and the neighbour's; a cell that is
-// not a box is refused
-TEST(lazyTracking, boxTetHoldsThePoint)
+namespace
 {
-    const testCase tc(gradedBox());
-    meshCase m(tc.dir());
-    const Foam::polyMesh& mesh = m.mesh;
-    const Foam::convexCells cells(mesh);
-    ASSERT_EQ(cells.nBoxes(), mesh.nCells());
-    std::mt19937 gen(5);
-    std::uniform_real_distribution<double> u(0.02, 0.98);
-    std::uniform_int_distribution<int> pick(0, mesh.nCells() - 1);
+
+//- Against OpenFOAM's tets: for n random points inside random cells of
+//  the mesh (convex combinations of each cell's points, weights from
+//  (0.02, 1), so inside its hull, the cell), convexCells::tetHolding
+//  gives a face of the cell and a triangle of its fan whose tet holds the
+//  point (barycentric coordinates at least -1e-12). The faces chosen are
+//  counted by outward direction (the largest component of the area
+//  vector, and its sign) and triangle, and from the neighbour's side
+struct tetChoices
+{
     std::map<std::pair<int, int>, int> chosen;
     int fromNeighbour = 0;
-    for (int k = 0; k < 4000; ++k)
+};
+
+tetChoices checkTetHolding(const Foam::polyMesh& mesh, const int n)
+{
+    const Foam::convexCells cells(mesh);
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0.02, 1);
+    std::uniform_int_distribution<int> pick(0, mesh.nCells() - 1);
+    tetChoices r;
+    for (int k = 0; k < n; ++k)
     {
         const Foam::label celli = pick(gen);
-        const Foam::boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
-        const Foam::point x
-        (
-            bb.min().x() + bb.span().x()*u(gen),
-            bb.min().y() + bb.span().y()*u(gen),
-            bb.min().z() + bb.span().z()*u(gen)
-        );
+        const Foam::labelList& cellPoints = mesh.cellPoints()[celli];
+        Foam::point x = Foam::Zero;
+        double sum = 0;
+        for (const Foam::label pointi : cellPoints)
+        {
+            const double w = std::pow(u(gen), 4);
+            x += w*mesh.points()[pointi];
+            sum += w;
+        }
+        x /= sum;
         Foam::label facei = -1;
         Foam::label tetPti = -1;
-        ASSERT_TRUE(cells.boxTet(celli, x, facei, tetPti));
-        ASSERT_GE(mesh.cells()[celli].find(facei), 0) << "cell " << celli;
-        ASSERT_GE(tetPti, 1);
-        ASSERT_LE(tetPti, mesh.faces()[facei].size() - 2);
+        EXPECT_TRUE(cells.tetHolding(celli, x, facei, tetPti));
+        if (facei < 0)
+        {
+            continue;
+        }
+        EXPECT_GE(mesh.cells()[celli].find(facei), 0) << "cell " << celli;
+        EXPECT_GE(tetPti, 1);
+        EXPECT_LE(tetPti, mesh.faces()[facei].size() - 2);
         const Foam::barycentric y =
             Foam::tetIndices(celli, facei, tetPti).tet(mesh)
            .pointToBarycentric(x);
@@ -444,30 +480,61 @@ TEST(lazyTracking, boxTetHoldsThePoint)
             << "cell " << celli << ": tet (" << facei << " " << tetPti
             << ") gives " << y.a() << " " << y.b() << " " << y.c() << " "
             << y.d();
-        const Foam::vector S = mesh.faceAreas()[facei];
         const bool own = mesh.faceOwner()[facei] == celli;
-        const Foam::vector out = own ? S : -S;
+        const Foam::vector out =
+            own ? mesh.faceAreas()[facei] : -mesh.faceAreas()[facei];
         int side = 0;
         for (int d = 1; d < 3; ++d)
         {
             side = std::abs(out[d]) > std::abs(out[side]) ? d : side;
         }
-        ++chosen[{2*side + (out[side] > 0), tetPti}];
-        fromNeighbour += !own;
+        ++r.chosen[{2*side + (out[side] > 0), tetPti}];
+        r.fromNeighbour += !own;
     }
-    EXPECT_EQ(chosen.size(), 12u) << "six directions, two triangles each";
-    EXPECT_GT(fromNeighbour, 1000) << "a weak test";
+    return r;
+}
+
+} // End anonymous namespace
+
+
+// The catch-up's tet without tracking (convexCells::tetHolding), against
+// OpenFOAM's tets for 4000 points each (checkTetHolding): on a box mesh
+// graded in every direction (the box planes' path) and on the sheared
+// parallelepiped (the faces' planes' path); on both every face direction
+// and both triangles of a face are chosen, often from the neighbour's
+// side. A warped cell, on neither path, is refused
+TEST(lazyTracking, tetHoldingHoldsThePoint)
+{
+    const testCase graded(gradedBox());
+    meshCase m(graded.dir());
+    ASSERT_EQ(Foam::convexCells(m.mesh).nBoxes(), m.mesh.nCells());
+    const tetChoices box = checkTetHolding(m.mesh, 4000);
+    EXPECT_EQ(box.chosen.size(), 12u) << "six directions, two triangles each";
+    EXPECT_GT(box.fromNeighbour, 1000) << "a weak test";
 
     const testCase sheared(parallelepiped());
     meshCase p(sheared.dir());
     const Foam::convexCells skewed(p.mesh);
+    ASSERT_EQ(skewed.nConvex(), p.mesh.nCells());
+    ASSERT_EQ(skewed.nBoxes(), 0);
+    const tetChoices planes = checkTetHolding(p.mesh, 4000);
+    EXPECT_EQ(planes.chosen.size(), 12u)
+        << "six directions, two triangles each";
+    EXPECT_GT(planes.fromNeighbour, 1000) << "a weak test";
+
+    const testCase warped(warpedBox());
+    meshCase w(warped.dir());
+    const Foam::convexCells some(w.mesh);
+    const Foam::label corner = w.mesh.findCell(Foam::point(1.9, 0.9, 0.75));
+    ASSERT_GE(corner, 0);
+    ASSERT_FALSE(some.convex(corner));
     Foam::label facei = -7;
     Foam::label tetPti = -7;
     EXPECT_FALSE
     (
-        skewed.boxTet(0, p.mesh.cellCentres()[0], facei, tetPti)
+        some.tetHolding(corner, w.mesh.cellCentres()[corner], facei, tetPti)
     );
-    EXPECT_EQ(facei, -7) << "set for a cell that is not a box";
+    EXPECT_EQ(facei, -7) << "set for a cell that is not planar and convex";
 }
 
 
@@ -479,19 +546,7 @@ TEST(lazyTracking, boxTetHoldsThePoint)
 // that tracking leaves the cell for.
 TEST(lazyTracking, warpedCellsAreTracked)
 {
-    testCase tc
-    (
-        "warpedBox",
-        {{"system/blockMeshDict", {"dictionary",
-            "scale 1;\n"
-            "vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)"
-            " (0 0 1) (1 0 1) (1 1 1) (0 1 1)"
-            " (2 0 0) (2 1 0) (2 0 1) (2.05 1.1 0.85));\n"
-            "blocks (hex (0 1 2 3 4 5 6 7) (2 3 3) simpleGrading (1 1 1)\n"
-            " hex (1 8 9 2 5 10 11 6) (2 3 3) simpleGrading (1 1 1));\n"
-            "boundary ();\n"
-            "defaultPatch { name walls; type wall; }\n"}}}
-    );
+    const testCase tc(warpedBox());
     meshCase m(tc.dir());
     const Foam::convexCells cells(m.mesh);
     const Foam::label corner = m.mesh.findCell(Foam::point(1.9, 0.9, 0.75));

@@ -270,7 +270,42 @@ void Foam::convexCells::prefetchTet
 }
 
 
-bool Foam::convexCells::boxTet
+Foam::label Foam::convexCells::exitFace
+(
+    const label celli,
+    const vector& x
+) const
+{
+    // The face whose plane the ray C + s (x - C), s > 0, meets first: of
+    // the faces it approaches ((x - C) . S > 0, S outward), the least
+    // s = (c_f - C) . S/((x - C) . S)
+    const point& C = mesh_.cellCentres()[celli];
+    const vector dx(x - C);
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelList& owner = mesh_.faceOwner();
+    label first = -1;
+    scalar least = GREAT;
+    for (const label facei : cells_[celli])
+    {
+        const vector S(owner[facei] == celli ? Sf[facei] : -Sf[facei]);
+        const scalar approach = dx & S;
+        if (approach > 0)
+        {
+            const scalar s = ((Cf[facei] - C) & S)/approach;
+            if (s < least)
+            {
+                least = s;
+                first = facei;
+            }
+        }
+    }
+    // x at C: any face's cone holds it
+    return first >= 0 ? first : cells_[celli][0];
+}
+
+
+bool Foam::convexCells::tetHolding
 (
     const label celli,
     const vector& x,
@@ -278,12 +313,12 @@ bool Foam::convexCells::boxTet
     label& tetPti
 ) const
 {
-    if (convex_[celli] != 2)
+    if (!convex_[celli])
     {
         return false;
     }
 
-    facei = boxFace(celli, x);
+    facei = convex_[celli] == 2 ? boxFace(celli, x) : exitFace(celli, x);
     const point& C = mesh_.cellCentres()[celli];
     const vector dx(x - C);
 

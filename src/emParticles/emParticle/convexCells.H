@@ -31,8 +31,10 @@ Description
     margin.
 
     A box cell also keeps its six faces in the planes' order (24 B per
-    cell), from which boxTet() finds the tet of OpenFOAM's decomposition
-    that holds a point without tracking to it (doc/numerics.md Sec. 10).
+    cell). tetHolding() finds the tet of OpenFOAM's decomposition that
+    holds a point of a planar convex cell without tracking to it
+    (doc/numerics.md Sec. 10): in a box cell from that table, in another
+    from the faces' planes.
 
 SourceFiles
     convexCells.C
@@ -83,6 +85,9 @@ class convexCells
         //- The face of box cell celli by which the ray from its centre
         //  through x leaves it
         label boxFace(const label celli, const vector& x) const;
+
+        //- The same for any planar convex cell, from its faces' planes
+        label exitFace(const label celli, const vector& x) const;
 
         //- The face planes of celli if it is an axis-aligned box, and
         //  the faces in their order
@@ -175,15 +180,15 @@ public:
             return true;
         }
 
-        //- For an axis-aligned box cell: the tet of OpenFOAM's
-        //  decomposition (tetIndices: the face, the triangle of the face's
-        //  fan about its base point) that holds x, a point inside the
-        //  cell. The face is the one the ray from the cell centre through
-        //  x leaves by, the triangle the one that ray passes. Near the
-        //  boundary of two tets either may be chosen (tracking from inside
-        //  the one to x then crosses into the other); false (nothing set)
-        //  for any other cell
-        bool boxTet
+        //- For a planar convex cell: the tet of OpenFOAM's decomposition
+        //  (tetIndices: the face, the triangle of the face's fan about its
+        //  base point) that holds x, a point inside the cell. The face is
+        //  the one the ray from the cell centre through x leaves by (in a
+        //  box cell from its planes, else from its faces' planes), the
+        //  triangle the one that ray passes. Near the boundary of two tets
+        //  either may be chosen (tracking from inside the one to x then
+        //  crosses into the other); false (nothing set) for any other cell
+        bool tetHolding
         (
             const label celli,
             const vector& x,
@@ -205,11 +210,12 @@ public:
         }
 
         //- Ask the memory, in stages a few particles apart, for what
-        //  boxTet(celli, x) and the track from that tet across its face
+        //  tetHolding(celli, x) and the track from that tet across its face
         //  read: 0 the cell's planes, faces and centre; 1 the face's
         //  point list, base point and cells; 2 its point labels; 3 its
         //  points and the centre of the cell behind it. Each stage reads
         //  what the one before asked for; nothing for a cell not a box
+        //  (a planar convex one's faces are many more scattered reads)
         void prefetchTet
         (
             const int stage,

@@ -26,15 +26,16 @@ void Foam::emParticle::catchUp(const convexCells* cells)
     {
         return;
     }
-    // In a box cell the tet that holds r_ is found without tracking: the
-    // lagging barycentric coordinates, a point of any tet, are read in
-    // that tet and tracked to r_ inside it. Else the track runs from the
-    // lagging point across the tets between, each change of tet a walk
-    // over the cell's faces (the move from where the particle entered the
-    // cell to where it leaves it: a third of the drag step's tracking)
+    // In a planar convex cell (the only ones a particle lags in) the tet
+    // that holds r_ is found without tracking: the lagging barycentric
+    // coordinates, a point of any tet, are read in that tet and tracked
+    // to r_ inside it. Else the track would run from the lagging point
+    // across the tets between, each change of tet a walk over the cell's
+    // faces (the move from where the particle entered the cell to where
+    // it leaves it: a third of the drag step's tracking)
     label facei = -1;
     label tetPti = -1;
-    if (cells && cells->boxTet(cell(), r_, facei, tetPti))
+    if (cells && cells->tetHolding(cell(), r_, facei, tetPti))
     {
         tetFace() = facei;
         tetPt() = tetPti;

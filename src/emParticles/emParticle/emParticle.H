@@ -266,8 +266,8 @@ public:
 
             //- Track the lagging barycentric state to r() (inside the
             //  cell: no face is met); r() is unchanged. With the lazy
-            //  cells, in a box cell from inside the tet that holds r()
-            //  (convexCells::boxTet)
+            //  cells, from inside the tet that holds r()
+            //  (convexCells::tetHolding)
             void catchUp(const convexCells* cells = nullptr);
 
             //- catchUp(cells), then r() = particle::position(): the

@@ -189,8 +189,8 @@ Foam::emParticleCloud::emParticleCloud
     (void)mesh_.cells();
 
     // ... and the faces' tet base points (the decomposition tracking and
-    // convexCells::boxTet use), about 0.02 s at 1.3e5 cells, in the set-up
-    // rather than at the first track
+    // convexCells::tetHolding use), about 0.02 s at 1.3e5 cells, in the
+    // set-up rather than at the first track
     (void)mesh_.tetBasePtIs();
 
     if
