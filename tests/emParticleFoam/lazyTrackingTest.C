@@ -319,6 +319,43 @@ testCase warpedBox()
 }
 
 
+//- A straight pipe along x (length 2, radius 0.5 about y = z = 0.5), the
+//  usual five-block O-grid: a square core (side 0.4; 8 x 8 cells) and four
+//  blocks (8 x 6) between its sides and the arcs, 20 cells along x
+testCase straightPipe()
+{
+    return testCase
+    (
+        "straightPipe",
+        {{"system/blockMeshDict", {"dictionary",
+            "scale 1;\n"
+            "vertices\n(\n"
+            " (0 0.3 0.3) (0 0.7 0.3) (0 0.7 0.7) (0 0.3 0.7)\n"
+            " (0 0.1464466094 0.1464466094) (0 0.8535533906 0.1464466094)\n"
+            " (0 0.8535533906 0.8535533906) (0 0.1464466094 0.8535533906)\n"
+            " (2 0.3 0.3) (2 0.7 0.3) (2 0.7 0.7) (2 0.3 0.7)\n"
+            " (2 0.1464466094 0.1464466094) (2 0.8535533906 0.1464466094)\n"
+            " (2 0.8535533906 0.8535533906) (2 0.1464466094 0.8535533906)\n"
+            ");\n"
+            "blocks\n(\n"
+            " hex (0 1 2 3 8 9 10 11) (8 8 20) simpleGrading (1 1 1)\n"
+            " hex (4 5 1 0 12 13 9 8) (8 6 20) simpleGrading (1 1 1)\n"
+            " hex (5 6 2 1 13 14 10 9) (8 6 20) simpleGrading (1 1 1)\n"
+            " hex (6 7 3 2 14 15 11 10) (8 6 20) simpleGrading (1 1 1)\n"
+            " hex (7 4 0 3 15 12 8 11) (8 6 20) simpleGrading (1 1 1)\n"
+            ");\n"
+            "edges\n(\n"
+            " arc 4 5 (0 0.5 0) arc 5 6 (0 1 0.5)"
+            " arc 6 7 (0 0.5 1) arc 7 4 (0 0 0.5)\n"
+            " arc 12 13 (2 0.5 0) arc 13 14 (2 1 0.5)"
+            " arc 14 15 (2 0.5 1) arc 15 12 (2 0 0.5)\n"
+            ");\n"
+            "boundary ();\n"
+            "defaultPatch { name walls; type wall; }\n"}}}
+    );
+}
+
+
 //- A box mesh graded in every direction (cells 0.05-0.4 long, coordinates
 //  not exact in binary)
 testCase gradedBox()
@@ -535,6 +572,26 @@ TEST(lazyTracking, tetHoldingHoldsThePoint)
         some.tetHolding(corner, w.mesh.cellCentres()[corner], facei, tetPti)
     );
     EXPECT_EQ(facei, -7) << "set for a cell that is not planar and convex";
+}
+
+
+// A straight pipe's O-grid (straightPipe) is on the fast path: its faces
+// are planar (each lies in a plane of constant x, or is a rectangle
+// parallel to the axis) and its cells convex, though only the core's are
+// axis-aligned boxes; the catch-up's tet holds the point there too
+TEST(lazyTracking, aStraightPipesCellsAreOnTheFastPath)
+{
+    const testCase pipe(straightPipe());
+    meshCase m(pipe.dir());
+    ASSERT_EQ(m.mesh.nCells(), 8*8*20 + 4*8*6*20);
+    const Foam::convexCells cells(m.mesh);
+    std::cout << "    straight pipe: " << cells.nConvex() << " of "
+        << m.mesh.nCells() << " cells planar and convex, " << cells.nBoxes()
+        << " boxes\n";
+    EXPECT_EQ(cells.nConvex(), m.mesh.nCells());
+    EXPECT_EQ(cells.nBoxes(), 8*8*20) << "the core's cells";
+    const tetChoices choices = checkTetHolding(m.mesh, 4000);
+    EXPECT_GT(choices.fromNeighbour, 1000) << "a weak test";
 }
 
 
