@@ -215,6 +215,36 @@ Foam::label Foam::convexCells::boxFace
 }
 
 
+void Foam::convexCells::prefetchFaces
+(
+    const int stage,
+    const label celli
+) const
+{
+    const labelList& faces = cells_[celli];
+    if (stage == 0)
+    {
+        __builtin_prefetch(&faces);
+    }
+    else if (stage == 1)
+    {
+        __builtin_prefetch(faces.cdata());
+    }
+    else
+    {
+        const vector* Cf = mesh_.faceCentres().cdata();
+        const vector* Sf = mesh_.faceAreas().cdata();
+        const label* owner = mesh_.faceOwner().cdata();
+        for (const label facei : faces)
+        {
+            __builtin_prefetch(Cf + facei);
+            __builtin_prefetch(Sf + facei);
+            __builtin_prefetch(owner + facei);
+        }
+    }
+}
+
+
 void Foam::convexCells::prefetchTet
 (
     const int stage,
@@ -222,23 +252,35 @@ void Foam::convexCells::prefetchTet
     const vector& x
 ) const
 {
-    if (convex_[celli] != 2)
+    const unsigned char kind = convex_[celli];
+    if (kind == 0 || (kind == 2 && stage < 2))
     {
         return;
     }
-    if (stage == 0)
+    if (stage < 3)
     {
-        const double* b = boxes_.data() + 6*celli;
-        __builtin_prefetch(b);
-        __builtin_prefetch(b + 5);
-        __builtin_prefetch(boxFaces_.data() + 6*celli);
-        __builtin_prefetch(boxFaces_.data() + 6*celli + 5);
-        __builtin_prefetch(mesh_.cellCentres().cdata() + celli);
+        if (kind == 2)
+        {
+            const double* b = boxes_.data() + 6*celli;
+            __builtin_prefetch(b);
+            __builtin_prefetch(b + 5);
+            __builtin_prefetch(boxFaces_.data() + 6*celli);
+            __builtin_prefetch(boxFaces_.data() + 6*celli + 5);
+            __builtin_prefetch(mesh_.cellCentres().cdata() + celli);
+        }
+        else
+        {
+            if (stage == 0)
+            {
+                __builtin_prefetch(mesh_.cellCentres().cdata() + celli);
+            }
+            prefetchFaces(stage, celli);
+        }
         return;
     }
-    const label facei = boxFace(celli, x);
+    const label facei = kind == 2 ? boxFace(celli, x) : exitFace(celli, x);
     const face& f = mesh_.faces()[facei];
-    if (stage == 1)
+    if (stage == 3)
     {
         __builtin_prefetch(&f);
         __builtin_prefetch(mesh_.tetBasePtIs().cdata() + facei);
@@ -248,7 +290,7 @@ void Foam::convexCells::prefetchTet
             __builtin_prefetch(mesh_.faceNeighbour().cdata() + facei);
         }
     }
-    else if (stage == 2)
+    else if (stage == 4)
     {
         __builtin_prefetch(f.cdata());
     }

@@ -89,6 +89,9 @@ class convexCells
         //- The same for any planar convex cell, from its faces' planes
         label exitFace(const label celli, const vector& x) const;
 
+        //- prefetchTest() of a planar convex cell that is not a box
+        void prefetchFaces(const int stage, const label celli) const;
+
         //- The face planes of celli if it is an axis-aligned box, and
         //  the faces in their order
         bool boxPlanes
@@ -196,26 +199,40 @@ public:
             label& tetPti
         ) const;
 
-        //- Ask the memory for what boxClearances(celli) reads (a move
-        //  test a few particles ahead: the list is in cell order, but the
-        //  cells that a step tests are sparse, each a cache miss)
-        void prefetch(const label celli) const
+        //- Stages of prefetchTest() and of prefetchTet()
+        static constexpr int nTestStages = 3;
+        static constexpr int nTetStages = 6;
+
+        //- Ask the memory, in stages a few particles apart, for what the
+        //  in-cell test of celli reads (a move test ahead: the list is in
+        //  cell order, but the cells that a step tests are sparse, each a
+        //  cache miss): a box cell's planes at stage 1; another planar
+        //  convex cell's face list (0), its labels (1), and each face's
+        //  centre, area vector and owner (2)
+        void prefetchTest(const int stage, const label celli) const
         {
-            if (!boxes_.empty())
+            // Inline: called for every particle of a step
+            const unsigned char kind = convex_[celli];
+            if (kind == 2 && stage == 1)
             {
                 const double* b = boxes_.data() + 6*celli;
                 __builtin_prefetch(b);
                 __builtin_prefetch(b + 5);
             }
+            else if (kind == 1)
+            {
+                prefetchFaces(stage, celli);
+            }
         }
 
         //- Ask the memory, in stages a few particles apart, for what
         //  tetHolding(celli, x) and the track from that tet across its face
-        //  read: 0 the cell's planes, faces and centre; 1 the face's
-        //  point list, base point and cells; 2 its point labels; 3 its
-        //  points and the centre of the cell behind it. Each stage reads
-        //  what the one before asked for; nothing for a cell not a box
-        //  (a planar convex one's faces are many more scattered reads)
+        //  read. A box cell: 2 its planes, faces and centre; a planar
+        //  convex one: 0 its face list and centre, 1 the labels, 2 each
+        //  face's centre, area vector and owner. Then for both: 3 the
+        //  face's point list, base point and cells, 4 its point labels, 5
+        //  its points and the centre of the cell behind it. Each stage
+        //  reads what the one before asked for; nothing for another cell
         void prefetchTet
         (
             const int stage,

@@ -261,6 +261,12 @@ public:
             //- Does the barycentric state lag behind r()?
             inline bool lagging() const;
 
+            //- Would a move of the last step's displacement outrun the
+            //  clearance of a cell that is not a box (so that the move's
+            //  in-cell test walks the cell's faces)? A guess, for asking
+            //  the memory for those faces ahead
+            inline bool likelyTested(const scalar trackTime) const;
+
 
         // Tracking
 

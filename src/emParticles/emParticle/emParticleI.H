@@ -147,4 +147,16 @@ inline bool Foam::emParticle::lagging() const
 }
 
 
+inline bool Foam::emParticle::likelyTested(const scalar trackTime) const
+{
+    // No bounds known (all 0: the move is tested), or one bound
+    // (clearance_[1] < 0: not a box cell) against the move of the step
+    // before (Ustep is the last step's until the pass sets it)
+    const scalar c = clearance_[0];
+    return
+        (c == 0 && clearance_[1] == 0)
+     || (clearance_[1] < 0 && !(c*c > magSqr(Ustep_)*sqr(trackTime)));
+}
+
+
 // ************************************************************************* //

@@ -85,19 +85,43 @@ void Foam::moveParticles
     label descents = 0;
     label last = order.last();
     bool inRun = false;
-    constexpr label ahead = 8;
-    auto next = cloud.begin();
-    for (label k = 0; k < ahead && next != cloud.end(); ++k)
+    // The particles 4, 8 and 12 ahead: stages 2, 1 and 0 of their test's
+    // reads (convexCells::prefetchTest): a box cell's planes at stage 1,
+    // asked for always; another cell's faces where a test is likely, on a
+    // mesh that has such cells (on a box mesh the two other look-aheads
+    // cost 3 % of the drag step for nothing)
+    constexpr label testApart = 4;
+    constexpr int nTestStages = convexCells::nTestStages;
+    const bool facesAhead = cells && cells->nConvex() > cells->nBoxes();
+    Cloud<emParticle>::iterator ahead[nTestStages] =
+        {cloud.begin(), cloud.begin(), cloud.begin()};
+    for (int stage = 0; stage < nTestStages; ++stage)
     {
-        ++next;
+        for
+        (
+            label k = 0;
+            (stage == 1 || facesAhead)
+         && k < testApart*(nTestStages - stage) && ahead[stage] != cloud.end();
+            ++k
+        )
+        {
+            ++ahead[stage];
+        }
     }
     label i = 0;
     for (emParticle& p : cloud)
     {
-        if (cells && next != cloud.end())
+        for (int stage = 0; cells && stage < nTestStages; ++stage)
         {
-            cells->prefetch(next().cell());
-            ++next;
+            auto& q = ahead[stage];
+            if ((stage == 1 || facesAhead) && q != cloud.end())
+            {
+                if (stage == 1 || q().likelyTested(trackTime))
+                {
+                    cells->prefetchTest(stage, q().cell());
+                }
+                ++q;
+            }
         }
         if (motion)
         {
@@ -142,7 +166,7 @@ void Foam::moveParticles
     // particles a few ahead have theirs asked for in stages
     const label nTracked = space.tracked.size();
     constexpr label stageApart = 2;
-    constexpr int nStages = 4;
+    constexpr int nStages = convexCells::nTetStages;
     for (label j = 0; j < nTracked; ++j)
     {
         if (cells)
