@@ -20,16 +20,18 @@ Description
       - one pass sets each particle's tracking velocities (the motion's,
         by its list index at the step's start), zeroes its step fraction
         and moves it if its move stays inside its cell (lazy tracking,
-        emParticle::moveInCell), the test's cell data asked for eight
-        particles ahead;
+        emParticle::moveInCell), the test's cell data asked for ahead
+        (convexCells::prefetchTest: a box cell's planes eight particles
+        ahead; another planar convex cell's faces in three stages where
+        a test is likely);
       - a second pass tracks the others (about 2 % of a drag step's), in
         the list's order. Each track is a chain of dependent reads of the
         mesh: the cell's planes, faces and centre, the face's point list,
         its labels, its points and the cell behind it. Here the
         particles a few ahead have them asked for in stages
         (convexCells::prefetchTet), two particles per stage: at 1e5
-        particles the drag step's particle phase took 0.75 of its time
-        with one pass and no stages;
+        particles the drag scene's particle phase took 0.86 of the time
+        of one pass without stages (doc/numerics.md Sec. 11);
       - after an exchange only the newcomers are tracked, then the next
         round's;
       - the cell order of the particles kept is counted (cellOrder.H) in
