@@ -93,17 +93,13 @@ void Foam::moveParticles
     constexpr label testApart = 4;
     constexpr int nTestStages = convexCells::nTestStages;
     const bool facesAhead = cells && cells->nConvex() > cells->nBoxes();
+    const bool look[nTestStages] = {facesAhead, cells != nullptr, facesAhead};
     Cloud<emParticle>::iterator ahead[nTestStages] =
         {cloud.begin(), cloud.begin(), cloud.begin()};
     for (int stage = 0; stage < nTestStages; ++stage)
     {
-        for
-        (
-            label k = 0;
-            (stage == 1 || facesAhead)
-         && k < testApart*(nTestStages - stage) && ahead[stage] != cloud.end();
-            ++k
-        )
+        const label k = look[stage] ? testApart*(nTestStages - stage) : 0;
+        for (label j = 0; j < k && ahead[stage] != cloud.end(); ++j)
         {
             ++ahead[stage];
         }
@@ -111,10 +107,10 @@ void Foam::moveParticles
     label i = 0;
     for (emParticle& p : cloud)
     {
-        for (int stage = 0; cells && stage < nTestStages; ++stage)
+        for (int stage = 0; stage < nTestStages; ++stage)
         {
             auto& q = ahead[stage];
-            if ((stage == 1 || facesAhead) && q != cloud.end())
+            if (look[stage] && q != cloud.end())
             {
                 if (stage == 1 || q().likelyTested(trackTime))
                 {

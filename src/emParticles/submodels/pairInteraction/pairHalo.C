@@ -100,6 +100,24 @@ double Foam::pairHalo::gap
 }
 
 
+bool Foam::pairHalo::boxesWithinCut
+(
+    const double* a,
+    const double* b
+) const
+{
+    // The Minkowski gap: a's lower corner against b grown by a's width
+    double d2 = 0;
+    for (int dir = 0; dir < 3; ++dir)
+    {
+        const double wa = a[3 + dir] - a[dir];
+        const double g = gap(dir, a[dir], b[dir] - wa, b[3 + dir]);
+        d2 += g*g;
+    }
+    return d2 < cut_*cut_;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::pairHalo::pairHalo
@@ -214,36 +232,13 @@ void Foam::pairHalo::shareCover(const std::vector<long>& mine)
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
 
-    // Distance from a bin's or a box's interval [lo, hi] to another's
-    // along dir (periodic images included): the gap of lo to [lo2 - w,
-    // hi2], w the first's width
-    auto apart = [&]
-    (
-        const int dir,
-        const double lo, const double hi,
-        const double lo2, const double hi2
-    )
-    {
-        return gap(dir, lo, lo2 - (hi - lo), hi2);
-    };
-    auto within = [&](const double a[6], const double b[6])
-    {
-        double d2 = 0;
-        for (int dir = 0; dir < 3; ++dir)
-        {
-            const double g = apart(dir, a[dir], a[3 + dir], b[dir], b[3 + dir]);
-            d2 += g*g;
-        }
-        return d2 < cut_*cut_;
-    };
-
     PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
     for (label q = 0; q < nProcs; ++q)
     {
         // The same test on both sides: the lower-numbered box against the
         // other
         const label a = min(q, me), b = max(q, me);
-        if (q == me || !within(&domains_[6*a], &domains_[6*b]))
+        if (q == me || !boxesWithinCut(&domains_[6*a], &domains_[6*b]))
         {
             continue;
         }
@@ -264,7 +259,7 @@ void Foam::pairHalo::shareCover(const std::vector<long>& mine)
                 bb[dir] = box_.lower()[dir] + c[dir]*w;
                 bb[3 + dir] = bb[dir] + w;
             }
-            if (within(bb, &domains_[6*q]))
+            if (boxesWithinCut(bb, &domains_[6*q]))
             {
                 values.append(double(bin));
             }
@@ -344,23 +339,9 @@ void Foam::pairHalo::build
         {
             continue;
         }
-        // The same test on both processors: box a against box b grown by
-        // a's width, a the lower-numbered
+        // The same test on both processors: a the lower-numbered
         const label a = min(q, me), b = max(q, me);
-        double d2 = 0;
-        for (int dir = 0; dir < 3; ++dir)
-        {
-            const double wa = boxes[7*a + 4 + dir] - boxes[7*a + 1 + dir];
-            const double g = gap
-            (
-                dir,
-                boxes[7*a + 1 + dir],
-                boxes[7*b + 1 + dir] - wa,
-                boxes[7*b + 4 + dir]
-            );
-            d2 += g*g;
-        }
-        if (!(d2 < cut2))
+        if (!boxesWithinCut(&boxes[7*a + 1], &boxes[7*b + 1]))
         {
             continue;
         }

@@ -182,6 +182,10 @@ private:
         double gap(const int dir, const double y, const double lo,
             const double hi) const;
 
+        //- Do boxes a and b (each lower x y z, upper x y z) come closer
+        //  than cut (periodic images included)?
+        bool boxesWithinCut(const double* a, const double* b) const;
+
 
 public:
 
