@@ -650,4 +650,37 @@ TEST(particleUpdate, picardIterationOfDragLaw)
 }
 
 
+// The two-way step keeps the coupled force (drag, Eq. 6.6) in 56 B
+// (CoupledForce) instead of a LinearizedForce's 88: the round trip must
+// give the same force bit for bit at any velocity, and a part with
+// Q v x B must be refused, since the compact form cannot hold it.
+TEST(particleUpdate, coupledForceRoundTripIsExact)
+{
+    emp::LinearizedForce F = emp::noForce();
+    emp::addDrag(F, 2.5e-4, Vector3d(0.01, -0.003, 0.2));
+    emp::addDrag(F, 1.0e-5, Vector3d(-0.4, 0.1, 0));
+    F.Fexplicit = Vector3d(1e-7, -3e-8, 2e-6);
+
+    emp::CoupledForce P;
+    ASSERT_TRUE(emp::toCoupled(F, P));
+    const emp::LinearizedForce back = emp::fromCoupled(P);
+    for (const Vector3d& v :
+        {Vector3d(0, 0, 0), Vector3d(0.3, -0.2, 1e-3), Vector3d(-1e3, 5, 7)})
+    {
+        const Vector3d a = emp::linearizedForce(F, v);
+        const Vector3d b = emp::linearizedForce(back, v);
+        for (int c = 0; c < 3; ++c)
+        {
+            EXPECT_EQ(a[c], b[c]) << "component " << c;
+        }
+    }
+    EXPECT_EQ(back.Q, 0);
+    EXPECT_EQ(back.B, Vector3d::Zero());
+
+    emp::LinearizedForce magnetic = F;
+    emp::addMagnetic(magnetic, 1e-6, Vector3d(0, 0, 1));
+    EXPECT_FALSE(emp::toCoupled(magnetic, P));
+}
+
+
 // ************************************************************************* //

@@ -99,6 +99,34 @@ inline LinearizedForce noForce()
 }
 
 
+//- A linearized force without a magnetic part, F(v1) = beta (u - v1) +
+//  Fexplicit: the coupled force, the part that reacts on the fluid
+//  (Eq. 6.6; drag is the one coupled force). Two of them are kept per
+//  particle in a two-way coupled step, 56 B each against 88
+struct CoupledForce
+{
+    double beta;
+    Eigen::Vector3d u;
+    Eigen::Vector3d Fexplicit;
+};
+
+
+//- The coupled force of a linearization that has no magnetic part
+//  (Q = 0, as noForce() plus drag parts leaves it); false if it has one
+inline bool toCoupled(const LinearizedForce& F, CoupledForce& P)
+{
+    P = {F.beta, F.u, F.Fexplicit};
+    return F.Q == 0;
+}
+
+
+//- The coupled force as a linearized force (Q = 0, B = 0)
+inline LinearizedForce fromCoupled(const CoupledForce& P)
+{
+    return {0, Eigen::Vector3d::Zero(), P.beta, P.u, P.Fexplicit};
+}
+
+
 //- Add a part Q v x B: exactly (Q, B) when it is the first such part,
 //  else their sum as the single term 1 v x (Q_1 B_1 + Q B)
 inline void addMagnetic

@@ -286,8 +286,9 @@ Foam::phiSchemeMotion::iterate
     // The force is built in a local and stored once: built in place, the
     // step would read back what it had just written into a line of the
     // list not yet in cache, and wait for it
-    emp::LinearizedForce F1;
-    linearize(i, next_[i], theta, F1, coupledOf(coupled1_, i));
+    emp::LinearizedForce F1, P1;
+    linearize(i, next_[i], theta, F1, coupledPart(P1));
+    storeCoupled(coupled1_, i, P1);
     const emp::ParticleState trial = controls_.scheme.step
     (
         s0, F0, F1, particles_[i]->mass(), h
@@ -320,8 +321,9 @@ inline bool Foam::phiSchemeMotion::exactIterate
     // the tolerance of the start (k = 1), as iterate() would find. The
     // test in squares (no roots): it decides only the count reported
     // In a local, stored once (as in iterate)
-    emp::LinearizedForce F1;
-    linearize(i, s0, theta, F1, coupledOf(coupled1_, i));
+    emp::LinearizedForce F1, P1;
+    linearize(i, s0, theta, F1, coupledPart(P1));
+    storeCoupled(coupled1_, i, P1);
     const scalar m = particles_[i]->mass();
     const emp::ParticleState trial =
         controls_.scheme.step(s0, F0, F1, m, h);
@@ -526,7 +528,7 @@ void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
     const label n = particles_.size();
     const std::vector<emp::ParticleState>& s0 = subStart(sub);
     const std::vector<emp::LinearizedForce>& F0 = subStartForce(sub);
-    const std::vector<emp::LinearizedForce>& P0 =
+    const std::vector<emp::CoupledForce>& P0 =
         sub == 0 ? coupled0_ : coupled0sub_;
     // One-way: nothing is averaged for the fluid (the coupled lists are
     // empty)
@@ -536,7 +538,8 @@ void Foam::phiSchemeMotion::closeSubStep(const label sub, const scalar h)
         {
             stepCoupled_[i] += controls_.scheme.meanForce
             (
-                s0[i], next_[i], F0[i], F1_[i], P0[i], coupled1_[i],
+                s0[i], next_[i], F0[i], F1_[i],
+                emp::fromCoupled(P0[i]), emp::fromCoupled(coupled1_[i]),
                 particles_[i]->mass(), h
             )/nSub;
         }
@@ -640,20 +643,21 @@ void Foam::phiSchemeMotion::startForce
         return;
     }
     // In a local, stored once (as in iterate)
-    emp::LinearizedForce F;
-    linearize(i, start_[i], 0, F, coupledOf(coupled0_, i));
+    emp::LinearizedForce F, P;
+    linearize(i, start_[i], 0, F, coupledPart(P));
     F0_[i] = F;
+    storeCoupled(coupled0_, i, P);
 }
 
 
 void Foam::phiSchemeMotion::checkHeldForce(const label i) const
 {
     emp::LinearizedForce F, Fcoupled;
-    linearize(i, start_[i], 0, F, twoWay_ ? &Fcoupled : nullptr);
+    linearize(i, start_[i], 0, F, coupledPart(Fcoupled));
     if
     (
         !sameForce(F, F0_[i])
-     || (twoWay_ && !sameForce(Fcoupled, coupled0_[i]))
+     || (twoWay_ && !sameForce(Fcoupled, emp::fromCoupled(coupled0_[i])))
     )
     {
         FatalErrorInFunction
@@ -662,6 +666,24 @@ void Foam::phiSchemeMotion::checkHeldForce(const label i) const
             << ", u " << toFoam(F0_[i].u) << ") from the step before; its"
             << " linearization gives " << toFoam(F.Fexplicit) << " (beta "
             << F.beta << ", u " << toFoam(F.u) << ")" << abort(FatalError);
+    }
+}
+
+
+void Foam::phiSchemeMotion::storeCoupled
+(
+    std::vector<emp::CoupledForce>& list,
+    const label i,
+    const emp::LinearizedForce& P
+) const
+{
+    if (twoWay_ && !emp::toCoupled(P, list[i]))
+    {
+        FatalErrorInFunction
+            << "Particle " << particles_[i]->id() << ": its coupled force"
+            << " (the forces that react on the fluid) has a magnetic part"
+            << " Q v x B, which the two-way coupling does not keep; only"
+            << " drag is coupled" << abort(FatalError);
     }
 }
 

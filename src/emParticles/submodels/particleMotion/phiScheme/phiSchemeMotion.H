@@ -220,7 +220,8 @@ private:
             std::vector<emp::ParticleState> start_, end_;
 
             //- Total and coupled force at t, linearized
-            std::vector<emp::LinearizedForce> F0_, coupled0_;
+            std::vector<emp::LinearizedForce> F0_;
+            std::vector<emp::CoupledForce> coupled0_;
 
             //- Mean fluid velocity over each particle at t
             DynamicList<vector> Uf0_;
@@ -259,10 +260,12 @@ private:
 
             //- Total and coupled force at the start of sub-steps after the
             //  first, linearized (the first's are F0_ and coupled0_)
-            std::vector<emp::LinearizedForce> F0sub_, coupled0sub_;
+            std::vector<emp::LinearizedForce> F0sub_;
+            std::vector<emp::CoupledForce> coupled0sub_;
 
             //- Linearized total and coupled force of the current iterate
-            std::vector<emp::LinearizedForce> F1_, coupled1_;
+            std::vector<emp::LinearizedForce> F1_;
+            std::vector<emp::CoupledForce> coupled1_;
 
             //- Coupled force averaged over the step
             std::vector<Eigen::Vector3d> stepCoupled_;
@@ -295,16 +298,23 @@ private:
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
 
-        //- Particle i's entry of a list of coupled forces; one-way:
-        //  nullptr (the lists are empty, the coupled part not wanted)
-        emp::LinearizedForce* coupledOf
-        (
-            std::vector<emp::LinearizedForce>& list,
-            const label i
-        ) const
+        //- Where linearize() puts the coupled part: P when two-way, else
+        //  nullptr (not wanted)
+        emp::LinearizedForce* coupledPart(emp::LinearizedForce& P) const
         {
-            return twoWay_ ? &list[i] : nullptr;
+            return twoWay_ ? &P : nullptr;
         }
+
+        //- Two-way: the coupled part P of particle i's force into its
+        //  entry of a list of coupled forces (one-way: the lists are
+        //  empty, nothing is stored). A coupled part with Q v x B stops:
+        //  the lists keep none (drag is the one coupled force)
+        void storeCoupled
+        (
+            std::vector<emp::CoupledForce>& list,
+            const label i,
+            const emp::LinearizedForce& P
+        ) const;
 
         //- What a probe's track met: boundary faces reached, and did it
         //  stop at a processor boundary?
