@@ -439,6 +439,8 @@ Foam::pairInteraction::pairInteraction
     haloBuf_(),
     recordLaws_(false),
     lawF_(),
+    x_(),
+    v_(),
     rebuild_(true),
     time_(0),
     nEvaluations_(0),
@@ -635,16 +637,13 @@ void Foam::pairInteraction::evaluate
     {
         ++sinceBuild_;
     }
-    // The slots' positions and velocities: scratch of this evaluation
-    // (two vectors per particle less between evaluations). An absent
-    // slot (its particle left the domain) takes part in no pair; it is
-    // put at its position of the last build, so that it has not moved
-    // In serial the velocities are taken after a build, which then holds
-    // one vector per particle less at once
-    std::vector<Eigen::Vector3d> x, v;
-    const bool later = build && !halo_.valid();
-    universe_.exchangeStates(s, x, later ? nullptr : &v);
-    if (!build)
+    // The slots' positions and velocities. An absent slot (its particle
+    // left the domain) takes part in no pair and is written by nobody:
+    // between builds it is put at its position of the last build, so that
+    // it has not moved, at a build at the origin
+    std::vector<Eigen::Vector3d>& x = x_;
+    std::vector<Eigen::Vector3d>& v = v_;
+    universe_.exchangeStates(s, x, v);
     {
         const std::vector<char>& role = universe_.roles();
         const std::vector<Eigen::Vector3d>& built =
@@ -653,7 +652,7 @@ void Foam::pairInteraction::evaluate
         {
             if (role[k] == pairUniverse::absent)
             {
-                x[k] = built[k];
+                x[k] = build ? Eigen::Vector3d::Zero() : built[k];
                 v[k] = Eigen::Vector3d::Zero();
             }
         }
@@ -684,10 +683,6 @@ void Foam::pairInteraction::evaluate
         {
             reduce(maxBins_, maxOp<label>());
             reduce(maxSlots_, maxOp<label>());
-        }
-        if (later)
-        {
-            universe_.velocities(s, v);
         }
     }
     else

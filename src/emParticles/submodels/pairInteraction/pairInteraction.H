@@ -199,11 +199,11 @@ class pairInteraction
         //- Per slot: the force of the last evaluation, and radius, mass,
         //  pair weight and id taken once per step (an own particle's
         //  written into its slot, the only copy; in cloud order while a
-        //  build is due, as the build takes them). The slots' positions
-        //  and velocities are an evaluation's scratch
+        //  build is due, as the build takes them)
         std::vector<Eigen::Vector3d> F_;
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
+
 
         //- The number of own particles
         label nOwn_;
@@ -235,6 +235,11 @@ class pairInteraction
         //- Each law's own force of the last evaluation, when recorded
         bool recordLaws_;
         std::vector<std::vector<Eigen::Vector3d>> lawF_;
+
+        //- Per slot: the positions and velocities of the last evaluation,
+        //  written anew by each (kept between evaluations, so that none
+        //  allocates and first touches them)
+        std::vector<Eigen::Vector3d> x_, v_;
 
         //- Rebuild the lists at the next evaluation (an own particle is in
         //  no slot that expected it)

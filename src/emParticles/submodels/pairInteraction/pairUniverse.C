@@ -407,29 +407,20 @@ void Foam::pairUniverse::exchangeStates
 (
     const std::vector<emp::ParticleState>& s,
     std::vector<Eigen::Vector3d>& x,
-    std::vector<Eigen::Vector3d>* v
+    std::vector<Eigen::Vector3d>& v
 )
 {
     x.resize(role_.size());
+    v.resize(role_.size());
     for (std::size_t i = 0; i < ownSlot_.size(); ++i)
     {
         x[ownSlot_[i]] = s[i].r;
-    }
-    if (v)
-    {
-        velocities(s, *v);
+        v[ownSlot_[i]] = s[i].v;
     }
     if (!Pstream::parRun())
     {
         return;
     }
-    if (!v)
-    {
-        FatalErrorInFunction
-            << "In parallel the velocities go with the positions"
-            << exit(FatalError);
-    }
-    std::vector<Eigen::Vector3d>& vel = *v;
     exchange
     (
         6,
@@ -441,26 +432,12 @@ void Foam::pairUniverse::exchangeStates
                 p[3 + c] = s[i].v[c];
             }
         },
-        [&x, &vel](const int k, const double* p)
+        [&x, &v](const int k, const double* p)
         {
             x[k] = Eigen::Vector3d(p[0], p[1], p[2]);
-            vel[k] = Eigen::Vector3d(p[3], p[4], p[5]);
+            v[k] = Eigen::Vector3d(p[3], p[4], p[5]);
         }
     );
-}
-
-
-void Foam::pairUniverse::velocities
-(
-    const std::vector<emp::ParticleState>& s,
-    std::vector<Eigen::Vector3d>& v
-) const
-{
-    v.resize(role_.size());
-    for (std::size_t i = 0; i < ownSlot_.size(); ++i)
-    {
-        v[ownSlot_[i]] = s[i].v;
-    }
 }
 
 

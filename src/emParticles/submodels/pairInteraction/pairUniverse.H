@@ -165,21 +165,14 @@ public:
         void exchangeProperties(const slotData& slots);
 
         //- The states s of the own particles into their slots of x, v, and
-        //  the others' from their owners; collective. In serial v may be
-        //  nullptr (positions only: velocities() fills v later)
+        //  the others' from their owners; collective. Absent slots are not
+        //  written
         void exchangeStates
         (
             const std::vector<emp::ParticleState>& s,
             std::vector<Eigen::Vector3d>& x,
-            std::vector<Eigen::Vector3d>* v
-        );
-
-        //- Serial: the own particles' velocities into their slots of v
-        void velocities
-        (
-            const std::vector<emp::ParticleState>& s,
             std::vector<Eigen::Vector3d>& v
-        ) const;
+        );
 
         label size() const
         {
