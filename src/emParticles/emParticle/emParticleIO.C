@@ -125,41 +125,43 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
 }
 
 
+namespace Foam
+{
+    // One per-particle field: filled, written and freed before the next,
+    // so that a write holds one field's memory at a time (at 10^6
+    // particles 24 MB, not the 68 MB of all seven), where the step's own
+    // arrays are still held
+    template<class Type, class Get>
+    static void writeCloudField
+    (
+        const Cloud<emParticle>& c,
+        const word& name,
+        const Get& get
+    )
+    {
+        IOField<Type> f(c.fieldIOobject(name, IOobject::NO_READ), c.size());
+        label i = 0;
+        for (const emParticle& p : c)
+        {
+            f[i++] = get(p);
+        }
+        f.write(c.size() > 0);
+    }
+}
+
+
 void Foam::emParticle::writeFields(const Cloud<emParticle>& c)
 {
     particle::writeFields(c);
 
-    const label np = c.size();
-
-    IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
-    IOField<scalar> R(c.fieldIOobject("R", IOobject::NO_READ), np);
-    IOField<scalar> rho(c.fieldIOobject("rho", IOobject::NO_READ), np);
-    IOField<scalar> Q(c.fieldIOobject("Q", IOobject::NO_READ), np);
-    IOField<scalar> gamma(c.fieldIOobject("gamma", IOobject::NO_READ), np);
-    IOField<scalar> cs(c.fieldIOobject("c", IOobject::NO_READ), np);
-    IOField<label> id(c.fieldIOobject("id", IOobject::NO_READ), np);
-
-    label i = 0;
-    for (const emParticle& p : c)
-    {
-        U[i] = p.U_;
-        R[i] = p.R_;
-        rho[i] = p.rho_;
-        Q[i] = p.Q_;
-        gamma[i] = p.gamma_;
-        cs[i] = p.c_;
-        id[i] = p.id_;
-        ++i;
-    }
-
-    const bool valid = np > 0;
-    U.write(valid);
-    R.write(valid);
-    rho.write(valid);
-    Q.write(valid);
-    gamma.write(valid);
-    cs.write(valid);
-    id.write(valid);
+    typedef const emParticle& P;
+    writeCloudField<vector>(c, "U", [](P p) { return p.U_; });
+    writeCloudField<scalar>(c, "R", [](P p) { return p.R_; });
+    writeCloudField<scalar>(c, "rho", [](P p) { return p.rho_; });
+    writeCloudField<scalar>(c, "Q", [](P p) { return p.Q_; });
+    writeCloudField<scalar>(c, "gamma", [](P p) { return p.gamma_; });
+    writeCloudField<scalar>(c, "c", [](P p) { return p.c_; });
+    writeCloudField<label>(c, "id", [](P p) { return p.id_; });
 }
 
 
