@@ -441,6 +441,7 @@ Foam::pairInteraction::pairInteraction
     lawF_(),
     x_(),
     v_(),
+    ownIds_(),
     rebuild_(true),
     time_(0),
     nEvaluations_(0),
@@ -540,7 +541,8 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
 void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
 {
     nOwn_ = particles.size();
-    std::vector<long> ids;
+    std::vector<long>& ids = ownIds_;
+    ids.clear();
     ids.reserve(nOwn_);
     for (const emParticle& p : particles)
     {

@@ -241,6 +241,10 @@ class pairInteraction
         //  allocates and first touches them)
         std::vector<Eigen::Vector3d> x_, v_;
 
+        //- The own particles' ids in cloud order, taken at each step's
+        //  start (kept between steps, as x_ and v_)
+        std::vector<long> ownIds_;
+
         //- Rebuild the lists at the next evaluation (an own particle is in
         //  no slot that expected it)
         bool rebuild_;
