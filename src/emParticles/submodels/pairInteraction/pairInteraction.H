@@ -204,7 +204,6 @@ class pairInteraction
         std::vector<double> R_, m_, w_;
         std::vector<long> id_;
 
-
         //- The number of own particles
         label nOwn_;
 
