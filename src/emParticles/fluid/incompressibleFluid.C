@@ -238,7 +238,11 @@ void Foam::incompressibleFluid::restoreStepStart()
 
 bool Foam::incompressibleFluid::solveIterate()
 {
-    if (solvedThisStep_ && particleForce_.primitiveField() == forceSolved_)
+    // solve() is collective: skip it only when the force is unchanged on
+    // every rank (a rank without particles sees no change of its own)
+    const bool unchanged =
+        solvedThisStep_ && particleForce_.primitiveField() == forceSolved_;
+    if (returnReduce(unchanged, andOp<bool>()))
     {
         return false;
     }
