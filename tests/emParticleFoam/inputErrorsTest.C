@@ -168,4 +168,77 @@ TEST(inputErrors, unknownMotionModel)
 }
 
 
+
+namespace
+{
+
+//- The error of a cloud with the dipole pair law 'dipole' (the body of its
+//  dictionary) and the applied fields 'fields'
+std::string dipoleError
+(
+    const std::string& name,
+    const std::string& dipole,
+    const std::string& fields
+)
+{
+    return cloudError(name, cloudProperties
+        ("dynamic", oneParticle, "walls { type rebound; e 1; }", defaults)
+      + "integration { phi 0.5; tolerance 1e-12; maxIterations 20; }\n"
+        "forces {}\n" + fields
+      + "pairInteractions { contact { model springDashpot; kn 100; e 1; }\n"
+        " dipole { " + dipole + " } }\n");
+}
+
+const std::string uniformB =
+    "magneticField { type uniform; value constant (0 0 0.1); }\n";
+
+} // End anonymous namespace
+
+
+// The contrast beta = (p - f)/(p + 2 f) of positive material constants is
+// in the open interval (-1/2, 1): both ends and beyond are refused, naming
+// the key, the file and the range
+TEST(inputErrors, dipoleContrastOutOfRange)
+{
+    for (const std::string beta : {"1", "-0.5", "1.5", "-2"})
+    {
+        const std::string msg = dipoleError("dipoleBeta", "field magnetic;"
+            " fluidRelativePermeability 1; beta " + beta + "; cutoff 4;",
+            uniformB);
+        EXPECT_NE(msg.find("'beta'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("(-0.5, 1)"), std::string::npos) << msg;
+    }
+}
+
+
+// A cut-off inside the contact distance (cutoff < 1 in units of R_i + R_j)
+TEST(inputErrors, dipoleCutoffBelowContact)
+{
+    const std::string msg = dipoleError("dipoleCutoff", "field magnetic;"
+        " fluidRelativePermeability 1; beta 0.5; cutoff 0.9;", uniformB);
+    EXPECT_NE(msg.find("'cutoff'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("[1, 20]"), std::string::npos) << msg;
+}
+
+
+// A dipole law without the applied field that induces its moments; and an
+// electric one given the magnetic fluid's key
+TEST(inputErrors, dipoleWithoutField)
+{
+    const std::string msg = dipoleError("dipoleNoField", "field electric;"
+        " fluidRelativePermittivity 2; beta 0.5; cutoff 4;", uniformB);
+    EXPECT_NE(msg.find("'electricField'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("dipole"), std::string::npos) << msg;
+
+    const std::string wrongKey = dipoleError("dipoleKey", "field electric;"
+        " fluidRelativePermeability 2; beta 0.5; cutoff 4;", uniformB);
+    EXPECT_NE(wrongKey.find("fluidRelativePermeability"), std::string::npos)
+        << wrongKey;
+    EXPECT_NE(wrongKey.find("fluidRelativePermittivity"), std::string::npos)
+        << wrongKey;
+}
+
 // ************************************************************************* //

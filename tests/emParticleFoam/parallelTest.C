@@ -26,6 +26,55 @@ using namespace emptest;
 
 
 
+// Induced dipoles across processors: eight particles in B = (0.01 0 0) T
+// (dipoleChainCloud), pairs of them across the processor boundary x1 = 1
+// and across the cyclic pair, attract head to tail and collide. Each
+// processor evaluates the moments of its universe's particles at their
+// positions and the pairs of its own ones (pairHalo.H, the halo's cut
+// the dipole cut-off 4 x 2R): the trajectories (every 10 steps, by id)
+// equal the serial run's to 1e-9, and the pairs across the boundary did
+// move (particle 0 moves by more than 5 mm).
+TEST(parallel, dipolePairsAcrossProcessorsEqualSerial)
+{
+    const auto files = withStillFluid
+    ({
+        {"system/controlDict", controlDictFile("0.3", "0.01")},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"constant/emCloudProperties", {"dictionary", dipoleChainCloud(10)}}
+    });
+    testCase serial("dipoleSerial", files);
+    testCase parallel("dipoleRanks", files);
+    ASSERT_EQ(runInCase(serial.dir(), "emParticleFoam"), 0)
+        << fileText(serial.dir()/"log.test");
+    ASSERT_EQ(runParallel(parallel.dir(), 2), 0)
+        << fileText(parallel.dir()/"log.test");
+    const auto a = trajectories(serial.dir(), 0.01);
+    const auto b = trajectories(parallel.dir(), 0.01);
+    ASSERT_EQ(a.size(), 8u*4u);
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (const auto& row : a)
+    {
+        const auto it = b.find(row.first);
+        ASSERT_TRUE(it != b.end()) << "step " << row.first.first << " id "
+            << row.first.second;
+        for (int c = 0; c < 6; ++c)
+        {
+            worst = std::max(worst, std::abs(row.second[c] - it->second[c]));
+        }
+    }
+    std::cout << "    dipoles, serial vs 2 ranks: largest difference "
+        << worst << '\n';
+    EXPECT_LT(worst, 1e-9);
+    const auto first = a.find({0, 0});
+    const auto last = a.find({30, 0});
+    ASSERT_TRUE(first != a.end() && last != a.end());
+    EXPECT_GT(std::abs(last->second[0] - first->second[0]), 5e-3);
+}
+
+
 TEST(parallel, pairContactAcrossProcessorsEqualsSerial)
 {
     const auto files = withStillFluid

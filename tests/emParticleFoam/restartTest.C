@@ -391,6 +391,50 @@ int nContacts(const Foam::fileName& path)
 }
 
 
+// Induced dipoles restart from disk: the moments are not state (each
+// evaluation takes them from the applied field at the particles'
+// positions), so the run stopped at 0.2 and restarted to 0.4 equals the
+// continuous one: the particles' velocities and positions at 0.4 agree to
+// 1e-12 of their largest value (dipoleChainCloud: pairs attracting head to
+// tail across the cyclic pair, contact).
+TEST(restart, dipoleRestartEqualsContinuousRun)
+{
+    const auto files = [](const std::string& endTime)
+    {
+        return withStillFluid
+        ({
+            {"system/controlDict", controlDict(endTime)},
+            {"constant/emCloudProperties",
+                {"dictionary", dipoleChainCloud(1000)}}
+        });
+    };
+    testCase a("dipoleContinuous", files("0.4"));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    testCase b("dipoleRestarted", files("0.2"));
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    setEndTime(b.dir(), "0.4");
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    EXPECT_NE(fileText(b.dir()/"log.test").find("read 8 particles"),
+        std::string::npos) << "the restart did not read the cloud";
+    for (const std::string f : {"U", "coordinates"})
+    {
+        const Foam::fileName fa(a.dir()/"0.4/lagrangian/emCloud"/f);
+        const Foam::fileName fb(b.dir()/"0.4/lagrangian/emCloud"/f);
+        ASSERT_FALSE(numbers(fa).empty()) << fa;
+        const double d = fileDifference(fa, fb);
+        std::cout << "    dipoles, 0.4/" << f << ": largest difference " << d
+            << " of the largest value\n";
+        EXPECT_LT(d, 1e-12) << fb;
+    }
+    // The particles did move (the restart has something to continue)
+    EXPECT_GT(fileDifference(a.dir()/"0.4/lagrangian/emCloud/U",
+        a.dir()/"0.2/lagrangian/emCloud/U"), 0.01);
+}
+
+
 // The contact history is state: the case above with the tangential
 // spring (k_t 20 N/m) for friction, and a pair pressed together by the
 // field (opposite charges), stopped at 0.2 with contacts in its

@@ -391,6 +391,36 @@ std::string emptest::cloudProperties
 }
 
 
+std::string emptest::dipoleChainCloud(const int interval)
+{
+    return
+        cloudProperties
+        (
+            "dynamic",
+            "{ position (0.97 0.5 0.5); U (0 0 0); }\n"
+            "{ position (1.03 0.5 0.52); U (0 0 0); }\n"
+            "{ position (0.03 0.3 0.5); U (0 0 0); }\n"
+            "{ position (1.97 0.31 0.49); U (0 0 0); }\n"
+            "{ position (0.92 0.7 0.4); U (0.02 0 0); }\n"
+            "{ position (1.06 0.73 0.45); U (0 0 0); }\n"
+            "{ position (0.5 0.5 0.5); U (0 0 0); }\n"
+            "{ position (1.5 0.5 0.5); U (0 0.01 0); }",
+            "walls { type rebound; e 1; }",
+            "radius 0.02; density 1000; charge 0; gamma 0; species 1;"
+        )
+      + "integration { phi 0.5; tolerance 1e-14; maxIterations 100;"
+        " subSteps 10; }\n"
+        "forces {}\n"
+        "magneticField { type uniform; value constant (0.01 0 0); }\n"
+        "trajectories { interval " + std::to_string(interval) + "; }\n"
+        "pairInteractions {\n"
+        " contact { model springDashpot; kn 100; e 0.5; }\n"
+        " dipole { field magnetic; fluidRelativePermeability 1; beta 0.6;"
+        " cutoff 4; }\n"
+        "}\n";
+}
+
+
 std::pair<long, long> emptest::heldStartForces(const std::string& log)
 {
     const std::string key = "F(t) of ";

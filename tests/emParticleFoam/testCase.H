@@ -190,6 +190,12 @@ std::string cloudProperties
         "radius 1e-3; density 5000; charge 0; gamma 0; species 1;"
 );
 
+//- The emCloudProperties body of the dipole tests from disk (parallel,
+//  restart): eight induced dipoles (B along x1) in pairs across the
+//  processor boundary x1 = 1 of a 2-way split and across the cyclic pair,
+//  spring-dashpot contact, no drag, trajectories every 'interval' steps
+std::string dipoleChainCloud(const int interval);
+
 } // End namespace emptest
 
 #endif

@@ -150,30 +150,26 @@ struct DipoleCoeffs
 };
 
 
-//- The shifted-force radial function s(d) and its derivative s'(d)
-//  (zero for d >= rc)
+//- The shifted-force radial function s(d) and its derivative s'(d), for
+//  0 < d < rc, from id = 1/d (one division per pair: the caller's)
 inline void dipoleRadial
 (
     const double d,
+    const double id,
     const double rc,
     double& s,
     double& ds
 )
 {
-    if (d >= rc)
-    {
-        s = 0;
-        ds = 0;
-        return;
-    }
-    const double d2 = d*d;
-    s = 1/(d2*d);
-    ds = -3/(d2*d2);
+    const double id2 = id*id;
+    s = id2*id;
+    ds = -3*id2*id2;
     if (rc < std::numeric_limits<double>::infinity())
     {
-        const double rc3 = rc*rc*rc;
-        s += -1/rc3 + 3*(d - rc)/(rc3*rc);
-        ds += 3/(rc3*rc);
+        const double irc = 1/rc;
+        const double irc3 = irc*irc*irc;
+        s += -irc3 + 3*(d - rc)*irc3*irc;
+        ds += 3*irc3*irc;
     }
 }
 
@@ -193,8 +189,9 @@ inline Eigen::Vector3d dipoleForce
     {
         return Eigen::Vector3d::Zero();
     }
+    const double id = 1/d;
     double s, ds;
-    dipoleRadial(d, coeffs.rc, s, ds);
+    dipoleRadial(d, id, coeffs.rc, s, ds);
     const double a = mui.dot(n);
     const double b = muj.dot(n);
     const double ab = a*b;
@@ -205,7 +202,7 @@ inline Eigen::Vector3d dipoleForce
     // unchanged bit for bit (a product commutes exactly), every vector term
     // changes sign, so the force on j computed as the pair (j, i) is the
     // negative of this bit for bit
-    return f*((c - 3*ab)*ds*n - (3*s/d)*(b*mui + a*muj - 2*ab*n));
+    return f*((c - 3*ab)*ds*n - (3*s*id)*(b*mui + a*muj - 2*ab*n));
 }
 
 
@@ -224,7 +221,7 @@ inline double dipoleEnergy
         return 0;
     }
     double s, ds;
-    dipoleRadial(d, coeffs.rc, s, ds);
+    dipoleRadial(d, 1/d, coeffs.rc, s, ds);
     return coeffs.k/(4*M_PI)*(mui.dot(muj) - 3*mui.dot(n)*muj.dot(n))*s;
 }
 

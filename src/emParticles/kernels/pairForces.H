@@ -101,6 +101,11 @@ struct PairInput
     //- The particles' persistent ids (laws with a contact history key it
     //  by them)
     long idi, idj;
+
+    //- The particles' induced dipole moments (laws that read them:
+    //  dipole; nullptr for the others)
+    const Eigen::Vector3d* mui;
+    const Eigen::Vector3d* muj;
 };
 
 

@@ -22,7 +22,11 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
 {
     checkKeys
     (
-        dict, {"contact", "friction", "nearField", "skin", "refreshInterval"}
+        dict,
+        {
+            "contact", "friction", "nearField", "dipole", "skin",
+            "refreshInterval"
+        }
     );
     const dictionary& contact = dict.subDict("contact");
     if (contact.get<word>("model") != "none")
@@ -62,6 +66,72 @@ void Foam::pairInteraction::readLaws(const dictionary& dict)
     {
         laws_.append(pairLaw::New("nearField", *nearField, "pair law"));
         lawNames_.append("nearField");
+    }
+    if (const dictionary* dipole = dict.findDict("dipole"))
+    {
+        laws_.append(pairLaw::New("dipole", *dipole, "pair law"));
+        lawNames_.append("dipole");
+    }
+}
+
+
+void Foam::pairInteraction::findMomentField
+(
+    const dictionary& dict,
+    externalFieldTable* fields
+)
+{
+    forAll(laws_, k)
+    {
+        if (!laws_[k].usesMoments())
+        {
+            continue;
+        }
+        const word name(laws_[k].momentField());
+        const dictionary& lawDict = dict.subDict(lawNames_[k]);
+        if (!fields || !fields->properties().findDict(name))
+        {
+            FatalIOErrorInFunction(lawDict)
+                << "The " << lawNames_[k] << " pair law in "
+                << lawDict.name() << " induces its moments by the applied"
+                << " field '" << name << "', which "
+                << (fields ? fields->properties().name() : fileName("the cloud"))
+                << " does not give" << exit(FatalIOError);
+        }
+        momentField_ = &fields->require(name, lawNames_[k] + " pair law");
+        if (momentField_->type() == "volField")
+        {
+            FatalIOErrorInFunction(lawDict)
+                << "The " << lawNames_[k] << " pair law in "
+                << lawDict.name() << " needs an analytic applied field"
+                << " (uniform, linearGradient, dipole): the moments of"
+                << " other processors' particles are evaluated where no"
+                << " cell is known, and '" << name << "' is a volField"
+                << exit(FatalIOError);
+        }
+        momentLaw_ = k;
+    }
+}
+
+
+void Foam::pairInteraction::evaluateMoments
+(
+    const std::vector<Eigen::Vector3d>& x
+)
+{
+    const std::vector<char>& role = universe_.roles();
+    mu_.resize(x.size());
+    const pairLaw& law = laws_[momentLaw_];
+    for (std::size_t k = 0; k < x.size(); ++k)
+    {
+        mu_[k] =
+            role[k] == pairUniverse::absent
+          ? Eigen::Vector3d::Zero()
+          : law.moment
+            (
+                R_[k],
+                toEigen(momentField_->value(toFoam(x[k]), -1))
+            );
     }
 }
 
@@ -419,7 +489,8 @@ Foam::pairInteraction::pairInteraction
     const dictionary& dict,
     const List<vector>& translations,
     const scalar Rmax,
-    const word& cloudName
+    const word& cloudName,
+    externalFieldTable* fields
 )
 :
     laws_(),
@@ -447,9 +518,13 @@ Foam::pairInteraction::pairInteraction
     nEvaluations_(0),
     maxBins_(0),
     maxSlots_(0),
-    historyIO_()
+    historyIO_(),
+    momentLaw_(-1),
+    momentField_(nullptr),
+    mu_()
 {
     readLaws(dict);
+    findMomentField(dict, fields);
     forAll(laws_, k)
     {
         if (laws_[k].weighted())
@@ -515,7 +590,8 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
     const fvMesh& mesh,
     const dictionary& cloudProperties,
     const List<vector>& translations,
-    const Cloud<emParticle>& particles
+    const Cloud<emParticle>& particles,
+    externalFieldTable* fields
 )
 {
     const dictionary* dict = cloudProperties.findDict("pairInteractions");
@@ -531,7 +607,7 @@ Foam::autoPtr<Foam::pairInteraction> Foam::pairInteraction::New
     reduce(Rmax, maxOp<scalar>());
     return autoPtr<pairInteraction>::New
     (
-        mesh, *dict, translations, Rmax, particles.name()
+        mesh, *dict, translations, Rmax, particles.name(), fields
     );
 }
 
@@ -660,6 +736,11 @@ void Foam::pairInteraction::evaluate
         }
     }
 
+    if (momentLaw_ >= 0)
+    {
+        evaluateMoments(x);
+    }
+
     F_.assign(x.size(), Eigen::Vector3d::Zero());
     for (pairLaw& law : laws_)
     {
@@ -691,7 +772,10 @@ void Foam::pairInteraction::evaluate
     {
         search_->update(x);
     }
-    const pairLawSum all{v, R_, m_, w_, id_, laws_};
+    const pairLawSum all
+    {
+        v, R_, m_, w_, id_, laws_, momentLaw_ >= 0 ? &mu_ : nullptr
+    };
     const std::vector<char>& role = universe_.roles();
     search_->forEachPair
     (

@@ -14,7 +14,7 @@ Description
     cloud names 'pairInteractions'.
 
     The laws of a pair are evaluated in the order contact, friction, near
-    field (pairLawSum); the search's loop visits every pair once and adds
+    field, dipole (pairLawSum); the search's loop visits every pair once and adds
     +F to i and -F to j.
 
     Any mesh: the neighbour search bins the mesh's bounding box. A
@@ -65,6 +65,9 @@ Usage
                                                         // PairLaw.H
         nearField   { basis mass; a1 1e-3; beta1 2;     // optional
                       a2 1e-9; beta2 4; cutoff 5e-3; }
+        dipole      { field magnetic; beta 0.5;         // optional,
+                      fluidRelativePermeability 1;      // dipolePairLaw.H
+                      cutoff 4; }
         skin            0.2;    // Verlet skin / largest radius, [0, 10]
         refreshInterval 0;      // extra rebuild every n updates (0: off)
     }
@@ -89,6 +92,7 @@ SourceFiles
 #include "contactHistoryIO.H"
 #include "pairHalo.H"
 #include "pairUniverse.H"
+#include "externalFieldTable.H"
 #include <vector>
 
 namespace Foam
@@ -105,6 +109,9 @@ struct pairLawSum
     const std::vector<long>& id;
     const PtrList<pairLaw>& laws;
 
+    //- The induced moments by index (nullptr: no law uses them)
+    const std::vector<Eigen::Vector3d>* mu;
+
     //- The pair (i, j) at separation rij as the laws see it
     emp::PairInput input
     (
@@ -117,7 +124,8 @@ struct pairLawSum
         return
         {
             rij, d, emp::unitNormal(rij, d), v[j] - v[i],
-            R[i], R[j], m[i], m[j], w[i]*w[j], id[i], id[j]
+            R[i], R[j], m[i], m[j], w[i]*w[j], id[i], id[j],
+            mu ? &(*mu)[i] : nullptr, mu ? &(*mu)[j] : nullptr
         };
     }
 
@@ -174,7 +182,7 @@ class pairInteraction
 {
     // Private Data
 
-        //- In evaluation order: contact, friction, near field
+        //- In evaluation order: contact, friction, near field, dipole
         PtrList<pairLaw> laws_;
 
         //- Their keywords in the pairInteractions dictionary
@@ -263,10 +271,29 @@ class pairInteraction
         //  when a law has one)
         autoPtr<contactHistoryIO> historyIO_;
 
+        //- The law that reads induced moments (-1: none), the applied
+        //  field inducing them, and per slot the moments of the last
+        //  evaluation (from the field at the slot's position)
+        label momentLaw_;
+        const externalField* momentField_;
+        std::vector<Eigen::Vector3d> mu_;
+
 
     // Private Member Functions
 
         void readLaws(const dictionary& dict);
+
+        //- The applied field of the law that uses moments, if one does;
+        //  a missing field or a volField stops, naming the law's
+        //  dictionary
+        void findMomentField
+        (
+            const dictionary& dict,
+            externalFieldTable* fields
+        );
+
+        //- The moments of the present slots at the positions x
+        void evaluateMoments(const std::vector<Eigen::Vector3d>& x);
 
         //- The search box of the mesh's bounds and the periodic
         //  translations (setting periodic_)
@@ -308,14 +335,16 @@ public:
     //  the given periodic translations (particlePatchInteraction::
     //  periodicTranslations()) and particles of radius at most Rmax; a
     //  contact history is read from the cloud's folder of the current
-    //  time if there is one
+    //  time if there is one; fields: the cloud's applied fields (a law
+    //  that uses induced moments needs one; nullptr: none)
     pairInteraction
     (
         const fvMesh& mesh,
         const dictionary& dict,
         const List<vector>& translations,
         const scalar Rmax,
-        const word& cloudName
+        const word& cloudName,
+        externalFieldTable* fields = nullptr
     );
 
     //- The pair interaction the cloud properties name, or nullptr
@@ -324,7 +353,8 @@ public:
         const fvMesh& mesh,
         const dictionary& cloudProperties,
         const List<vector>& translations,
-        const Cloud<emParticle>& particles
+        const Cloud<emParticle>& particles,
+        externalFieldTable* fields = nullptr
     );
 
 
@@ -364,6 +394,20 @@ public:
         const wordList& lawNames() const
         {
             return lawNames_;
+        }
+
+        //- Per slot: the induced moments of the last evaluation (empty
+        //  when no law uses them)
+        const std::vector<Eigen::Vector3d>& moments() const
+        {
+            return mu_;
+        }
+
+        //- The induced moment of this processor's particle i, of the last
+        //  evaluation (a law uses moments)
+        const Eigen::Vector3d& moment(const label i) const
+        {
+            return mu_[universe_.slot(i)];
         }
 
         //- Also evaluate each law's own force at the next evaluations

@@ -14,7 +14,7 @@ Description
     under PotentialPair, or OpenFOAM's PairModel under PairCollision).
 
     The laws of a cloud are evaluated in the order contact, friction, near
-    field, each adding to the pair's emp::PairResult: a contact law sets
+    field, dipole, each adding to the pair's emp::PairResult: a contact law sets
     the normal force magnitude fn that friction reads. Each law is the thin
     wrapper of a kernel (src/emParticles/kernels), which holds the formula.
 
@@ -22,7 +22,8 @@ Description
     'contact' dictionary from a table of their own (contactLaw.H), the
     friction laws by the optional 'model' key of the 'friction'
     dictionary (stickSlip, the default, is the law registered as
-    'friction'; tangentialSpring), the near field by its keyword.
+    'friction'; tangentialSpring), the near field and the dipole law by
+    their keywords.
 
     Adding a law: a kernel header with the formula, one file pair here
     deriving from pairLaw, and addToRunTimeSelectionTable in its .C;
@@ -119,6 +120,31 @@ public:
         virtual bool weighted() const
         {
             return false;
+        }
+
+        //- Does this law read the particles' induced moments
+        //  (emp::PairInput::mui, muj; the dipole law)?
+        virtual bool usesMoments() const
+        {
+            return false;
+        }
+
+        //- The dictionary of the applied field that induces the moments
+        //  (electricField or magneticField; laws that use moments)
+        virtual word momentField() const
+        {
+            return word::null;
+        }
+
+        //- The moment induced in a particle of radius R by the applied
+        //  field F at its centre (laws that use moments)
+        virtual Eigen::Vector3d moment
+        (
+            const scalar R,
+            const Eigen::Vector3d& F
+        ) const
+        {
+            return Eigen::Vector3d::Zero();
         }
 
         //- The particle sub-step h (laws that depend on it: friction)

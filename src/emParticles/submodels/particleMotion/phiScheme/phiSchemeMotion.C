@@ -711,7 +711,8 @@ Foam::phiSchemeMotion::phiSchemeMotion
             cloud.fluid.mesh(),
             cloudProperties,
             cloud.patches.periodicTranslations(),
-            cloud.particles
+            cloud.particles,
+            &cloud.fields
         )
     ),
     walls_
