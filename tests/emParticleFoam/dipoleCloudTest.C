@@ -16,6 +16,7 @@ Description
 #include "testCase.H"
 #include "emParticleCloud.H"
 #include "dipoleForce.H"
+#include "eigenVector.H"
 #include <cmath>
 #include <sstream>
 #include <vector>

@@ -419,10 +419,10 @@ TEST(restart, dipoleRestartEqualsContinuousRun)
         << fileText(b.dir()/"log.test");
     EXPECT_NE(fileText(b.dir()/"log.test").find("read 8 particles"),
         std::string::npos) << "the restart did not read the cloud";
-    for (const std::string f : {"U", "coordinates"})
+    for (const char* f : {"U", "coordinates"})
     {
-        const Foam::fileName fa(a.dir()/"0.4/lagrangian/emCloud"/f);
-        const Foam::fileName fb(b.dir()/"0.4/lagrangian/emCloud"/f);
+        const Foam::fileName fa(a.dir()/"0.4/lagrangian/emCloud"/Foam::word(f));
+        const Foam::fileName fb(b.dir()/"0.4/lagrangian/emCloud"/Foam::word(f));
         ASSERT_FALSE(numbers(fa).empty()) << fa;
         const double d = fileDifference(fa, fb);
         std::cout << "    dipoles, 0.4/" << f << ": largest difference " << d
