@@ -11,7 +11,7 @@ TARGET   := $(BUILDDIR)/dipoleBenchmark
 
 CXX      := g++
 CXXFLAGS := -std=c++11 -O3 -Wall -Wextra
-CPPFLAGS := -isystem /usr/include/eigen3 -I../../src/emParticles/kernels
+CPPFLAGS := -isystem /usr/include/eigen3 -I../../src/emParticles/kernels -I../include
 
 .PHONY: all clean
 

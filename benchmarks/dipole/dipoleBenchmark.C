@@ -37,6 +37,7 @@ Description
 #include "pairForces.H"
 #include "dipoleForce.H"
 #include "randomPacking.H"
+#include "cpuTiming.H"
 
 #include <algorithm>
 #include <cmath>
@@ -48,38 +49,6 @@ namespace
 {
 
 const double R = 1e-3;
-
-double cpuSeconds()
-{
-    return double(std::clock())/CLOCKS_PER_SEC;
-}
-
-//- Seconds per call of f: the least of 5 means over batches of at least
-//  0.1 s
-template<class Function>
-double secondsPerCall(const Function& f)
-{
-    f();
-    long batch = 1;
-    double least = HUGE_VAL;
-    for (int sample = 0; sample < 5;)
-    {
-        const double start = cpuSeconds();
-        for (long k = 0; k < batch; ++k)
-        {
-            f();
-        }
-        const double elapsed = cpuSeconds() - start;
-        if (elapsed < 0.1)
-        {
-            batch *= 2;
-            continue;
-        }
-        least = std::min(least, elapsed/batch);
-        ++sample;
-    }
-    return least;
-}
 
 struct Scene
 {

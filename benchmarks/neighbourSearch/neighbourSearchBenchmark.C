@@ -73,6 +73,7 @@ Description
 
 #include "neighbourSearch.H"
 #include "pairForces.H"
+#include "cpuTiming.H"
 
 #include <algorithm>
 #include <cmath>
@@ -201,41 +202,6 @@ emp::PairForceCoeffs coeffs()
     c.withNearField = true;
     c.nearField = {1e-6, 2, 1e-6*std::pow(2.1*R, 2), 4, 2.2*R};
     return c;
-}
-
-
-//- Processor time [s] of the program so far
-double cpuSeconds()
-{
-    return double(std::clock())/CLOCKS_PER_SEC;
-}
-
-
-//- Seconds per call of f: the least of 5 means over batches of calls of
-//  at least 0.1 s each (after shorter batches that size the batch)
-template<class Function>
-double secondsPerCall(const Function& f)
-{
-    f();
-    long batch = 1;
-    double least = HUGE_VAL;
-    for (int sample = 0; sample < 5;)
-    {
-        const double start = cpuSeconds();
-        for (long k = 0; k < batch; ++k)
-        {
-            f();
-        }
-        const double elapsed = cpuSeconds() - start;
-        if (elapsed < 0.1)
-        {
-            batch *= 2;
-            continue;
-        }
-        least = std::min(least, elapsed/batch);
-        ++sample;
-    }
-    return least;
 }
 
 

@@ -100,7 +100,7 @@ double totalEnergy(const Foam::emParticleCloud& cloud)
     for (const Foam::emParticle& p : cloud)
     {
         E += 0.5*p.mass()*Foam::magSqr(p.U());
-        x.push_back(Foam::toEigen(p.position()));
+        x.push_back(Foam::toEigen(p.r()));
     }
     const Eigen::Vector3d mu = moment();
     const emp::DipoleCoeffs coeffs{emp::magneticCoupling(1), cutoff*2*R};
@@ -192,9 +192,9 @@ TEST(dipoleCloud, energyIsConservedAtTheIntegratorsOrder)
 }
 
 
-// Momentum of a cloud: 27 induced dipoles on a jittered 3 x 3 x 3 lattice
-// of spacing 2.4 R (every pair within the cut-off), linear spring-dashpot
-// contact (e 0.7), no drag: they attract into chains and collide. The pair
+// Momentum of a cloud: 27 induced dipoles on a 3 x 3 x 3 lattice of
+// spacing 2.6 R jittered by up to 0.2 R (every pair within the cut-off),
+// linear spring-dashpot contact (e 0.7), no drag: they attract into chains and collide. The pair
 // forces are antisymmetric bit for bit (dipoleForce.H, contact laws), so
 // the total momentum (zero at the start) changes only by round-off: below
 // 1e-12 of the sum of |m v| after 200 sub-steps, while that sum grows
@@ -206,14 +206,14 @@ TEST(dipoleCloud, cloudConservesMomentum)
     auto jitter = [&seed]()
     {
         seed = seed*1103515245u + 12345u;
-        return 0.3*R*((seed >> 8)%2001/1000.0 - 1);
+        return 0.2*R*((seed >> 8)%2001/1000.0 - 1);
     };
     for (int i = 0; i < 27; ++i)
     {
         particles << "{ position ("
-            << str(1 + 2.4*R*(i % 3 - 1) + jitter()) << ' '
-            << str(0.5 + 2.4*R*((i/3) % 3 - 1) + jitter()) << ' '
-            << str(0.5 + 2.4*R*(i/9 - 1) + jitter()) << "); U (0 0 0); }\n";
+            << str(1 + 2.6*R*(i % 3 - 1) + jitter()) << ' '
+            << str(0.5 + 2.6*R*((i/3) % 3 - 1) + jitter()) << ' '
+            << str(0.5 + 2.6*R*(i/9 - 1) + jitter()) << "); U (0 0 0); }\n";
     }
     testCase tc
     (
@@ -244,9 +244,9 @@ TEST(dipoleCloud, cloudConservesMomentum)
         scale += p.mass()*Foam::mag(p.U());
         for (const Foam::point& y : x)
         {
-            closest = std::min(closest, double(Foam::mag(y - p.position())));
+            closest = std::min(closest, double(Foam::mag(y - p.r())));
         }
-        x.push_back(p.position());
+        x.push_back(p.r());
     }
     std::cout << "    27 dipoles: |P| " << Foam::mag(P) << ", sum |m v| "
         << scale << " kg m/s, closest pair " << closest/(2*R) << " x 2R\n";
@@ -297,7 +297,7 @@ TEST(dipoleCloud, sideBySideTurnsHeadToTail)
         Foam::point x[2];
         for (const Foam::emParticle& p : cloud)
         {
-            x[p.id()] = p.position();
+            x[p.id()] = p.r();
         }
         r = x[1] - x[0];
         farthest = std::max(farthest, double(Foam::mag(r)));

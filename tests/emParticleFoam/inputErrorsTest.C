@@ -203,7 +203,8 @@ TEST(inputErrors, dipoleContrastOutOfRange)
     for (const char* beta : {"1", "-0.5", "1.5", "-2"})
     {
         const std::string msg = dipoleError("dipoleBeta", "field magnetic;"
-            " fluidRelativePermeability 1; beta " + std::string(beta) + "; cutoff 4;",
+            " fluidRelativePermeability 1; beta " + std::string(beta)
+          + "; cutoff 4;",
             uniformB);
         EXPECT_NE(msg.find("'beta'"), std::string::npos) << msg;
         EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;

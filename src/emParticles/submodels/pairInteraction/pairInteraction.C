@@ -95,7 +95,7 @@ void Foam::pairInteraction::findMomentField
                 << "The " << lawNames_[k] << " pair law in "
                 << lawDict.name() << " induces its moments by the applied"
                 << " field '" << name << "', which "
-                << (fields ? fields->properties().name() : fileName("the cloud"))
+                << (fields ? fields->properties().name() : fileName("cloud"))
                 << " does not give" << exit(FatalIOError);
         }
         momentField_ = &fields->require(name, lawNames_[k] + " pair law");

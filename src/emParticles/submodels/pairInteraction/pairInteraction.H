@@ -14,8 +14,8 @@ Description
     cloud names 'pairInteractions'.
 
     The laws of a pair are evaluated in the order contact, friction, near
-    field, dipole (pairLawSum); the search's loop visits every pair once and adds
-    +F to i and -F to j.
+    field, dipole (pairLawSum); the search's loop visits every pair once
+    and adds +F to i and -F to j.
 
     Any mesh: the neighbour search bins the mesh's bounding box. A
     direction is periodic for the pairs when a cyclic (translational) or

@@ -46,8 +46,14 @@ Foam::scalar Foam::dipolePairLaw::readCoupling
             readPositive(dict, "fluidRelativePermeability")
         );
     }
-    checkKeys(dict, {"field", "fluidRelativePermittivity", "beta", "cutoff"});
-    return emp::electricCoupling(readPositive(dict, "fluidRelativePermittivity"));
+    checkKeys
+    (
+        dict, {"field", "fluidRelativePermittivity", "beta", "cutoff"}
+    );
+    return emp::electricCoupling
+    (
+        readPositive(dict, "fluidRelativePermittivity")
+    );
 }
 
 
