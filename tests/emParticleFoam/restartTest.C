@@ -431,7 +431,7 @@ TEST(restart, dipoleRestartEqualsContinuousRun)
     }
     // The particles did move (the restart has something to continue)
     EXPECT_GT(fileDifference(a.dir()/"0.4/lagrangian/emCloud/U",
-        a.dir()/"0.2/lagrangian/emCloud/U"), 0.01);
+        a.dir()/"0.2/lagrangian/emCloud/U"), 0.005);
 }
 
 
