@@ -337,6 +337,13 @@ TEST(stepControlHardCase, errorEstimateMatchesGyrationClosedForm)
     // The position lags on the gyration circle (radius |v|/omega =
     // 0.01 m) by the same angle: R delta = dv/omega, omega = 1 rad/s
     EXPECT_NEAR(s.at("maxPositionError"), dv/1.0, 0.02*dv);
+
+    // Summed over the 20 steps (each of the 4 samples stands for 5): the
+    // phase lags of a gyration add, so the sum is the error at t = 2,
+    // |v| 2 sin(20 delta/2) in velocity and R 20 delta in position
+    const double dv20 = 0.01*2*std::sin(20*delta/2);
+    EXPECT_NEAR(s.at("sumVelocityError"), dv20, 0.01*dv20);
+    EXPECT_NEAR(s.at("sumPositionError"), 20*dv/1.0, 0.02*20*dv);
 }
 
 

@@ -2,35 +2,79 @@
 # Copyright (C) 2026 emParticleFoam authors
 # License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
 #
-# Work-precision plots of accuracyCost.csv (Allrun): error against the wall
-# time of the time loop, log-log, one curve per knob, one column per scene;
-# top row the largest particle position error, bottom row the largest
-# particle velocity error. A knob without effect is a vertical run of
-# points (cost changes, error does not); exact zeros are not drawn.
-set terminal pngcairo size 1600,950 font ",10"
-set output "workPrecision.png"
+# The diagrams of accuracyCost.csv (Allrun):
+#
+# workPrecision.png: error against the wall time of the time loop,
+#   log-log, one column per scene; each integrator (phi 0.5, phi 1, the
+#   exponential step) a curve over its particle steps, the other knobs
+#   single points; x: the median over the repeats, the bar its min-max.
+#   Top row the relative error relErr (./table), bottom row the largest
+#   particle velocity error and, where the particles change the fluid
+#   (rve), the fluid's error (dashed). Exact zeros are not drawn.
+# errorEstimate.png: the run's own estimate (the step-doubling estimates
+#   summed over the steps, runSummary) against the measured error, every
+#   run, velocity and position; the line is estimate = truth, the dashed
+#   lines the factor ./check allows (4).
+set terminal pngcairo size 1650,1000 font ",10"
 set datafile separator ","
 set logscale xy
 set format y "10^{%L}"
+set format x "%g"
 set grid
-set key bottom left font ",8"
 csv = "accuracyCost.csv"
 if (!exists("scenes")) scenes = "helix stokes rve"    # gnuplot -e "scenes='...'"
-title(s) = (s eq "helix") ? "helix: Sec. 3.1 particle" : \
-           (s eq "stokes") ? "stokes: Stokes settling in B" : "rve: case 6 reduced"
-knobs = "dt_lim subSteps phi tolerance TOL K_d mesh skin"
-sel(s, k, col) = (strcol(1) eq s && strcol(2) eq k && column(col) > 0) ? column(col) : NaN
-set multiplot layout 2,words(scenes) title "accuracyCost: error against wall time (each knob swept from the base setting)"
+title(s) = (s eq "helix") ? "helix: Sec. 3.1 particle, quadratic drag" : \
+           (s eq "stokes") ? "stokes: Stokes settling in B" : "rve: case 6 reduced, two-way coupled"
+ints = "phi05 phi1 exp"
+intName(m) = (m eq "phi05") ? "phi 0.5" : (m eq "phi1") ? "phi 1" : "exponential"
+knobs = "dt_lim TOL K_d mesh tolerance skin"
+pos(v) = (v > 0) ? v : NaN
+sel(s, k, col) = (strcol(1) eq s && strcol(2) eq k) ? pos(column(col)) : NaN
+
+set output "workPrecision.png"
+set multiplot layout 2,words(scenes) title "accuracyCost: error against wall time (median of the repeats, bars min-max; the machine was shared, see doc/performance-log.md)"
 do for [row = 1:2] {
-    col = (row == 1) ? 9 : 10
     do for [i = 1:words(scenes)] {
         s = word(scenes, i)
-        set title title(s)." — ".(row == 1 ? "position" : "velocity")
+        set title title(s)
         set xlabel "wall time of the time loop [s]"
-        set ylabel (row == 1 ? "largest position error [m]" : "largest velocity error [m/s]")
-        plot for [k = 1:words(knobs)] csv every ::1 \
-            using (sel(s, word(knobs, k), 4)):(sel(s, word(knobs, k), col)) \
-            with linespoints pt k lw 1.5 title word(knobs, k) noenhanced
+        if (row == 1) {
+            set ylabel "relative error max(|dv|/V, |dr|/(V T))"
+            set key bottom left font ",8"
+            plot for [m = 1:3] csv every ::1 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 16)):6:7 \
+                    with xerrorlines pt m + 4 lw 2 title intName(word(ints, m)) noenhanced, \
+                 for [k = 1:words(knobs)] csv every ::1 \
+                    using (sel(s, word(knobs, k), 5)):(sel(s, word(knobs, k), 16)):6:7 \
+                    with xerrorbars pt k lw 1 ps 1.3 title word(knobs, k)." (phi 0.5)" noenhanced
+        } else {
+            set ylabel "largest velocity error [m/s]"
+            set key bottom left font ",8"
+            plot for [m = 1:3] csv every ::1 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 15)):6:7 \
+                    with xerrorlines pt m + 4 lw 2 lc m title intName(word(ints, m))." particles" noenhanced, \
+                 for [m = 1:3] csv every ::1 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 17)) \
+                    with linespoints dt 2 pt m + 4 lw 1 lc m title (s eq "rve" ? intName(word(ints, m))." fluid" : "") noenhanced
+        }
     }
+}
+unset multiplot
+
+set output "errorEstimate.png"
+set terminal pngcairo size 1300,600 font ",10"
+set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run"
+set key top left font ",8"
+F = 4
+do for [q = 1:2] {
+    ct = (q == 1) ? 15 : 14
+    ce = (q == 1) ? 20 : 19
+    set title (q == 1) ? "velocity" : "position"
+    set xlabel (q == 1) ? "measured error [m/s]" : "measured error [m]"
+    set ylabel (q == 1) ? "estimated error [m/s]" : "estimated error [m]"
+    plot for [i = 1:words(scenes)] for [m = 1:3] csv every ::1 \
+            using (sel(word(scenes, i), word(ints, m), ct)):(sel(word(scenes, i), word(ints, m), ce)) \
+            with points pt m + 4 lc i ps 1.5 title word(scenes, i)." ".intName(word(ints, m)) noenhanced, \
+         x lc "black" title "estimate = truth", x*F lc "gray" dt 2 title "factor 4", x/F lc "gray" dt 2 notitle
 }
 unset multiplot

@@ -452,6 +452,12 @@ void Foam::coupledSolver::addToStatistics(const stepReport& report)
         ++s.errorEstimates;
         s.positionError = max(s.positionError, e.position);
         s.velocityError = max(s.velocityError, e.velocity);
+        const label covered = nSteps_ - s.lastEstimateStep;
+        s.positionErrorSum += covered*e.position;
+        s.velocityErrorSum += covered*e.velocity;
+        s.lastPositionError = e.position;
+        s.lastVelocityError = e.velocity;
+        s.lastEstimateStep = nSteps_;
     }
     const scalar t = runTime_.value();
     if (staggered_.enabled && report.K >= staggered_.coeffs.Kd)
@@ -525,6 +531,20 @@ void Foam::coupledSolver::write()
 }
 
 
+std::pair<Foam::scalar, Foam::scalar>
+Foam::coupledSolver::summedErrors() const
+{
+    // The steps after the last sample are counted at the last sample
+    const runStatistics& s = stats_;
+    const label tail = nSteps_ - s.lastEstimateStep;
+    return
+    {
+        s.positionErrorSum + tail*s.lastPositionError,
+        s.velocityErrorSum + tail*s.lastVelocityError
+    };
+}
+
+
 void Foam::coupledSolver::writeSummary() const
 {
     if (!series_.valid())
@@ -536,6 +556,7 @@ void Foam::coupledSolver::writeSummary() const
     const double particles = particleTime_ - pairTime_;
     const double other =
         max(0.0, wall - fluidTime_ - particleTime_ - outputTime_);
+    const std::pair<scalar, scalar> sums = summedErrors();
     OFstream os(series_().name().path()/"runSummary");
     os.precision(9);
     os  << "// emParticleFoam run summary: t = " << tStart_ << " to "
@@ -558,6 +579,8 @@ void Foam::coupledSolver::writeSummary() const
         << "errorEstimates      " << s.errorEstimates << ';' << nl
         << "maxPositionError    " << s.positionError << ';' << nl
         << "maxVelocityError    " << s.velocityError << ';' << nl
+        << "sumPositionError    " << sums.first << ';' << nl
+        << "sumVelocityError    " << sums.second << ';' << nl
         << "wallTime" << nl << '{' << nl
         << "    total           " << wall << ';' << nl
         << "    fluid           " << fluidTime_ << ';' << nl
@@ -585,7 +608,9 @@ void Foam::coupledSolver::summary() const
     {
         Info<< "error per step (step doubling, " << s.errorEstimates
             << " sampled steps): position <= " << s.positionError
-            << " m, velocity <= " << s.velocityError << " m/s" << nl;
+            << " m, velocity <= " << s.velocityError << " m/s; summed"
+            << " over the steps: position " << summedErrors().first
+            << " m, velocity " << summedErrors().second << " m/s" << nl;
     }
     Info
         << "wall " << seconds(wall).c_str() << " s (fluid "

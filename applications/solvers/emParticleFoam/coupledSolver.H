@@ -33,6 +33,7 @@ SourceFiles
 #include "staggeredIteration.H"
 #include "OFstream.H"
 #include "scopedTimer.H"
+#include <utility>
 
 namespace Foam
 {
@@ -98,6 +99,14 @@ private:
         label errorEstimates = 0;
         scalar positionError = 0;
         scalar velocityError = 0;
+        //- The estimates summed over the steps: each sample stands for
+        //  the steps since the one before (doc/numerics.md Sec. 5.4)
+        scalar positionErrorSum = 0;
+        scalar velocityErrorSum = 0;
+        //- The last sample and the step it was taken at
+        scalar lastPositionError = 0;
+        scalar lastVelocityError = 0;
+        label lastEstimateStep = 0;
     };
     runStatistics stats_;
 
@@ -138,6 +147,12 @@ private:
         //- The accepted step into the run statistics, and the warnings it
         //  calls for
         void addToStatistics(const stepReport& report);
+
+        //- The step-doubling estimates (position, velocity) summed over
+        //  the steps since the start: a bound on the error at the end
+        //  when the motion does not expand errors (doc/numerics.md
+        //  Sec. 5.4)
+        std::pair<scalar, scalar> summedErrors() const;
 
         //- runSummary beside timeSeries.dat (master): the summary as an
         //  OpenFOAM dictionary, rewritten at every write time and the end
