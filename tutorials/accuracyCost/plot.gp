@@ -14,7 +14,7 @@
 # errorEstimate.png: the run's own estimate (the step-doubling estimates
 #   summed over the steps, runSummary) against the measured error, every
 #   run, velocity and position; the line is estimate = truth, the dashed
-#   lines the factor ./check allows (4).
+#   lines a factor 3 (./check: phi 0.5 within it, the others bounded)
 set terminal pngcairo size 1650,1000 font ",10"
 set datafile separator ","
 set logscale xy
@@ -26,8 +26,8 @@ if (!exists("scenes")) scenes = "helix stokes rve"    # gnuplot -e "scenes='...'
 title(s) = (s eq "helix") ? "helix: Sec. 3.1 particle, quadratic drag" : \
            (s eq "stokes") ? "stokes: Stokes settling in B" : "rve: case 6 reduced, two-way coupled"
 ints = "phi05 phi1 exp"
-intName(m) = (m eq "phi05") ? "phi 0.5" : (m eq "phi1") ? "phi 1" : "exponential"
-knobs = "dt_lim TOL K_d mesh tolerance skin"
+intName(m) = (m eq "phi05") ? "phi 0.5" : (m eq "phi1") ? "phi 1" : (m eq "exp") ? "exponential" : "exponential, dt_lim 0.0125 s"
+knobs = "dt_lim TOL K_d mesh tolerance skin expDt"
 pos(v) = (v > 0) ? v : NaN
 sel(s, k, col) = (strcol(1) eq s && strcol(2) eq k) ? pos(column(col)) : NaN
 
@@ -42,19 +42,19 @@ do for [row = 1:2] {
             set ylabel "relative error max(|dv|/V, |dr|/(V T))"
             set key bottom left font ",8"
             plot for [m = 1:3] csv every ::1 \
-                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 16)):6:7 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 18)):6:7 \
                     with xerrorlines pt m + 4 lw 2 title intName(word(ints, m)) noenhanced, \
                  for [k = 1:words(knobs)] csv every ::1 \
-                    using (sel(s, word(knobs, k), 5)):(sel(s, word(knobs, k), 16)):6:7 \
-                    with xerrorbars pt k lw 1 ps 1.3 title word(knobs, k)." (phi 0.5)" noenhanced
+                    using (sel(s, word(knobs, k), 5)):(sel(s, word(knobs, k), 17)):6:7 \
+                    with xerrorbars pt k lw 1 ps 1.3 title word(knobs, k).(word(knobs, k) eq "expDt" ? " (exponential)" : " (phi 0.5)") noenhanced
         } else {
             set ylabel "largest velocity error [m/s]"
             set key bottom left font ",8"
             plot for [m = 1:3] csv every ::1 \
-                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 15)):6:7 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 16)):6:7 \
                     with xerrorlines pt m + 4 lw 2 lc m title intName(word(ints, m))." particles" noenhanced, \
                  for [m = 1:3] csv every ::1 \
-                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 17)) \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 18)) \
                     with linespoints dt 2 pt m + 4 lw 1 lc m title (s eq "rve" ? intName(word(ints, m))." fluid" : "") noenhanced
         }
     }
@@ -65,16 +65,17 @@ set output "errorEstimate.png"
 set terminal pngcairo size 1300,600 font ",10"
 set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run"
 set key top left font ",8"
-F = 4
+F = 3
+sints = "phi05 phi1 exp expDt"
 do for [q = 1:2] {
-    ct = (q == 1) ? 15 : 14
-    ce = (q == 1) ? 20 : 19
+    ct = (q == 1) ? 16 : 15
+    ce = (q == 1) ? 21 : 20
     set title (q == 1) ? "velocity" : "position"
     set xlabel (q == 1) ? "measured error [m/s]" : "measured error [m]"
     set ylabel (q == 1) ? "estimated error [m/s]" : "estimated error [m]"
-    plot for [i = 1:words(scenes)] for [m = 1:3] csv every ::1 \
-            using (sel(word(scenes, i), word(ints, m), ct)):(sel(word(scenes, i), word(ints, m), ce)) \
-            with points pt m + 4 lc i ps 1.5 title word(scenes, i)." ".intName(word(ints, m)) noenhanced, \
-         x lc "black" title "estimate = truth", x*F lc "gray" dt 2 title "factor 4", x/F lc "gray" dt 2 notitle
+    plot for [i = 1:words(scenes)] for [m = 1:4] csv every ::1 \
+            using (sel(word(scenes, i), word(sints, m), ct)):(sel(word(scenes, i), word(sints, m), ce)) \
+            with points pt m + 4 lc i ps 1.5 title word(scenes, i)." ".intName(word(sints, m)) noenhanced, \
+         x lc "black" title "estimate = truth", x*F lc "gray" dt 2 title "factor 3", x/F lc "gray" dt 2 notitle
 }
 unset multiplot
