@@ -11,6 +11,7 @@
 #   Top row the relative error relErr (./table), bottom row the largest
 #   particle velocity error and, where the particles change the fluid
 #   (rve), the fluid's error (dashed). Exact zeros are not drawn.
+#   The key is that of the first column (the same symbols in every one).
 # errorEstimate.png: the run's own estimate (the step-doubling estimates
 #   summed over the steps, runSummary) against the measured error, every
 #   run, velocity and position; the line is estimate = truth, the dashed
@@ -40,16 +41,17 @@ do for [row = 1:2] {
         set xlabel "wall time of the time loop [s]"
         if (row == 1) {
             set ylabel "relative error max(|dv|/V, |dr|/(V T))"
-            set key bottom left font ",8"
+            if (i == 1) { set key bottom left font ",8" } else { unset key }
             plot for [m = 1:3] csv every ::1 \
-                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 18)):6:7 \
+                    using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 17)):6:7 \
                     with xerrorlines pt m + 4 lw 2 title intName(word(ints, m)) noenhanced, \
                  for [k = 1:words(knobs)] csv every ::1 \
                     using (sel(s, word(knobs, k), 5)):(sel(s, word(knobs, k), 17)):6:7 \
                     with xerrorbars pt k lw 1 ps 1.3 title word(knobs, k).(word(knobs, k) eq "expDt" ? " (exponential)" : " (phi 0.5)") noenhanced
         } else {
             set ylabel "largest velocity error [m/s]"
-            set key bottom left font ",8"
+            if (i == 1 || s eq "rve") { set key bottom left font ",8" } else { unset key }
+            if (s eq "rve") { set key top right }
             plot for [m = 1:3] csv every ::1 \
                     using (sel(s, word(ints, m), 5)):(sel(s, word(ints, m), 16)):6:7 \
                     with xerrorlines pt m + 4 lw 2 lc m title intName(word(ints, m))." particles" noenhanced, \
@@ -62,6 +64,7 @@ do for [row = 1:2] {
 unset multiplot
 
 set output "errorEstimate.png"
+set key
 set terminal pngcairo size 1300,600 font ",10"
 set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run"
 set key top left font ",8"
