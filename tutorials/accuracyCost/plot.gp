@@ -67,7 +67,7 @@ set output "errorEstimate.png"
 set key
 set terminal pngcairo size 1300,600 font ",10"
 set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run"
-set key top left font ",8"
+set key bottom right font ",8"
 F = 3
 sints = "phi05 phi1 exp expDt"
 do for [q = 1:2] {
