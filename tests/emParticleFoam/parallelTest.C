@@ -634,8 +634,8 @@ TEST(parallel, initialCloudChecksDivideOverProcessors)
         std::ofstream os(id1.c_str());
         os << text1;
     }
-    EXPECT_NE(runInCase(placed.dir(), "mpirun --allow-run-as-root"
-        " --oversubscribe -np 2 emParticleFoam -parallel"), 0);
+    EXPECT_NE(runInCase(placed.dir(),
+        mpirunCommand(2, "emParticleFoam")), 0);
     const std::string log = fileText(placed.dir()/"log.test");
     EXPECT_NE(log.find("have id " + a + " in"), std::string::npos) << log;
     EXPECT_NE(log.find("ids must be unique"), std::string::npos) << log;

@@ -5,6 +5,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "testCase.H"
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -67,18 +69,43 @@ int emptest::runInCase(const Foam::fileName& dir, const std::string& command)
 {
     const std::string cmd =
         "cd '" + dir + "' && " + command + " > log.test 2>&1";
-    return std::system(cmd.c_str());
+    const int status = std::system(cmd.c_str());
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 124)
+    {
+        ADD_FAILURE()
+            << "HANG: '" << command << "' in " << dir << " ran over its"
+            << " time limit and was stopped (timeout's status 124)";
+    }
+    return status;
 }
 
 
-int emptest::runParallel(const Foam::fileName& dir, const int nProcs)
+std::string emptest::mpirunCommand
+(
+    const int nProcs,
+    const std::string& application,
+    const int limit
+)
+{
+    return
+        "timeout -k 10 " + std::to_string(limit)
+      + " mpirun --allow-run-as-root --oversubscribe -np "
+      + std::to_string(nProcs) + " " + application + " -parallel";
+}
+
+
+int emptest::runParallel
+(
+    const Foam::fileName& dir,
+    const int nProcs,
+    const int limit
+)
 {
     return runInCase
     (
         dir,
-        "decomposePar > log.decomposePar 2>&1 && mpirun --allow-run-as-root"
-        " --oversubscribe -np " + std::to_string(nProcs)
-      + " emParticleFoam -parallel"
+        "decomposePar > log.decomposePar 2>&1 && "
+      + mpirunCommand(nProcs, "emParticleFoam", limit)
     );
 }
 

@@ -44,11 +44,30 @@ void writeFoamFile
     const std::string& body
 );
 
-//- Run a shell command in the case folder; returns its exit status
+//- Run a shell command in the case folder; returns its exit status. A
+//  command stopped by its time limit (exit status 124, see mpirunCommand)
+//  is reported as a hang: a test failure naming the command and the case
 int runInCase(const Foam::fileName& dir, const std::string& command);
 
+//- The seconds an mpirun of the tests may take before it counts as a hang
+constexpr int mpirunLimit = 240;
+
+//- 'application -parallel' on nProcs ranks under mpirun, stopped after
+//  'limit' seconds (then killed 10 s later) with exit status 124
+std::string mpirunCommand
+(
+    const int nProcs,
+    const std::string& application,
+    const int limit = mpirunLimit
+);
+
 //- decomposePar, then the solver on nProcs ranks; returns the exit status
-int runParallel(const Foam::fileName& dir, const int nProcs);
+int runParallel
+(
+    const Foam::fileName& dir,
+    const int nProcs,
+    const int limit = mpirunLimit
+);
 
 //- The rows of the solver's postProcessing/emParticleFoam/0/timeSeries.dat
 std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir);
