@@ -292,19 +292,35 @@ void Foam::checkCloudCount(const Cloud<emParticle>& cloud)
 
     // emPlaceParticles counts the whole cloud (serial, copied by decomposePar
     // to every processor, or in parallel), a run the particles of each
-    // processor
+    // processor. A run's marker checks this processor's particles where
+    // this processor of this decomposition wrote it; where decomposePar or
+    // reconstructPar copied it (one marker for every processor, or processor
+    // 0's for the reconstructed case) it checks the whole cloud's count
     const bool whole =
         state.getOrDefault<word>("writtenBy", cloudWriterSolver)
      == cloudWriterPlacement;
+    const bool own = returnReduce
+    (
+        !whole
+     && state.getOrDefault<label>("processor", Pstream::myProcNo())
+     == Pstream::myProcNo()
+     && state.getOrDefault<label>("nProcessors", Pstream::nProcs())
+     == Pstream::nProcs(),
+        andOp<bool>()
+    );
+    const label expected =
+        own || whole ? n : state.getOrDefault<label>("nParticlesTotal", n);
     const label have =
-        whole ? returnReduce(cloud.size(), sumOp<label>()) : cloud.size();
-    if (returnReduce(n != have, orOp<bool>()))
+        own ? cloud.size() : returnReduce(cloud.size(), sumOp<label>());
+    if (returnReduce(expected != have, orOp<bool>()))
     {
         stopIncomplete
         (
             cloud,
-            "it holds " + Foam::name(have) + " particles where "
-          + state.objectPath() + " says " + Foam::name(n)
+            "it holds " + Foam::name(have) + " particles"
+          + (own ? std::string() : std::string(" over all processors"))
+          + " where " + state.objectPath() + " says "
+          + Foam::name(expected)
         );
     }
 }
@@ -326,6 +342,12 @@ void Foam::writeCloudState
       ? returnReduce(cloud.size(), sumOp<label>())
       : cloud.size()
     );
+    // Which processor of which decomposition wrote it, and the whole
+    // cloud's count: what a marker copied by decomposePar or reconstructPar
+    // checks (checkCloudCount)
+    state.add("nParticlesTotal", returnReduce(cloud.size(), sumOp<label>()));
+    state.add("processor", Pstream::myProcNo());
+    state.add("nProcessors", Pstream::nProcs());
     state.add("writtenBy", writtenBy);
     state.add("mesh", meshSignature(cloud.pMesh()));
     state.regIOobject::writeObject

@@ -7,9 +7,17 @@ Description
     Whether a time folder holds a complete cloud, and who wrote it. With
     every write time the cloud writes, after its per-particle fields, the
     marker <time>/uniform/lagrangian/<cloudName>/cloudState (its particle
-    count on this processor, and 'writtenBy emParticleFoam;', or
-    'writtenBy emPlaceParticles;' for the initial cloud that utility
-    places). At the start of a run the cloud comes from one of:
+    count on this processor, nParticles, and over all processors,
+    nParticlesTotal; the processor and the number of processors that wrote
+    it; and 'writtenBy emParticleFoam;', or 'writtenBy emPlaceParticles;'
+    for the initial cloud that utility places). decomposePar copies the
+    uniform folder to every processor and reconstructPar copies processor
+    0's: a marker that this processor of this decomposition did not write
+    checks the whole cloud's count, so that serial and parallel runs mix
+    across restarts (serial, decomposePar -latestTime, parallel;
+    parallel, reconstructPar, serial; or decomposed again on another
+    number of processors). At the start of a run the cloud comes from one
+    of:
       - restart: a time a run wrote the cloud to (OpenFOAM's cloudProperties
         in the same folder, written before the fields) must hold the marker
         and as many particles as it states, else the run stops naming the

@@ -69,7 +69,7 @@ Foam::contactHistoryIO::contactHistoryIO
 (
     const fvMesh& mesh,
     const word& cloudName,
-    const PtrList<pairLaw>& laws
+    PtrList<pairLaw>& laws
 )
 :
     regIOobject(io(mesh, cloudName, IOobject::NO_READ, IOobject::AUTO_WRITE)),
@@ -78,6 +78,55 @@ Foam::contactHistoryIO::contactHistoryIO
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::List<Foam::boolList> Foam::contactHistoryIO::gatherContacts() const
+{
+    List<boolList> own(laws_.size());
+    forAll(laws_, l)
+    {
+        pairLaw& law = laws_[l];
+        if (!law.hasHistory())
+        {
+            continue;
+        }
+        const List<labelPair> before(law.contactIds());
+        const labelList all(identity(before.size()));
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        for (label q = 0; q < Pstream::nProcs(); ++q)
+        {
+            if (q != Pstream::myProcNo())
+            {
+                UOPstream os(q, bufs);
+                law.writeContacts(os, all);
+            }
+        }
+        bufs.finishedSends();
+        for (label q = 0; q < Pstream::nProcs(); ++q)
+        {
+            if (q != Pstream::myProcNo())
+            {
+                UIPstream is(q, bufs);
+                law.readContacts(is);
+            }
+        }
+
+        // The contacts in contactIds() order (that of the map, by ids):
+        // this processor's are those it had
+        const List<labelPair> after(law.contactIds());
+        own[l].setSize(after.size(), false);
+        label k = 0;
+        forAll(after, c)
+        {
+            if (k < before.size() && after[c] == before[k])
+            {
+                own[l][c] = true;
+                ++k;
+            }
+        }
+    }
+    return own;
+}
+
 
 bool Foam::contactHistoryIO::writeData(Ostream& os) const
 {
@@ -102,6 +151,13 @@ bool Foam::contactHistoryIO::writeObject
     const bool valid
 ) const
 {
+    // Every processor writes the whole cloud's contacts (collective: all
+    // processors write at every write time)
+    const List<boolList> own
+    (
+        Pstream::parRun() ? gatherContacts() : List<boolList>()
+    );
+
     // All digits: a restart continues with exactly these doubles
     const unsigned precision = IOstream::defaultPrecision();
     IOstream::defaultPrecision(17);
@@ -110,6 +166,14 @@ bool Foam::contactHistoryIO::writeObject
         IOstream::ASCII, ver, IOstream::UNCOMPRESSED, valid
     );
     IOstream::defaultPrecision(precision);
+
+    forAll(own, l)
+    {
+        if (laws_[l].hasHistory())
+        {
+            laws_[l].keepContacts(own[l]);
+        }
+    }
     return ok;
 }
 

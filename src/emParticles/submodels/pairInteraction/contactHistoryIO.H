@@ -14,6 +14,14 @@ Description
     and precision, so that a restart reads back the doubles exactly. Each
     law with a history writes a dictionary named after the law.
 
+    In parallel every processor writes the contacts of all processors (its
+    own and those the others send at the write), so that the file is the
+    whole cloud's as the cloud's marker counts it: reconstructPar copies
+    processor 0's uniform folder to the case, and decomposePar copies the
+    case's to every processor. Each processor then keeps only the contacts
+    of its own particles, as before the write, and so does a restart at
+    its first step (pairInteraction's moveContacts).
+
 SourceFiles
     contactHistoryIO.C
 
@@ -34,7 +42,13 @@ class contactHistoryIO
 :
     public regIOobject
 {
-    const PtrList<pairLaw>& laws_;
+    //- The laws (not const: the write gathers every processor's contacts
+    //  into them, then keeps their own again)
+    PtrList<pairLaw>& laws_;
+
+    //- Add to each law's history the contacts of every other processor;
+    //  returns, per law, which of the contacts were this processor's
+    List<boolList> gatherContacts() const;
 
 public:
 
@@ -54,7 +68,7 @@ public:
     (
         const fvMesh& mesh,
         const word& cloudName,
-        const PtrList<pairLaw>& laws
+        PtrList<pairLaw>& laws
     );
 
     //- Read the laws' history from the current time if the file is there;
