@@ -20,6 +20,7 @@ Description
 #include <gtest/gtest.h>
 #include "testCase.H"
 #include <sys/wait.h>
+#include <cmath>
 #include <vector>
 #include <algorithm>
 #include <sstream>
@@ -273,6 +274,26 @@ TEST(placedCloud, decomposedCloudRunsAsSerial)
         .find("read the initial cloud of 40 particles"), std::string::npos);
 
     expectSameTimeSeries(serial.dir(), parallel.dir());
+
+    // decomposePar writes only 'coordinates': the solver adds the
+    // 'positions' ParaView reads, the serial cloud's 40 particles over
+    // the two processors
+    int n = 0;
+    for (const char* proc : {"processor0", "processor1"})
+    {
+        const std::string text = fileText
+        (
+            parallel.dir()/proc/"0/lagrangian/emCloud/positions"
+        );
+        ASSERT_FALSE(text.empty()) << proc;
+        const std::size_t open = text.find("\n(\n");
+        ASSERT_NE(open, std::string::npos) << text;
+        std::istringstream is(text.substr(text.rfind('\n', open - 1)));
+        int count = 0;
+        is >> count;
+        n += count;
+    }
+    EXPECT_EQ(n, 40);
 }
 
 
@@ -285,15 +306,13 @@ TEST(placedCloud, parallelPlacementPlacesTheSerialParticles)
 {
     testCase serial("placedBySerial", files("cloud"));
     testCase parallel("placedByParallel", files("cloud"));
-    const std::string mpirun =
-        "mpirun --allow-run-as-root --oversubscribe -np 2 ";
     ASSERT_EQ(runInCase(serial.dir(),
         "emPlaceParticles > log.place 2>&1 && emParticleFoam"), 0)
         << fileText(serial.dir()/"log.test");
     ASSERT_EQ(runInCase(parallel.dir(),
-        "decomposePar > log.decomposePar 2>&1 && " + mpirun
-      + "emPlaceParticles -parallel > log.place 2>&1 && " + mpirun
-      + "emParticleFoam -parallel"), 0)
+        "decomposePar > log.decomposePar 2>&1 && "
+      + mpirunCommand(2, "emPlaceParticles") + " > log.place 2>&1 && "
+      + mpirunCommand(2, "emParticleFoam")), 0)
         << fileText(parallel.dir()/"log.place")
         << fileText(parallel.dir()/"log.test");
 
@@ -321,7 +340,7 @@ TEST(placedCloud, parallelPlacementPlacesTheSerialParticles)
     // includeFile in parallel: refused, nothing written
     testCase list("placedByParallelList", files("includeFile"));
     EXPECT_NE(runInCase(list.dir(), "decomposePar > log.decomposePar 2>&1 && "
-        + mpirun + "emPlaceParticles -parallel"), 0);
+        + mpirunCommand(2, "emPlaceParticles")), 0);
     EXPECT_NE(fileText(list.dir()/"log.test").find("valid is cloud"),
         std::string::npos) << fileText(list.dir()/"log.test");
     EXPECT_TRUE(fileText(list.dir()/"constant/emCloudPositions").empty());
@@ -358,6 +377,136 @@ TEST(placedCloud, badEntriesWriteNothing)
         EXPECT_FALSE(Foam::isFile(c.dir()/"constant/emCloudPositions"))
             << r.name;
     }
+}
+
+
+
+namespace
+{
+
+//- The test box's files for a run of two particles, from the list of
+//  initialParticles (list true) or from a cloud at time 0 (list false)
+std::map<std::string, std::pair<std::string, std::string>> twoParticleFiles
+(
+    const bool list
+)
+{
+    return withStillFluid
+    ({
+        {"system/controlDict", controlDictFile("0.1", "0.01")},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic;\n"
+            "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+            "forces {}\n"
+            "initialParticles { radius 0.05; density 5000; charge 0;"
+            " gamma 0; species 1;"
+          + std::string
+            (
+                list
+              ? " particles ( { position (0.5 0.5 0.5); U (0.1 0 0); }"
+                " { position (1.5 0.5 0.5); U (-0.1 0.05 0); } );"
+              : ""
+            )
+          + " }\npatchInteraction { walls { type rebound; e 1; } }\n"}}
+    });
+}
+
+
+//- Write the cloud of two particles at time 0 as another tool does: the
+//  positions format ((x y z) celli), the fields, no cloudProperties, no
+//  origProcId and origId
+void writeOtherToolCloud
+(
+    const Foam::fileName& dir,
+    const std::string& positions,
+    const std::string& rho = "2(5000 5000)"
+)
+{
+    const Foam::fileName c(dir/"0/lagrangian/emCloud");
+    Foam::mkDir(c);
+    writeFoamFile(c/"positions", "Cloud<passiveParticle>", positions);
+    writeFoamFile(c/"U", "vectorField", "2((0.1 0 0) (-0.1 0.05 0))");
+    writeFoamFile(c/"R", "scalarField", "2(0.05 0.05)");
+    writeFoamFile(c/"rho", "scalarField", rho);
+    writeFoamFile(c/"Q", "scalarField", "2(0 0)");
+    writeFoamFile(c/"gamma", "scalarField", "2(0 0)");
+    writeFoamFile(c/"c", "scalarField", "2(1 1)");
+    writeFoamFile(c/"id", "labelField", "2(0 1)");
+}
+
+} // End anonymous namespace
+
+
+// A cloud in OpenFOAM's positions format ((x y z) celli per particle, the
+// format before barycentric coordinates, which other tools and older
+// OpenFOAM versions write), with no cloudProperties: read (OpenFOAM's
+// Cloud reads it only where cloudProperties says so and read it as
+// empty), and the run equals the one of the same particles given as a
+// list, every column of the time series to 1e-14 of its largest. Refused,
+// naming the file: a field file of another length than the positions,
+// a position outside the mesh.
+TEST(placedCloud, positionsFormatOfAnotherToolIsRead)
+{
+    testCase list("positionsFormatList", twoParticleFiles(true));
+    ASSERT_EQ(runInCase(list.dir(), "emParticleFoam"), 0)
+        << fileText(list.dir()/"log.test");
+
+    testCase other("positionsFormat", twoParticleFiles(false));
+    writeOtherToolCloud
+    (
+        other.dir(), "2((0.5 0.5 0.5) 122 (1.5 0.5 0.5) 127)"
+    );
+    ASSERT_EQ(runInCase(other.dir(), "emParticleFoam"), 0)
+        << fileText(other.dir()/"log.test");
+    const std::string log = fileText(other.dir()/"log.test");
+    EXPECT_NE(log.find("read the initial cloud of 2 particles"),
+        std::string::npos) << log;
+
+    const auto a = timeSeries(list.dir());
+    const auto b = timeSeries(other.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    std::vector<double> scale(a[0].size(), 1e-300);
+    for (const auto& row : a)
+    {
+        for (std::size_t c = 0; c < row.size(); ++c)
+        {
+            scale[c] = std::max(scale[c], std::abs(row[c]));
+        }
+    }
+    double worst = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        for (std::size_t c = 0; c < a[r].size(); ++c)
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c])/scale[c]);
+        }
+        EXPECT_EQ(b[r][17], 2) << "particle count, row " << r;
+    }
+    EXPECT_LT(worst, 1e-14);
+
+    testCase shortField("positionsFormatShortField", twoParticleFiles(false));
+    writeOtherToolCloud
+    (
+        shortField.dir(), "2((0.5 0.5 0.5) 122 (1.5 0.5 0.5) 127)",
+        "3(5000 5000 5000)"
+    );
+    EXPECT_NE(runInCase(shortField.dir(), "emParticleFoam"), 0);
+    const std::string shortLog = fileText(shortField.dir()/"log.test");
+    EXPECT_NE(shortLog.find("emCloud/rho\" has 3 entries for 2"),
+        std::string::npos) << shortLog;
+
+    testCase outside("positionsFormatOutside", twoParticleFiles(false));
+    writeOtherToolCloud
+    (
+        outside.dir(), "2((0.5 0.5 0.5) 122 (0.5 1.5 0.5) 122)"
+    );
+    EXPECT_NE(runInCase(outside.dir(), "emParticleFoam"), 0);
+    const std::string outLog = fileText(outside.dir()/"log.test");
+    EXPECT_NE(outLog.find("Particle 1 of"), std::string::npos) << outLog;
+    EXPECT_NE(outLog.find("lies outside the mesh"), std::string::npos)
+        << outLog;
+    EXPECT_FALSE(Foam::isDir(outside.dir()/"0.1"));
 }
 
 

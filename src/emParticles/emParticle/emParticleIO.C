@@ -96,7 +96,13 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
 {
     const bool valid = c.size();
 
-    particle::readFields(c);
+    // OpenFOAM's origProcId and origId: a cloud written by another tool
+    // may have none; its particles keep the ones they were read with
+    IOobject origIO(c.fieldIOobject("origProcId", IOobject::MUST_READ));
+    if (!valid || origIO.typeHeaderOk<IOField<label>>(true))
+    {
+        particle::readFields(c);
+    }
 
     const tmp<IOField<vector>> U(readCloudField<vector>(c, "U", valid));
     const tmp<IOField<scalar>> R(readCloudField<scalar>(c, "R", valid));

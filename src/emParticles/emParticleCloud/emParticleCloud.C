@@ -13,6 +13,7 @@
 #include "checkedRead.H"
 #include "cellOrder.H"
 #include "moveParticles.H"
+#include "IOPosition.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -75,6 +76,10 @@ void Foam::emParticleCloud::createParticles()
         return;
     }
 
+    if (source == cloudSource::initial)
+    {
+        readPositionsFormat(*this);
+    }
     emParticle::readFields(*this);
     checkCloudCount(*this);
     if (source == cloudSource::restart)
@@ -237,6 +242,26 @@ Foam::emParticleCloud::emParticleCloud
 
 void Foam::emParticleCloud::start()
 {
+    // ParaView's reader reads 'positions': a start time that holds only
+    // 'coordinates' (decomposePar writes no other) shows no particles.
+    // Written here, after every input was checked, as the run writes it
+    const fileName dir(mesh_.time().timePath()/cloud::prefix/name());
+    if
+    (
+        size()
+     && particle::writeLagrangianPositions
+     && isFile(dir/"coordinates")
+     && !isFile(dir/"positions")
+    )
+    {
+        IOPosition<Cloud<emParticle>> positions
+        (
+            *this, cloud::geometryType::POSITIONS
+        );
+        positions.write();
+        Pout<< "Cloud " << name() << ": wrote " << (dir/"positions")
+            << " (ParaView reads it) beside the coordinates" << endl;
+    }
     functions_->atStart();
 }
 

@@ -8,6 +8,7 @@
 #include "initialOverlaps.H"
 #include "Time.H"
 #include "sharedId.H"
+#include "IOPosition.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -43,6 +44,52 @@ void stopField
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::readPositionsFormat(Cloud<emParticle>& cloud)
+{
+    const fileName dir
+    (
+        cloud.db().time().timePath()/cloud::prefix/cloud.name()
+    );
+    if (cloud.size() || isFile(dir/"coordinates") || !isFile(dir/"positions"))
+    {
+        return;
+    }
+    IOPosition<Cloud<emParticle>> positions
+    (
+        cloud, cloud::geometryType::POSITIONS
+    );
+    if (!positions.headerOk())
+    {
+        FatalErrorInFunction
+            << "Cannot read " << (dir/"positions") << ": valid is an"
+            << " OpenFOAM file of class Cloud<emParticle> (or any cloud"
+            << " class) listing '(x y z) celli' per particle"
+            << exit(FatalError);
+    }
+    Istream& is = positions.readStream(word::null, true);
+    positions.readData(is, cloud);
+    positions.close();
+
+    // A position outside the mesh: OpenFOAM's locate() warns and leaves the
+    // particle on the boundary face its track from the cell centre hit
+    label i = 0;
+    for (const emParticle& p : cloud)
+    {
+        if (p.onBoundaryFace())
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " of " << (dir/"positions")
+                << " lies outside the mesh (tracked from the centre of the"
+                << " cell it names, it leaves the mesh at " << p.position()
+                << "): valid is a position inside the mesh and the cell"
+                << " holding it (or -1: searched)"
+                << exit(FatalError);
+        }
+        ++i;
+    }
+}
+
 
 void Foam::checkInitialCloud
 (

@@ -15,6 +15,15 @@ Description
     in initialParticles beside an initial cloud is an error too: which of
     the two is meant cannot be known.
 
+    Positions: OpenFOAM's barycentric 'coordinates', or the older
+    'positions' format other tools and older OpenFOAM versions write, one
+    '(x y z) celli' per particle (read by readPositionsFormat: Cloud reads
+    it only where the time's uniform cloudProperties says so, which such a
+    tool does not write). A position outside the mesh is refused naming
+    the file and the particle; a field file of another length than the
+    positions is refused (emParticle::readFields). Without OpenFOAM's
+    origProcId and origId the particles keep the ones they are read with.
+
 SourceFiles
     initialCloud.C
 
@@ -41,6 +50,12 @@ void checkInitialCloud
     const Vector<bool>& periodic,
     const IOdictionary& properties
 );
+
+//- Read the cloud of the current time from OpenFOAM's 'positions' format
+//  where this processor's folder holds 'positions' and no 'coordinates'
+//  (a cloud written by another tool); stop naming the file and the
+//  particle if a position lies outside the mesh
+void readPositionsFormat(Cloud<emParticle>& cloud);
 
 } // End namespace Foam
 
