@@ -168,4 +168,30 @@ TEST(inputErrors, unknownMotionModel)
 }
 
 
+
+// OpenFOAM's cloudInfo function object looks the cloud up as a
+// kinematicCloud and stopped the run at its first step with a stack
+// trace: refused before the run, naming the function object and what to
+// use instead, nothing written
+TEST(inputErrors, cloudInfoFunctionObjectIsRefused)
+{
+    testCase tc("cloudInfoRefused", withStillFluid
+    ({
+        {"system/controlDict", {"dictionary",
+            controlDictFile("0.1", "0.01").second
+          + "functions { info { type cloudInfo;"
+            " libs (\"liblagrangianFunctionObjects.so\"); clouds (emCloud); } }\n"}},
+        {"constant/emCloudProperties", {"dictionary", cloudProperties
+            ("dynamic", "{ position (0.5 0.5 0.5); U (0.1 0 0); }")}}
+    }));
+    EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0);
+    const std::string log = fileText(tc.dir()/"log.test");
+    EXPECT_NE(log.find("Function object 'info' (type cloudInfo)"),
+        std::string::npos) << log;
+    EXPECT_NE(log.find("timeSeries.dat"), std::string::npos) << log;
+    EXPECT_EQ(log.find("stack trace"), std::string::npos) << log;
+    EXPECT_FALSE(Foam::isDir(tc.dir()/"0.1"));
+}
+
+
 // ************************************************************************* //

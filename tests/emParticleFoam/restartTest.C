@@ -21,6 +21,7 @@ Description
 #include <sstream>
 #include <vector>
 #include <map>
+#include <random>
 
 using namespace emptest;
 
@@ -311,8 +312,7 @@ TEST(restart, parallelRestartEqualsContinuousRun)
         runInCase
         (
             b.dir(),
-            "mpirun --allow-run-as-root --oversubscribe -np 2"
-            " emParticleFoam -parallel"
+            mpirunCommand(2, "emParticleFoam")
         ),
         0
     ) << fileText(b.dir()/"log.test");
@@ -331,8 +331,7 @@ std::string solverCommand(const int nProcs)
     return
         nProcs == 1
       ? "emParticleFoam"
-      : "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(nProcs)
-      + " emParticleFoam -parallel";
+      : mpirunCommand(nProcs, "emParticleFoam");
 }
 
 
@@ -729,9 +728,9 @@ TEST(restart, emptyCloudStaysEmpty)
 // A run killed while writing leaves a partial latest time. Each way it can
 // be partial stops the restart with a message naming the time, and a
 // non-zero exit (never a stack trace, never a silent re-injection):
-// the solver's marker (written last) missing, the cloud's marker missing,
-// the cloud folder missing, a per-particle field shorter than the
-// positions.
+// the solver's marker (written last) missing (with moveIncompleteTime
+// no), the cloud's marker missing, the cloud folder missing, a
+// per-particle field shorter than the positions.
 TEST(restart, incompleteTimeIsRefused)
 {
     struct damage
@@ -758,6 +757,14 @@ TEST(restart, incompleteTimeIsRefused)
             << fileText(tc.dir()/"log.test");
         ASSERT_EQ(runInCase(tc.dir(), d.command), 0) << d.name;
         setEndTime(tc.dir(), "0.4");
+        // Without the solver's marker the time is moved aside by default
+        // (incompleteLatestTimeIsMovedAside); here the option stops instead
+        const foamFile cd = controlDict("0.4");
+        writeFoamFile
+        (
+            tc.dir()/"system/controlDict", cd.first,
+            cd.second + "moveIncompleteTime no;\n"
+        );
         EXPECT_NE(runInCase(tc.dir(), "emParticleFoam"), 0) << d.name;
         const std::string log = fileText(tc.dir()/"log.test");
         EXPECT_NE(log.find(d.message), std::string::npos) << d.name << log;
@@ -765,6 +772,314 @@ TEST(restart, incompleteTimeIsRefused)
         EXPECT_EQ(log.find("stack trace"), std::string::npos) << d.name << log;
         EXPECT_EQ(log.find("injected"), std::string::npos) << d.name << log;
         EXPECT_FALSE(Foam::isDir(tc.dir()/"0.4")) << d.name;
+    }
+}
+
+
+
+//- The restart case at the fixed deltaT (sequential coupling), written
+//  every 'interval' (the mixed serial and parallel runs below take the
+//  same steps whatever the decomposition)
+caseFiles fixedStepFiles
+(
+    const std::string& endTime,
+    const std::string& interval,
+    const int nProcs
+)
+{
+    caseFiles f(files(endTime, walls));
+    std::string& cd = f["system/controlDict"].second;
+    cd.replace(cd.find("writeInterval 0.2"), 17, "writeInterval " + interval);
+    // The flow prescribed (uniform), the particles coupled one way: no
+    // mesh field that an iterate across a processor boundary would see
+    // extrapolated (README, limits), so that parallel equals serial
+    f["constant/transportProperties"] =
+        {"dictionary", "nu 1e-2; rho 1000; flow prescribed;"};
+    std::string& cloud = f["constant/emCloudProperties"].second;
+    cloud.replace(cloud.find("coupling twoWay"), 15, "coupling oneWay");
+    std::string& fv = f["system/fvSolution"].second;
+    fv = fv.substr(0, fv.find("staggered"));
+    f["system/decomposeParDict"].second =
+        "numberOfSubdomains " + std::to_string(nProcs) + "; method simple;\n"
+        "simpleCoeffs { n (" + std::to_string(nProcs) + " 1 1);"
+        " delta 0.001; }\n";
+    return f;
+}
+
+
+//- The particles of a time's cloud (ascii) by id: x y z Ux Uy Uz
+std::map<long, std::vector<double>> particlesById(const Foam::fileName& t)
+{
+    const Foam::fileName c(t/"lagrangian/emCloud");
+    const std::vector<double> id(numbers(c/"id")), x(numbers(c/"positions")),
+        U(numbers(c/"U"));
+    std::map<long, std::vector<double>> p;
+    if (id.empty() || x.size() != 4*(id.size() - 1) + 1
+     || U.size() != 3*(id.size() - 1) + 1)
+    {
+        return p;
+    }
+    for (std::size_t i = 0; i + 1 < id.size(); ++i)
+    {
+        p[std::lround(id[i + 1])] =
+        {
+            x[1 + 4*i], x[2 + 4*i], x[3 + 4*i],
+            U[1 + 3*i], U[2 + 3*i], U[3 + 3*i]
+        };
+    }
+    return p;
+}
+
+
+//- Run a step of a mixed chain, failing the test with the log if it fails
+void chainStep(const Foam::fileName& dir, const std::string& command)
+{
+    ASSERT_EQ(runInCase(dir, command), 0)
+        << command << ":\n" << fileText(dir/"log.test");
+}
+
+
+// Serial and parallel mix across restarts as OpenFOAM users work: serial
+// to 0.1, decomposePar -latestTime, 2 ranks to 0.2, reconstructPar
+// -latestTime, serial to 0.3, decomposePar again, 2 ranks to 0.4,
+// reconstructPar (all times), decomposePar -latestTime on 3, 3 ranks to
+// 0.5, reconstructPar -latestTime, serial to 0.6. decomposePar copies the
+// case's uniform folder (the cloud's marker) to every processor and
+// reconstructPar copies processor 0's: each restart must read its cloud
+// (the marker's count is the whole cloud's there), and the end equals the
+// serial run that did not change, every particle and field to 1e-9 of
+// its largest value (the round-off of the parallel sums and of the
+// pressure solver's 1e-12). A time whose copied marker disagrees with the
+// whole cloud (nParticlesTotal edited) is still refused.
+TEST(restart, serialAndParallelMixAcrossRestarts)
+{
+    testCase a("restartMixedReference", fixedStepFiles("0.6", "0.1", 2));
+    chainStep(a.dir(), "emParticleFoam");
+
+    testCase b("restartMixed", fixedStepFiles("0.1", "0.1", 2));
+    const Foam::fileName dir(b.dir());
+    const auto stage = [&](const std::string& endTime, const int nProcs)
+    {
+        const caseFiles f(fixedStepFiles(endTime, "0.1", nProcs));
+        for (const std::string file : {"system/controlDict",
+            "system/decomposeParDict"})
+        {
+            writeFoamFile
+            (
+                dir/file, f.at(file).first, f.at(file).second
+            );
+        }
+    };
+    const std::string decompose =
+        "decomposePar -latestTime -force > log.decomposePar 2>&1";
+    const std::string reconstruct =
+        "reconstructPar -latestTime > log.reconstructPar 2>&1";
+
+    chainStep(dir, "emParticleFoam");
+    stage("0.2", 2);
+    chainStep(dir, decompose + " && " + mpirunCommand(2, "emParticleFoam"));
+    stage("0.3", 2);
+    chainStep(dir, reconstruct + " && emParticleFoam");
+    EXPECT_NE(fileText(dir/"log.test").find("read 8 particles"),
+        std::string::npos) << fileText(dir/"log.test");
+    stage("0.4", 2);
+    chainStep(dir, decompose + " && " + mpirunCommand(2, "emParticleFoam"));
+    stage("0.5", 3);
+    chainStep
+    (
+        dir,
+        "reconstructPar > log.reconstructPar 2>&1 && " + decompose + " && "
+      + mpirunCommand(3, "emParticleFoam")
+    );
+    stage("0.6", 3);
+    chainStep(dir, reconstruct + " && emParticleFoam");
+
+    // The particles by id (a reconstructed cloud is in processor order)
+    const auto a06 = particlesById(a.dir()/"0.6");
+    const auto b06 = particlesById(dir/"0.6");
+    ASSERT_EQ(a06.size(), 8u);
+    ASSERT_EQ(b06.size(), 8u);
+    double scale = 1e-300, worst = 0;
+    for (const auto& pa : a06)
+    {
+        ASSERT_EQ(b06.count(pa.first), 1u) << "id " << pa.first;
+        for (std::size_t c = 0; c < pa.second.size(); ++c)
+        {
+            scale = std::max(scale, std::abs(pa.second[c]));
+            worst = std::max
+            (
+                worst, std::abs(pa.second[c] - b06.at(pa.first)[c])
+            );
+        }
+    }
+    std::cout << "    mixed chain, particles at 0.6: largest difference "
+        << worst/scale << " of the largest position or velocity\n";
+    EXPECT_LT(worst/scale, 1e-9);
+
+    // A copied marker that disagrees with the whole cloud is refused
+    chainStep(dir, decompose);
+    chainStep
+    (
+        dir,
+        "sed -i 's/^nParticlesTotal .*/nParticlesTotal 9;/'"
+        " processor1/0.6/uniform/lagrangian/emCloud/cloudState"
+    );
+    stage("0.7", 3);
+    EXPECT_NE(runInCase(dir, mpirunCommand(3, "emParticleFoam")), 0);
+    const std::string log = fileText(dir/"log.test");
+    EXPECT_NE(log.find("over all processors"), std::string::npos) << log;
+    EXPECT_FALSE(Foam::isDir(dir/"processor0/0.7"));
+}
+
+
+// With adaptive steps the steps that land on the write times depend on
+// where the write times are counted from: a restart counted them from its
+// own start time (0.18 + 0.02 is not 10 x 0.02 to the bit), so its next
+// dt differed in the last bits (0.020000000000000018 against
+// 0.01999999999999999). The solver counts them from where the run began
+// (writeOrigin in uniform/emParticleFoam) and takes the time value from
+// uniform/time: the case of restartedRunEqualsContinuousRun written every
+// 0.02, restarted from 0.18, takes the continuous run's t and dt in every
+// step (==) and ends with every compared file equal.
+TEST(restart, restartTakesTheTimeValueOfUniformTime)
+{
+    caseFiles f(files("0.3", walls));
+    std::string& cd = f["system/controlDict"].second;
+    cd.replace(cd.find("writeInterval 0.2"), 17, "writeInterval 0.02");
+    testCase a("restartTimeValueContinuous", f);
+    chainStep(a.dir(), "emParticleFoam");
+    const std::string restartAt = "0.18";
+
+    // The restarted case: the continuous one up to restartAt
+    testCase b("restartTimeValueRestarted", f);
+    chainStep
+    (
+        b.dir(),
+        "cp -r '" + a.dir() + "'/[0-9]* . && rm -rf $(ls -d [0-9]* | awk"
+        " '$1 > " + restartAt + "')"
+    );
+    ASSERT_TRUE(Foam::isDir(b.dir()/restartAt));
+    chainStep(b.dir(), "emParticleFoam");
+
+    const auto rowsA = series(a.dir(), "0");
+    const auto rowsB = series(b.dir(), restartAt);
+    std::size_t from = 0;
+    while (from < rowsA.size() && rowsA[from][0] <= rowsB.front()[0] - 1e-9)
+    {
+        ++from;
+    }
+    ASSERT_EQ(rowsA.size() - from, rowsB.size());
+    for (std::size_t r = 0; r < rowsB.size(); ++r)
+    {
+        EXPECT_EQ(rowsA[from + r][0], rowsB[r][0]) << "t, row " << r;
+        EXPECT_EQ(rowsA[from + r][1], rowsB[r][1]) << "dt, row " << r;
+    }
+    for (const std::string& file : comparedFiles)
+    {
+        EXPECT_EQ(fileDifference(a.dir()/"0.3"/file, b.dir()/"0.3"/file), 0)
+            << file;
+    }
+}
+
+
+
+// startFrom latestTime on a case whose latest time a killed run did not
+// finish (no uniform/emParticleFoam, the solver's marker written last):
+// the time is moved aside to <time>.incomplete, never deleted, with a
+// warning naming it, and the run resumes from the time before it and
+// equals the continuous run (every particle and field at the end to
+// 1e-12). In serial, and on 2 ranks with the marker missing on one
+// processor only: the folder is moved on both.
+TEST(restart, incompleteLatestTimeIsMovedAside)
+{
+    for (const int nProcs : {1, 2})
+    {
+        const std::string tag = std::to_string(nProcs);
+        testCase a("restartAsideContinuous" + tag, files("0.6", walls));
+        testCase b("restartAside" + tag, files("0.4", walls));
+        runBoth(a, b, nProcs);
+        ASSERT_FALSE(HasFatalFailure());
+        chainStep
+        (
+            b.dir(),
+            std::string(nProcs == 1 ? "rm " : "rm processor1/")
+          + "0.4/uniform/emParticleFoam"
+        );
+        setEndTime(b.dir(), "0.6");
+        chainStep(b.dir(), solverCommand(nProcs));
+        const std::string log = fileText(b.dir()/"log.test");
+        EXPECT_NE(log.find("The latest time 0.4 was incomplete"),
+            std::string::npos) << log;
+        EXPECT_NE(log.find("moved aside to 0.4.incomplete"),
+            std::string::npos) << log;
+        const std::vector<std::string> dirs
+        (
+            nProcs == 1
+          ? std::vector<std::string>{""}
+          : std::vector<std::string>{"processor0", "processor1"}
+        );
+        for (const std::string& d : dirs)
+        {
+            EXPECT_TRUE(Foam::isDir(b.dir()/d/"0.4.incomplete")) << d;
+            expectSameRun(a.dir(), b.dir(), d, "0.6");
+        }
+    }
+}
+
+
+// Fault injection: the run of restartedRunEqualsContinuousRun written
+// every step is killed with SIGKILL at several random moments (some
+// inside a write: those times are moved aside), resumed each time with
+// startFrom latestTime and no hand work, and ends equal to the
+// uninterrupted run to the bit (every compared file byte for byte), in
+// ascii and in binary.
+TEST(restart, killedRunsResumeToTheUninterruptedRun)
+{
+    std::mt19937 random(std::random_device{}());
+    std::uniform_real_distribution<double> delay(0.3, 2.0);
+    for (const std::string format : {"ascii", "binary"})
+    {
+        caseFiles f(files("0.6", walls));
+        std::string& cd = f["system/controlDict"].second;
+        const std::string every = "writeControl adjustableRunTime;";
+        cd.replace(cd.find(every), every.size(), "writeControl timeStep;");
+        cd.replace(cd.find("writeInterval 0.2"), 17, "writeInterval 1");
+        cd.replace(cd.find("writeFormat ascii"), 17, "writeFormat " + format);
+        testCase a("restartKillContinuous" + format, f);
+        chainStep(a.dir(), "emParticleFoam");
+        testCase b("restartKilled" + format, f);
+
+        std::ostringstream kills;
+        kills.precision(2);
+        for (int k = 0; k < 5; ++k)
+        {
+            const double d = delay(random);
+            kills << ' ' << std::fixed << d;
+            runInCase
+            (
+                b.dir(),
+                // after ';': the solver itself in the background (not a
+                // subshell of the 'cd' before it), so that $! is its pid
+                "true; emParticleFoam > log.killed 2>&1 & pid=$!; sleep "
+              + std::to_string(d) + "; kill -9 $pid; wait $pid"
+            );
+        }
+        chainStep(b.dir(), "emParticleFoam");
+        int nAside = 0;
+        for (const Foam::fileName& d : Foam::readDir(b.dir(),
+            Foam::fileName::DIRECTORY))
+        {
+            nAside += d.find(".incomplete") != std::string::npos;
+        }
+        std::cout << "    " << format << ": killed after" << kills.str()
+            << " s; " << nAside << " incomplete times moved aside\n";
+        for (const std::string& file : comparedFiles)
+        {
+            EXPECT_EQ
+            (
+                fileText(a.dir()/"0.6"/file), fileText(b.dir()/"0.6"/file)
+            ) << format << ' ' << file;
+        }
     }
 }
 

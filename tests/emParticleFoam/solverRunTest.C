@@ -12,6 +12,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include <sys/wait.h>
 #include "emParticleCloud.H"
 #include <map>
 #include <fstream>
@@ -166,7 +167,16 @@ TEST(solverRun, utilitiesOnFreshCase)
     EXPECT_EQ(runInCase(tc.dir(), "emFDScheme --help"), 0);
     EXPECT_NE(fileText(tc.dir()/"log.test").find("Usage: emFDScheme"),
         std::string::npos);
-    EXPECT_NE(runInCase(tc.dir(), "emFDScheme"), 0);
+    // Without an input file: the usage on stderr and status 1; with an
+    // input file that is not there: an error naming it
+    const int status = runInCase(tc.dir(), "emFDScheme");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
+    EXPECT_NE(fileText(tc.dir()/"log.test").find("Usage: emFDScheme"),
+        std::string::npos) << fileText(tc.dir()/"log.test");
+    EXPECT_NE(runInCase(tc.dir(), "emFDScheme noSuchInput"), 0);
+    const std::string log = fileText(tc.dir()/"log.test");
+    EXPECT_NE(log.find("emFDScheme: error:"), std::string::npos) << log;
+    EXPECT_NE(log.find("noSuchInput"), std::string::npos) << log;
 }
 
 

@@ -157,9 +157,9 @@ Foam::scalar Foam::coupledSolver::landed(const scalar dt) const
     const dictionary& controls = runTime_.controlDict();
     if (controls.get<word>("writeControl") == "adjustableRunTime")
     {
-        // The write times of Time: startTime + k writeInterval
+        // The write times of Time: writeOrigin + k writeInterval
         const scalar interval = controls.get<scalar>("writeInterval");
-        const scalar t0 = runTime_.startTime().value();
+        const scalar t0 = writeOrigin_;
         const scalar k = std::floor((t - t0)/interval + 1e-6);
         target = min(target, t0 + (k + 1)*interval);
     }
@@ -196,6 +196,13 @@ void Foam::coupledSolver::readState()
     {
         const IOdictionary state(io);
         nextDeltaT_ = state.get<scalar>("nextDeltaT");
+        const scalar interval =
+            runTime_.controlDict().getOrDefault<scalar>("writeInterval", 0);
+        if (state.getOrDefault<scalar>("writeInterval", -1) == interval)
+        {
+            writeOrigin_ = state.get<scalar>("writeOrigin");
+        }
+        readTimeValue();
         return;
     }
     if (returnReduce(isFile(runTime_.timePath()/"uniform"/"time"), orOp<bool>()))
@@ -208,6 +215,41 @@ void Foam::coupledSolver::readState()
             << " writing it. Remove the time folder (in every processor*"
             << " folder of a decomposed case) and restart from the time"
             << " before it" << exit(FatalError);
+    }
+}
+
+
+void Foam::coupledSolver::readTimeValue()
+{
+    // Time takes its value from the folder's name; uniform/time holds the
+    // value itself (18 digits), which differs from the name in its last
+    // bits when the steps adapt
+    IOobject io
+    (
+        "time",
+        runTime_.timeName(),
+        "uniform",
+        runTime_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+    const IOdictionary timeDict(io);
+    scalar userValue = 0;
+    if
+    (
+        timeDict.readIfPresent("value", userValue)
+     && runTime_.timeName(userValue) == runTime_.timeName()
+    )
+    {
+        runTime_.setTime
+        (
+            runTime_.userTimeToTime(userValue), runTime_.timeIndex()
+        );
     }
 }
 
@@ -228,6 +270,12 @@ void Foam::coupledSolver::writeState() const
         )
     );
     state.add("nextDeltaT", nextDeltaT_);
+    state.add("writeOrigin", writeOrigin_);
+    state.add
+    (
+        "writeInterval",
+        runTime_.controlDict().getOrDefault<scalar>("writeInterval", 0)
+    );
 
     // All digits: a restart continues with exactly this step
     const unsigned precision = IOstream::defaultPrecision();
@@ -327,6 +375,7 @@ Foam::coupledSolver::coupledSolver
     series_(),
     tStart_(runTime.value()),
     nextDeltaT_(runTime.deltaTValue()),
+    writeOrigin_(runTime.startTime().value()),
     started_(wallClock::now()),
     fluidTime_(0),
     particleTime_(0),

@@ -71,6 +71,12 @@ private:
     //- The step Eq. (7.14) asks for next, before landing on a write or
     //  the end time; written with each time (uniform/emParticleFoam)
     scalar nextDeltaT_;
+
+    //- The time the write times count from: the start of the run that
+    //  began the schedule, carried across restarts (uniform/emParticleFoam)
+    //  while writeInterval stays, so that a restart lands where the
+    //  continuous run does
+    scalar writeOrigin_;
     const wallClock::time_point started_;
     double fluidTime_, particleTime_, pairTime_, outputTime_;
 
@@ -128,6 +134,11 @@ private:
 
         //- On a restart: the state the run wrote with its start time
         void readState();
+
+        //- On a restart: the time's value from uniform/time, not from the
+        //  folder's name (they differ in the last bits with adaptive
+        //  steps), so that a restart equals the continuous run to the bit
+        void readTimeValue();
 
         //- The state a restart needs, written last: the marker of a
         //  complete time

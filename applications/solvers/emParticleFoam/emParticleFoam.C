@@ -46,6 +46,9 @@ Case files
     system/controlDict              as usual (deltaT > 0), plus
         logInterval  1;             // steps between log lines (>= 1)
         timeSeriesInterval 1;       // steps between timeSeries.dat rows
+        moveIncompleteTime yes;     // startFrom latestTime: move an
+                                    // incomplete latest time aside
+                                    // (incompleteTimes.H)
 
     Every input is checked (unknown keys in the project's dictionaries,
     ranges, models, patches) before the first file is written: the cloud,
@@ -58,6 +61,8 @@ Case files
 #include "incompressibleFluid.H"
 #include "emParticleCloud.H"
 #include "coupledSolver.H"
+#include "incompleteTimes.H"
+#include "cloudFunctionsCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -70,7 +75,13 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // startFrom latestTime resumes from the last complete time: a latest
+    // time a killed run did not finish writing is moved aside first
+    moveIncompleteTimes(args);
+
     #include "createTime.H"
+    checkCloudFunctions(runTime);
     #include "createMesh.H"
 
     incompressibleFluid fluid(mesh);
