@@ -21,6 +21,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include "seriesDifference.H"
 #include "IFstream.H"
 #include <cmath>
 #include <map>
@@ -121,30 +122,8 @@ TEST(emptyRank, everyCouplingModeEndsAndEqualsSerial)
         ASSERT_GT(a.size(), 30u);
         EXPECT_EQ(a.front()[17], 1);
         EXPECT_EQ(a.back()[17], 0) << "the particle did not escape";
-        std::vector<double> scale(a[0].size(), 1e-300);
-        for (const auto& row : a)
-        {
-            for (std::size_t c = 0; c < row.size(); ++c)
-            {
-                scale[c] = std::max(scale[c], std::abs(row[c]));
-            }
-        }
-        double worst = 0;
-        for (std::size_t r = 0; r < a.size(); ++r)
-        {
-            ASSERT_EQ(a[r].size(), b[r].size());
-            for (std::size_t c = 0; c < a[r].size(); ++c)
-            {
-                // not w_K: at convergence a round-off residual
-                if (c != 3)
-                {
-                    worst = std::max
-                    (
-                        worst, std::abs(a[r][c] - b[r][c])/scale[c]
-                    );
-                }
-            }
-        }
+        // not w_K (column 3): at convergence a round-off residual
+        const double worst = seriesDifference(a, b, {3});
         std::cout << "    " << m.name << ": serial vs 2 ranks, largest"
             << " difference " << worst << " of the column's largest over "
             << a.size() << " steps\n";

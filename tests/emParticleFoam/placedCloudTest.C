@@ -19,6 +19,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include "seriesDifference.H"
 #include <sys/wait.h>
 #include <cmath>
 #include <vector>
@@ -466,23 +467,11 @@ TEST(placedCloud, positionsFormatOfAnotherToolIsRead)
     const auto b = timeSeries(other.dir());
     ASSERT_EQ(a.size(), b.size());
     ASSERT_FALSE(a.empty());
-    std::vector<double> scale(a[0].size(), 1e-300);
-    for (const auto& row : a)
+    for (std::size_t r = 0; r < b.size(); ++r)
     {
-        for (std::size_t c = 0; c < row.size(); ++c)
-        {
-            scale[c] = std::max(scale[c], std::abs(row[c]));
-        }
-    }
-    double worst = 0;
-    for (std::size_t r = 0; r < a.size(); ++r)
-    {
-        for (std::size_t c = 0; c < a[r].size(); ++c)
-        {
-            worst = std::max(worst, std::abs(a[r][c] - b[r][c])/scale[c]);
-        }
         EXPECT_EQ(b[r][17], 2) << "particle count, row " << r;
     }
+    const double worst = seriesDifference(a, b);
     EXPECT_LT(worst, 1e-14);
 
     testCase shortField("positionsFormatShortField", twoParticleFiles(false));

@@ -58,14 +58,18 @@ std::map<std::string, std::pair<std::string, std::string>> restartFiles
     };
 }
 
-std::map<Foam::label, Foam::vector> positionsById(const Foam::fileName& dir)
+//- The particles of the case's latest time by id: position, velocity
+std::map<Foam::label, std::pair<Foam::vector, Foam::vector>> particlesById
+(
+    const Foam::fileName& dir
+)
 {
     foamCase c(dir);
     Foam::emParticleCloud cloud(c.fluid);
-    std::map<Foam::label, Foam::vector> x;
+    std::map<Foam::label, std::pair<Foam::vector, Foam::vector>> x;
     for (const Foam::emParticle& p : cloud)
     {
-        x[p.id()] = p.r();
+        x[p.id()] = {p.r(), p.U()};
     }
     return x;
 }
@@ -75,13 +79,32 @@ std::map<Foam::label, Foam::vector> positionsById(const Foam::fileName& dir)
 
 // Stopping at t = 0.5 and restarting to t = 1 must give what one run to
 // t = 1 gives: written with 17 digits, the state round-trips exactly, so
-// only round-off of the position lookup remains (1e-12).
+// only round-off of the position lookup remains (1e-12). The particles
+// are inertial (Stokes drag, tau_p = 0.28 s, started across the flow), so
+// that their velocities are state a restart must carry: the positions
+// and velocities at t = 1 agree to 1e-12, and the velocities written at
+// t = 0.75, in the middle of the restarted part, are the same text.
 TEST(solverRun, restartReproducesContinuousRun)
 {
-    testCase continuous("continuous", restartFiles("1"));
-    ASSERT_EQ(runInCase(continuous.dir(), "emParticleFoam"), 0);
+    const auto files = [](const std::string& endTime)
+    {
+        auto f = restartFiles(endTime);
+        f["constant/emCloudProperties"] = {"dictionary", cloudProperties
+            ("dynamic",
+             "{ position (0.1 0.5 0.5); U (0 0.4 0); }\n"
+             "{ position (1.5 0.15 0.3); U (0 0 0.3); }\n"
+             "{ position (1.9 0.8 0.9); U (-0.2 -0.3 0); }",
+             "walls { type rebound; e 1; }",
+             "radius 0.05; density 2000; charge 0; gamma 0; species 1;")
+          + "integration { phi 0.5; tolerance 1e-13; maxIterations 50; }\n"
+            "forces { drag { law Stokes; } }\n"};
+        return f;
+    };
+    testCase continuous("continuous", files("1"));
+    ASSERT_EQ(runInCase(continuous.dir(), "emParticleFoam"), 0)
+        << fileText(continuous.dir()/"log.test");
 
-    testCase restarted("restarted", restartFiles("0.5"));
+    testCase restarted("restarted", files("0.5"));
     ASSERT_EQ(runInCase(restarted.dir(), "emParticleFoam"), 0);
     ASSERT_TRUE(Foam::isDir(restarted.dir()/"0.5"/"lagrangian"/"emCloud"));
     ASSERT_FALSE(Foam::isDir(restarted.dir()/"1"));
@@ -93,18 +116,29 @@ TEST(solverRun, restartReproducesContinuousRun)
     );
     ASSERT_EQ(runInCase(restarted.dir(), "emParticleFoam"), 0);
 
-    const auto a = positionsById(continuous.dir());
-    const auto b = positionsById(restarted.dir());
+    const auto a = particlesById(continuous.dir());
+    const auto b = particlesById(restarted.dir());
     ASSERT_EQ(a.size(), 3u);
     ASSERT_EQ(b.size(), 3u);
     for (const auto& ia : a)
     {
-        const Foam::vector& xb = b.at(ia.first);
-        EXPECT_LT(Foam::mag(ia.second - xb), 1e-12)
-            << "particle " << ia.first << ": " << ia.second << " vs " << xb;
+        const auto& pb = b.at(ia.first);
+        EXPECT_LT(Foam::mag(ia.second.first - pb.first), 1e-12)
+            << "particle " << ia.first << ": " << ia.second.first << " vs "
+            << pb.first;
+        EXPECT_LT(Foam::mag(ia.second.second - pb.second), 1e-12)
+            << "particle " << ia.first << ": U " << ia.second.second
+            << " vs " << pb.second;
     }
-    // The particles did move with the flow (the test is not vacuous)
-    EXPECT_GT(Foam::mag(a.at(0) - Foam::vector(0.1, 0.5, 0.5)), 0.1);
+    const Foam::fileName mid("0.75/lagrangian/emCloud/U");
+    EXPECT_FALSE(fileText(continuous.dir()/mid).empty());
+    EXPECT_EQ(fileText(continuous.dir()/mid), fileText(restarted.dir()/mid));
+
+    // The particles did move (the test is not vacuous)
+    EXPECT_GT
+    (
+        Foam::mag(a.at(0).first - Foam::vector(0.1, 0.5, 0.5)), 0.05
+    );
 }
 
 
