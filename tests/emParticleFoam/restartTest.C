@@ -1028,11 +1028,13 @@ TEST(restart, incompleteLatestTimeIsMovedAside)
 
 
 // Fault injection: the run of restartedRunEqualsContinuousRun written
-// every step is killed with SIGKILL at several random moments (some
-// inside a write: those times are moved aside), resumed each time with
-// startFrom latestTime and no hand work, and ends equal to the
-// uninterrupted run to the bit (every compared file byte for byte), in
-// ascii and in binary.
+// every step is killed with SIGKILL at five random moments (0.3-2 s),
+// resumed each time with startFrom latestTime and no hand work, and ends
+// equal to the uninterrupted run to the bit (every compared file byte for
+// byte), in ascii and in binary. A kill inside a write (its time is then
+// moved aside, the count is printed) is a matter of chance here: the
+// writes of this small case take milliseconds; the moved-aside time
+// itself is tested by incompleteLatestTimeIsMovedAside.
 TEST(restart, killedRunsResumeToTheUninterruptedRun)
 {
     std::mt19937 random(std::random_device{}());
