@@ -9,9 +9,10 @@
 #
 # What the code accepts (src/ and applications/, comments removed):
 #   - every checkKeys(dict, LIST) call: LIST a brace list of string literals
-#     (one line or many), a wordList variable of the same file (its
-#     definition and every .append of it, followed through other variables),
-#     Class::keys() (the string literals of that static function), or
+#     (one line or many, bare or as wordList({...})), a wordList variable of
+#     the same file (its definition and every .append of it, followed
+#     through other variables), Class::keys() or keys() (the string literals
+#     of that function), or
 #     Base::dictionaryConstructorTablePtr_->sortedToc() (the selection names
 #     of Base's table). A LIST of any other form is itself a failure: the
 #     check cannot tell what it accepts;
@@ -53,6 +54,14 @@ import sys
 REFERENCE = "doc/case-reference.md"
 
 
+def after_quoted(text, i):
+    """The index one past the string or character literal opening at i"""
+    j = i + 1
+    while j < len(text) and text[j] != text[i]:
+        j += 2 if text[j] == "\\" else 1
+    return j + 1
+
+
 def strip_comments(text):
     """The text with // and /* */ comments blanked (newlines kept, so that
     line numbers hold) and string literals left as they are"""
@@ -60,12 +69,10 @@ def strip_comments(text):
     i, n = 0, len(text)
     while i < n:
         c = text[i]
-        if c == '"' or c == "'":
-            j = i + 1
-            while j < n and text[j] != c:
-                j += 2 if text[j] == "\\" else 1
-            out.append(text[i:j + 1])
-            i = j + 1
+        if c in "\"'":
+            j = after_quoted(text, i)
+            out.append(text[i:j])
+            i = j
         elif text.startswith("//", i):
             j = text.find("\n", i)
             j = n if j < 0 else j
@@ -88,11 +95,8 @@ def balanced(text, start):
     i = start
     while i < len(text):
         c = text[i]
-        if c == '"':
-            j = i + 1
-            while j < len(text) and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            i = j + 1
+        if c in "\"'":
+            i = after_quoted(text, i)
             continue
         if c in pairs:
             stack.append(pairs[c])
@@ -110,12 +114,10 @@ def split_args(text):
     args, depth, cur, i = [], 0, [], 0
     while i < len(text):
         c = text[i]
-        if c == '"':
-            j = i + 1
-            while j < len(text) and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            cur.append(text[i:j + 1])
-            i = j + 1
+        if c in "\"'":
+            j = after_quoted(text, i)
+            cur.append(text[i:j])
+            i = j
             continue
         if c in "({[":
             depth += 1
@@ -287,6 +289,12 @@ class Sources:
         if m:
             keys, _ = self.function_keys(m.group(1))
             return keys
+        m = re.match(r'^keys\s*\(\s*\)$', expr)
+        if m:
+            k = re.search(r'\bkeys\s*\(\s*\)\s*(?:const\s*)?\{', text)
+            if k:
+                return literals(text[k.end():balanced(text, k.end() - 1)])
+            return None
         m = re.match(r'^(?:Foam::)?(\w+)::dictionaryConstructorTablePtr_'
                      r'\s*->\s*(?:sortedToc|toc)\s*\(\s*\)$', expr)
         if m:
@@ -309,7 +317,8 @@ class Sources:
         keys, found = [], False
         head = text[:pos]
         defs = list(re.finditer(
-            r'\bwordList\s+%s\s*([\(\{])' % re.escape(var), head))
+            r'\b(?:wordList|List\s*<\s*word\s*>|hashedWordList)\s+%s'
+            r'\s*(?:=\s*(?:wordList\s*)?)?([\(\{])' % re.escape(var), head))
         if not defs:
             return None
         d = defs[-1]
