@@ -19,7 +19,8 @@
 #   - every runtime-selection name: TypeName("name") of each class that
 #     addToRunTimeSelectionTable(Base, Class, ...) registers;
 #   - every Enum<...> name table, every wordList of string literals only
-#     and every {"name", Kind::value} table of src/ (the values a key such
+#     that a value is looked up in (.found) and every {"name", Kind::value}
+#     table of src/ (the values a key such
 #     as 'flow', 'scheme', 'interpolation', 'type', a friction 'model', a
 #     drag 'law' or a near-field 'basis' takes);
 #   - the system/controlDict keys the solver reads itself (a string literal
@@ -220,7 +221,8 @@ class Sources:
 
     def name_lists(self):
         """[(file, line, variable, [names])] of wordList variables defined
-        by a list of string literals only (the valid values of a key)"""
+        by a list of string literals only that a value is looked up in
+        (NAME.found(...)): the valid values of a key"""
         out = []
         pat = re.compile(r'\bwordList\s+(\w+)\s*([\(\{])')
         for rel, text in self.files.items():
@@ -234,6 +236,10 @@ class Sources:
                 if not (inner.startswith("{") and inner.endswith("}")):
                     continue
                 if STRING.sub("", inner[1:-1]).replace(",", "").strip():
+                    continue
+                # only a list that input is checked against
+                if not re.search(r'\b%s\s*\.\s*(?:found|contains)\s*\('
+                                 % m.group(1), text):
                     continue
                 out.append((rel, line_of(text, m.start()), m.group(1),
                             literals(inner)))
