@@ -11,8 +11,9 @@
 #   - every checkKeys(dict, LIST) call: LIST a brace list of string literals
 #     (one line or many, bare or as wordList({...})), a wordList variable of
 #     the same file (its definition and every .append of it, followed
-#     through other variables), Class::keys() or keys() (the string literals
-#     of that function), or
+#     through other variables), a function without arguments, Class::f() or
+#     f() (the string literals of its body but those it compares with, and
+#     the keys of the functions it calls, less those it skips with !=), or
 #     Base::dictionaryConstructorTablePtr_->sortedToc() (the selection names
 #     of Base's table). A LIST of any other form is itself a failure: the
 #     check cannot tell what it accepts;
@@ -262,23 +263,53 @@ class Sources:
 
     # -- checkKeys -------------------------------------------------------------
 
-    def function_keys(self, cls):
-        """String literals of Class::keys()"""
-        for rel, text in self.files.items():
-            for m in re.finditer(r'\b(?:class|struct)\s+%s\b[^;{]*\{' % cls,
-                                 text):
-                end = balanced(text, m.end() - 1)
-                body = text[m.end():end]
-                k = re.search(r'\bkeys\s*\(\s*\)\s*(?:const\s*)?\{', body)
-                if k:
-                    kend = balanced(body, k.end() - 1)
-                    return literals(body[k.end():kend]), rel
-            m = re.search(r'\b%s::keys\s*\(\s*\)\s*(?:const\s*)?\{' % cls,
-                          text)
+    def function_body(self, cls, name, rel):
+        """The body of the function cls::name() (cls None: a free function,
+        looked up in file rel first), or None"""
+        order = [rel] + [f for f in self.files if f != rel]
+        for f in order:
+            text = self.files[f]
+            if cls:
+                for m in re.finditer(r'\b(?:class|struct)\s+%s\b[^;{]*\{'
+                                     % cls, text):
+                    cend = balanced(text, m.end() - 1)
+                    body = text[m.end():cend]
+                    k = re.search(r'\b%s\s*\(\s*\)\s*(?:const\s*)?\{'
+                                  % name, body)
+                    if k:
+                        return body[k.end():balanced(body, k.end() - 1) - 1]
+                pat = r'\b%s::%s\s*\(\s*\)\s*(?:const\s*)?\{' % (cls, name)
+            else:
+                pat = r'(?<![\w:.>])(?:Foam::)?%s\s*\(\s*\)\s*(?:const\s*)?\{' \
+                    % name
+            m = re.search(pat, text)
             if m:
-                end = balanced(text, m.end() - 1)
-                return literals(text[m.end():end]), rel
-        return None, None
+                return text[m.end():balanced(text, m.end() - 1) - 1]
+        return None
+
+    def function_keys(self, cls, name, rel, tables, seen):
+        """The keys a function returns: the string literals of its body but
+        those it compares with (== or !=), and the keys of the functions it
+        calls without arguments (X::keys()), less the literals it excludes
+        with != (a loop that skips some of another list's keys)"""
+        body = self.function_body(cls, name, rel)
+        if body is None:
+            return None
+        compared = re.compile(r'[!=]=\s*"(?:[^"\\]|\\.)*"|'
+                              r'"(?:[^"\\]|\\.)*"\s*[!=]=')
+        excluded = set(re.findall(r'!=\s*"(\w+)"', body)) | \
+            set(re.findall(r'"(\w+)"\s*!=', body))
+        keys = literals(compared.sub("", body))
+        for c in re.finditer(r'(?<![\w.>])(?:Foam::)?(?:(\w+)::)?(\w+)'
+                             r'\s*\(\s*\)', body):
+            key = (c.group(1), c.group(2))
+            if key in seen or c.group(2) in ("size", "empty", "name"):
+                continue
+            sub = self.function_keys(c.group(1), c.group(2), rel, tables,
+                                     seen + (key,))
+            if sub:
+                keys += [k for k in sub if k not in excluded]
+        return keys
 
     def resolve(self, expr, rel, text, pos, tables, seen=()):
         """The keys of a checkKeys argument; None when it cannot be read"""
@@ -291,20 +322,14 @@ class Sources:
             if re.search(r'[A-Za-z_]\w*\s*\(', STRING.sub('""', inner)):
                 return None     # something other than literals inside
             return literals(inner)
-        m = re.match(r'^(?:Foam::)?(\w+)::keys\s*\(\s*\)$', expr)
-        if m:
-            keys, _ = self.function_keys(m.group(1))
-            return keys
-        m = re.match(r'^keys\s*\(\s*\)$', expr)
-        if m:
-            k = re.search(r'\bkeys\s*\(\s*\)\s*(?:const\s*)?\{', text)
-            if k:
-                return literals(text[k.end():balanced(text, k.end() - 1)])
-            return None
         m = re.match(r'^(?:Foam::)?(\w+)::dictionaryConstructorTablePtr_'
                      r'\s*->\s*(?:sortedToc|toc)\s*\(\s*\)$', expr)
         if m:
             return [e[0] for e in tables.get(m.group(1), [])]
+        m = re.match(r'^(?:Foam::)?(?:(\w+)::)?(\w+)\s*\(\s*\)$', expr)
+        if m:
+            return self.function_keys(m.group(1), m.group(2), rel, tables,
+                                      ((m.group(1), m.group(2)),))
         m = re.match(r'^word\s*\(\s*"(\w+)"\s*\)$', expr)
         if m:
             return [m.group(1)]
@@ -370,9 +395,10 @@ class Sources:
                     self.problems.append(
                         "%s:%d: cannot tell the keys of checkKeys(%s, %s): "
                         "write them as a brace list {\"a\", \"b\"}, a "
-                        "wordList variable of the same file, Class::keys() "
-                        "or Base::dictionaryConstructorTablePtr_->"
-                        "sortedToc() (tests/docs/caseKeys.py)"
+                        "wordList variable of the same file, a function "
+                        "Class::keys() or keys() returning them, or "
+                        "Base::dictionaryConstructorTablePtr_->sortedToc() "
+                        "(tests/docs/caseKeys.py)"
                         % (rel, line, args[0], " ".join(args[1].split())))
                     continue
                 calls.append((rel, line, enclosing(text, m.start()),
