@@ -225,7 +225,10 @@ Foam::emParticleCloud::emParticleCloud
     (
         new cloudFunctionObjectList
         (
-            {*this, fluid_, fields_, *motion_, properties_}
+            {
+                *this, fluid_, fields_, *motion_, properties_,
+                patchInteraction_
+            }
         )
     );
     describe();

@@ -16,7 +16,7 @@ Description
     the parity report (parityRatio) runs without one.
 
     Models: trajectories (trajectoriesFunctionObject.H), parityRatio
-    (parityRatioFunctionObject.H).
+    (parityRatioFunctionObject.H), deposition (depositionFunctionObject.H).
 
 SourceFiles
     cloudFunctionObject.C
@@ -49,6 +49,9 @@ public:
         const externalFieldTable& fields;
         const particleMotion& motion;
         const dictionary& properties;
+
+        //- The patch interactions (counts; landings are taken from it)
+        particlePatchInteraction& patches;
     };
 
 

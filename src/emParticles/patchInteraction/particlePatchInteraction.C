@@ -16,6 +16,7 @@
 #include "wedgePolyPatch.H"
 #include "emptyPolyPatch.H"
 #include "calculatedFvPatchFields.H"
+#include "surfaceFields.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "HashSet.H"
@@ -301,15 +302,47 @@ Foam::volScalarField Foam::particlePatchInteraction::depositField
 }
 
 
-void Foam::particlePatchInteraction::deposit
+Foam::volScalarField Foam::particlePatchInteraction::densityField
 (
-    const label patchi,
-    const label facei,
-    const scalar m
-)
+    const word& name,
+    const volScalarField& perFace
+) const
 {
-    depositedNumber_.boundaryFieldRef()[patchi][facei] += 1;
-    depositedMass_.boundaryFieldRef()[patchi][facei] += m;
+    volScalarField density
+    (
+        IOobject
+        (
+            name,
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar(perFace.dimensions()/dimArea, Zero),
+        calculatedFvPatchScalarField::typeName
+    );
+    forAll(density.boundaryField(), patchi)
+    {
+        density.boundaryFieldRef()[patchi] =
+            perFace.boundaryField()[patchi]
+           /mesh_.magSf().boundaryField()[patchi];
+    }
+    return density;
+}
+
+
+void Foam::particlePatchInteraction::deposit(const landing& l)
+{
+    const scalar A = mesh_.magSf().boundaryField()[l.patch][l.face];
+    depositedNumber_.boundaryFieldRef()[l.patch][l.face] += 1;
+    depositedMass_.boundaryFieldRef()[l.patch][l.face] += l.mass;
+    depositedNumberDensity_.boundaryFieldRef()[l.patch][l.face] += 1/A;
+    depositedMassDensity_.boundaryFieldRef()[l.patch][l.face] += l.mass/A;
+    if (recordLandings_)
+    {
+        landings_.append(l);
+    }
 }
 
 
@@ -332,7 +365,14 @@ Foam::particlePatchInteraction::particlePatchInteraction
     nReinserted_(0),
     depositedNumber_(depositField("depositedNumber", dimless)),
     depositedMass_(depositField("depositedMass", dimMass)),
-    nEscaped_(0)
+    depositedNumberDensity_
+    (
+        densityField("depositedNumberDensity", depositedNumber_)
+    ),
+    depositedMassDensity_(densityField("depositedMassDensity", depositedMass_)),
+    escapedNumber_(depositField("escapedNumber", dimless)),
+    recordLandings_(false),
+    landings_()
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     wordList missing, named, byOpenFOAM;
@@ -507,17 +547,22 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::escape:
         {
-            ++nEscaped_;
+            escapedNumber_.boundaryFieldRef()[patchi]
+                [p.face() - mesh_.boundaryMesh()[patchi].start()] += 1;
             keepParticle = false;
             return true;
         }
         case interactionType::stick:
         {
+            // The time is t + dt during the step's move
+            const Time& time = mesh_.time();
             deposit
-            (
-                patchi, p.face() - mesh_.boundaryMesh()[patchi].start(),
-                p.mass()
-            );
+            ({
+                p.id(),
+                time.value() - (1 - p.stepFraction())*time.deltaTValue(),
+                p.position(), p.U(), patchi,
+                p.face() - mesh_.boundaryMesh()[patchi].start(), p.mass()
+            });
             keepParticle = false;
             return true;
         }
@@ -543,11 +588,11 @@ void Foam::particlePatchInteraction::depositAtSurface
         );
     }
 
-    // Each deposit as (processor, patch, face, mass), for the processor
-    // that holds the face
+    // Each deposit as a landing and the processor that holds its face
+    const scalar t = mesh_.time().value();
     DynamicList<emParticle*> caught;
-    DynamicList<labelVector> where;
-    DynamicList<scalar> mass;
+    DynamicList<label> owner;
+    DynamicList<landing> landed;
     for (emParticle& p : particles)
     {
         const std::vector<emp::WallSite> sites =
@@ -558,28 +603,26 @@ void Foam::particlePatchInteraction::depositAtSurface
         }
         const int f = sites.front().face;
         caught.append(&p);
-        where.append
-        (
-            labelVector
-            (
-                stickFaces_->proc(f), stickAtSurface_[stickFaces_->patch(f)],
-                stickFaces_->patchFace(f)
-            )
-        );
-        mass.append(p.mass());
+        owner.append(stickFaces_->proc(f));
+        landed.append
+        ({
+            p.id(), t, p.position(), p.U(),
+            stickAtSurface_[stickFaces_->patch(f)], stickFaces_->patchFace(f),
+            p.mass()
+        });
     }
     for (emParticle* p : caught)
     {
         particles.deleteParticle(*p);
     }
     label offset;
-    const List<labelVector> allWhere(allGather(where, offset));
-    const scalarList allMass(allGather(mass, offset));
-    forAll(allWhere, k)
+    const labelList allOwners(allGather(owner, offset));
+    const List<landing> allLanded(allGather(landed, offset));
+    forAll(allLanded, k)
     {
-        if (allWhere[k].x() == Pstream::myProcNo())
+        if (allOwners[k] == Pstream::myProcNo())
         {
-            deposit(allWhere[k].y(), allWhere[k].z(), allMass[k]);
+            deposit(allLanded[k]);
         }
     }
 }
@@ -717,6 +760,17 @@ Foam::particlePatchInteraction::periodicTranslations() const
         }
     }
     return List<vector>(translations);
+}
+
+
+Foam::label Foam::particlePatchInteraction::nEscaped() const
+{
+    scalar n = 0;
+    for (const fvPatchScalarField& pf : escapedNumber_.boundaryField())
+    {
+        n += sum(pf);
+    }
+    return label(n + 0.5);
 }
 
 

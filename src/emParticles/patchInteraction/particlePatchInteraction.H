@@ -26,11 +26,19 @@ Description
         extent), else the run stops before the first step. In parallel the particle
         is handed to the processor that holds its new position, which
         tracks it for the rest of the step (parallelReinsertion.H).
-      - escape:  the particle leaves the domain and is removed.
+      - escape:  the particle leaves the domain and is removed; the
+        number that left per face is accumulated in the field
+        escapedNumber (boundary values on the patch, written with each
+        time and read back on a restart, as the deposits are).
       - stick:   the particle deposits on the face and is removed; the
         number and mass deposited per face are accumulated in the fields
         depositedNumber and depositedMass (written with the fluid fields,
-        boundary values on the patch; ParaView shows them on the patch).
+        boundary values on the patch; ParaView shows them on the patch),
+        their areal densities per m^2 of face in depositedNumberDensity
+        [1/m^2] and depositedMassDensity [kg/m^2] (written, derived: not
+        read back). A landing (particle id, time, position, velocity,
+        patch, face) is recorded when a function object asks for it
+        (depositionFunctionObject.H).
         With 'at surface;' it deposits at the end of the first step after
         which its surface touches the patch (on the face nearest to its
         centre, found as contact walls find theirs, wallFaces.H, also on
@@ -118,6 +126,27 @@ public:
         label cell;
     };
 
+    //- A particle deposited on a stick patch
+    struct landing
+    {
+        label id;
+
+        //- When it landed: the step's start plus the tracked fraction of
+        //  the step (at the step's end for 'at surface')
+        scalar t;
+
+        //- Its centre and velocity when it landed
+        point x;
+        vector U;
+
+        label patch;
+
+        //- The face within the patch, on the processor that holds it
+        label face;
+
+        scalar mass;
+    };
+
     static const Enum<interactionType> interactionTypeNames;
 
     //- Where a stick patch catches a particle
@@ -183,8 +212,18 @@ private:
         //- Mass deposited per face [kg]
         volScalarField depositedMass_;
 
-        //- Particles removed by escape since the start of the run
-        label nEscaped_;
+        //- The deposits per m^2 of face [1/m^2] and [kg/m^2] (derived)
+        volScalarField depositedNumberDensity_;
+        volScalarField depositedMassDensity_;
+
+        //- Number of particles that escaped per face
+        volScalarField escapedNumber_;
+
+        //- Are landings recorded (a function object takes them)?
+        bool recordLandings_;
+
+        //- The landings on this processor since the last takeLandings()
+        DynamicList<landing> landings_;
 
 
     // Private Member Functions
@@ -219,10 +258,19 @@ private:
         //  parallel record it as pending and return false (remove it)
         bool reinsert(emParticle& p);
 
+        //- A per-face count: read back if present (restart), written
+        //  with each time
         volScalarField depositField(const word& name, const dimensionSet&);
 
-        //- Count a particle of mass m deposited on face facei of patchi
-        void deposit(const label patchi, const label facei, const scalar m);
+        //- A per-face density: field/face area, written, not read
+        volScalarField densityField
+        (
+            const word& name,
+            const volScalarField& perFace
+        ) const;
+
+        //- Count a landing on its face (of this processor)
+        void deposit(const landing& l);
 
 
 public:
@@ -248,9 +296,40 @@ public:
         //  (escape, stick, reinsert in parallel) it stops at the face
         bool probe(emParticle& p, bool& keepParticle) const;
 
-        label nEscaped() const
+        //- Particles that escaped on this processor, since the case's
+        //  start (restart included)
+        label nEscaped() const;
+
+        //- The interaction type of patch patchi
+        interactionType type(const label patchi) const
         {
-            return nEscaped_;
+            return type_[patchi];
+        }
+
+        //- Number deposited per face (boundary values on stick patches)
+        const volScalarField& depositedNumber() const
+        {
+            return depositedNumber_;
+        }
+
+        //- Number escaped per face (boundary values on escape patches)
+        const volScalarField& escapedNumber() const
+        {
+            return escapedNumber_;
+        }
+
+        //- Record each landing from now on (takeLandings() takes them)
+        void recordLandings()
+        {
+            recordLandings_ = true;
+        }
+
+        //- The landings on this processor since the last call
+        DynamicList<landing> takeLandings()
+        {
+            DynamicList<landing> taken;
+            taken.transfer(landings_);
+            return taken;
         }
 
         label nReinserted() const
@@ -309,6 +388,46 @@ inline bool operator==
      && a.props.c == b.props.c && a.id == b.id
      && a.remaining == b.remaining && a.proc == b.proc
      && a.cell == b.cell;
+}
+
+
+inline bool operator==
+(
+    const particlePatchInteraction::landing& a,
+    const particlePatchInteraction::landing& b
+)
+{
+    return
+        a.id == b.id && a.t == b.t && a.x == b.x && a.U == b.U
+     && a.patch == b.patch && a.face == b.face && a.mass == b.mass;
+}
+
+
+inline bool operator!=
+(
+    const particlePatchInteraction::landing& a,
+    const particlePatchInteraction::landing& b
+)
+{
+    return !(a == b);
+}
+
+
+inline Ostream& operator<<
+(
+    Ostream& os,
+    const particlePatchInteraction::landing& l
+)
+{
+    return os << l.id << token::SPACE << l.t << token::SPACE << l.x
+        << token::SPACE << l.U << token::SPACE << l.patch << token::SPACE
+        << l.face << token::SPACE << l.mass;
+}
+
+
+inline Istream& operator>>(Istream& is, particlePatchInteraction::landing& l)
+{
+    return is >> l.id >> l.t >> l.x >> l.U >> l.patch >> l.face >> l.mass;
 }
 
 
