@@ -13,6 +13,7 @@ EMP_INC = \
 
 EMP_FOAM_LIBS = \
     -lfiniteVolume \
+    -lfvOptions \
     -lmeshTools \
     -llagrangian
 

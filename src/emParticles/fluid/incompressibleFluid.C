@@ -15,6 +15,7 @@
 #include "constrainPressure.H"
 #include "adjustPhi.H"
 #include "findRefCell.H"
+#include "fvOptions.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -168,6 +169,10 @@ void Foam::incompressibleFluid::solve()
         return;
     }
 
+    // OpenFOAM's finite-volume sources and constraints (constant/ or
+    // system/fvOptions, e.g. meanVelocityForce), as pimpleFoam applies them
+    fv::options& fvOptions = fv::options::New(mesh_);
+
     fvVectorMatrix UEqn
     (
         fvm::ddt(U_)
@@ -175,11 +180,14 @@ void Foam::incompressibleFluid::solve()
       - fvm::laplacian(nu_, U_)
      ==
         particleForce_
+      + fvOptions(U_)
     );
+    fvOptions.constrain(UEqn);
 
     if (piso_.momentumPredictor())
     {
         Foam::solve(UEqn == -fvc::grad(p_));
+        fvOptions.correct(U_);
     }
 
     while (piso_.correct())
@@ -211,6 +219,7 @@ void Foam::incompressibleFluid::solve()
 
         U_ = HbyA - rAU*fvc::grad(p_);
         U_.correctBoundaryConditions();
+        fvOptions.correct(U_);
     }
 }
 

@@ -19,6 +19,12 @@ Description
     restart: the first iterate of the next step starts from it, as in a
     continuous run.
 
+    OpenFOAM's finite-volume options (fvOptions, read from constant/ or
+    system/fvOptions as OpenFOAM's solvers read them; none without the
+    file) add their sources to the momentum equation and constrain it and
+    U, as in pimpleFoam: e.g. meanVelocityForce drives a periodic channel
+    or pipe at a given mean velocity (libfvOptions is linked).
+
     With 'flow prescribed' the fluid is not solved: U keeps the field read
     from the start time (uniform or not; boundary conditions may vary in
     time and are re-evaluated each step), p is optional, and the particles
@@ -32,7 +38,16 @@ Usage
     flow    solved;     // solved (default) | prescribed
     \endverbatim
     Fields 0/U and 0/p (p optional when prescribed); system/fvSolution
-    needs a PISO dictionary when solved.
+    needs a PISO dictionary when solved. Optional system/fvOptions:
+    \verbatim
+    drive
+    {
+        type            meanVelocityForce;
+        selectionMode   all;
+        fields          (U);
+        Ubar            (0.1 0 0);  // the mean velocity to hold [m/s]
+    }
+    \endverbatim
 
 SourceFiles
     incompressibleFluid.C

@@ -1,0 +1,199 @@
+/*---------------------------------------------------------------------------*\
+    emParticleFoam: charged and magnetizable particles in a flowing fluid
+    Copyright (C) 2026 emParticleFoam authors
+    License: GPL-3.0-or-later (see README.md); built on OpenFOAM v1912.
+
+Description
+    The fluid in open and periodic ducts (incompressibleFluid.H) against
+    plane Poiseuille flow (doc/verification.md, 'Open ducts'): a channel
+    of height H between no-slip walls, u(y) = 6 Ubar (y/H)(1 - y/H) and
+    dp/dx = -12 nu Ubar/H^2 (kinematic), either fed through an inlet with
+    OpenFOAM's fixedProfile (the parabola as a polynomial Function1) and
+    left at a fixed outlet pressure, or periodic and driven at Ubar by
+    OpenFOAM's meanVelocityForce read from system/fvOptions.
+
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "testCase.H"
+#include "IOdictionary.H"
+#include <cmath>
+
+using namespace emptest;
+
+namespace
+{
+
+typedef std::pair<std::string, std::string> foamFile;
+
+//- A 2D channel, x in [0, 2], y in [0, 1], one cell in z, nx x ny cells;
+//  inlet/outlet plain patches, or a cyclic pair
+std::string channelMesh(const int ny, const bool periodic)
+{
+    const std::string ends = periodic
+      ? " inlet { type cyclic; neighbourPatch outlet; faces ((0 4 7 3)); }\n"
+        " outlet { type cyclic; neighbourPatch inlet; faces ((1 2 6 5)); }\n"
+      : " inlet { type patch; faces ((0 4 7 3)); }\n"
+        " outlet { type patch; faces ((1 2 6 5)); }\n";
+    return
+        "scale 1;\n"
+        "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0)"
+        " (0 0 0.1) (2 0 0.1) (2 1 0.1) (0 1 0.1));\n"
+        "blocks (hex (0 1 2 3 4 5 6 7) (" + std::to_string(2*ny) + " "
+      + std::to_string(ny) + " 1) simpleGrading (1 1 1));\n"
+        "boundary (\n" + ends
+      + " walls { type wall; faces ((0 1 5 4) (3 7 6 2)); }\n"
+        " frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }\n"
+        ");\n";
+}
+
+//- The files of the channel at Ubar = 1 m/s, nu = 1 m^2/s (Re = 1)
+std::map<std::string, foamFile> channelFiles(const int ny, const bool periodic)
+{
+    const std::string ends = periodic
+      ? "inlet { type cyclic; } outlet { type cyclic; }"
+      : "";
+    std::map<std::string, foamFile> files
+    {
+        {"system/blockMeshDict", {"dictionary", channelMesh(ny, periodic)}},
+        {"system/controlDict", controlDictFile("1.5", "0.01")},
+        {"system/fvSolution", fvSolutionFile("")},
+        {"constant/transportProperties", {"dictionary", "nu 1; rho 1;\n"}},
+        {"0/U", {"volVectorField",
+            "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (1 0 0);\n"
+            "boundaryField {\n"
+          + (
+                periodic ? ends
+              : "inlet { type fixedProfile; profile polynomial"
+                " (((6 0 0) (1 0 0)) ((-6 0 0) (2 0 0)));"
+                " direction (0 1 0); origin 0; }\n"
+                "outlet { type zeroGradient; }\n"
+            )
+          + " walls { type noSlip; } frontAndBack { type empty; } }"}},
+        {"0/p", {"volScalarField",
+            "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+            "boundaryField {\n"
+          + (
+                periodic ? ends
+              : "inlet { type zeroGradient; }"
+                " outlet { type fixedValue; value uniform 0; }\n"
+            )
+          + " walls { type zeroGradient; } frontAndBack { type empty; } }"}}
+    };
+    if (periodic)
+    {
+        files["system/fvOptions"] = {"dictionary",
+            "drive { type meanVelocityForce; selectionMode all;"
+            " fields (U); Ubar (1 0 0); }\n"};
+    }
+    return files;
+}
+
+struct channelErrors
+{
+    //- Largest |u - u_exact| over the cells, relative to Ubar
+    double profile;
+
+    //- Relative error of the pressure gradient
+    double gradient;
+};
+
+//- Run the channel to t = 1.5 H^2/nu (the slowest transient decays as
+//  exp(-pi^2 t nu/H^2): by 1e-6) and compare with plane Poiseuille flow
+channelErrors runChannel(const int ny, const bool periodic)
+{
+    testCase tc
+    (
+        std::string(periodic ? "periodicChannel" : "openChannel")
+      + std::to_string(ny),
+        channelFiles(ny, periodic)
+    );
+    foamCase c(tc.dir());
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+    }
+
+    const Foam::vectorField& C = c.mesh.C().primitiveField();
+    const Foam::vectorField& U = c.fluid.U().primitiveField();
+    const Foam::scalarField& p = c.fluid.p().primitiveField();
+    const double exactGradient = 12;
+    double profile = 0;
+    double gradient = 0;
+    if (periodic)
+    {
+        // The driving gradient meanVelocityForce wrote with the last time
+        Foam::IOdictionary props
+        (
+            Foam::IOobject
+            (
+                "driveProperties", c.runTime.timeName(), "uniform", c.mesh,
+                Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE, false
+            )
+        );
+        gradient =
+            std::abs(props.get<Foam::scalar>("gradient") - exactGradient)
+           /exactGradient;
+    }
+    else
+    {
+        // p = 12 (L - x) away from the inlet's adjustment (x in [0.5, 1.5])
+        double pMid = 0, pQuarter = 0;
+        int nMid = 0, nQuarter = 0;
+        const double dx = 1.0/ny;
+        forAll(C, celli)
+        {
+            if (std::abs(C[celli].x() - (1 - 0.5*dx)) < 0.1*dx)
+            {
+                pMid += p[celli];
+                ++nMid;
+            }
+            if (std::abs(C[celli].x() - (0.5 + 0.5*dx)) < 0.1*dx)
+            {
+                pQuarter += p[celli];
+                ++nQuarter;
+            }
+        }
+        const double slope =
+            (pQuarter/nQuarter - pMid/nMid)/(0.5 - dx);
+        gradient = std::abs(slope - exactGradient)/exactGradient;
+    }
+    forAll(C, celli)
+    {
+        const double y = C[celli].y();
+        if (periodic || std::abs(C[celli].x() - 1.1) < 0.4)
+        {
+            profile =
+                std::max(profile, std::abs(U[celli].x() - 6*y*(1 - y)));
+        }
+    }
+    return {profile, gradient};
+}
+
+} // End anonymous namespace
+
+
+// Open and periodic channels on ny = 8 and 16 cells across: the profile
+// (largest error over the cells of x in [0.7, 1.5]) and the pressure
+// gradient approach plane Poiseuille flow at second order in the cell
+// size (each error falls by 4 +- 1 from 8 to 16 cells), and on 16 cells
+// are within the stated mesh errors (doc/verification.md 'Open ducts').
+TEST(openDuct, channelFlowIsPlanePoiseuille)
+{
+    for (const bool periodic : {false, true})
+    {
+        const channelErrors coarse = runChannel(8, periodic);
+        const channelErrors fine = runChannel(16, periodic);
+        std::cout << "    " << (periodic ? "periodic" : "open")
+            << " channel: profile error " << coarse.profile << " -> "
+            << fine.profile << " Ubar, gradient error " << coarse.gradient
+            << " -> " << fine.gradient << " (8 -> 16 cells across)\n";
+        EXPECT_NEAR(coarse.profile/fine.profile, 4, 1);
+        EXPECT_NEAR(coarse.gradient/fine.gradient, 4, 1);
+        EXPECT_LT(fine.profile, 0.02);
+        EXPECT_LT(fine.gradient, 0.02);
+    }
+}
+
+
+// ************************************************************************* //
