@@ -5,8 +5,11 @@
 
 Description
     The fluid in open and periodic ducts (incompressibleFluid.H) against
-    plane Poiseuille flow (doc/verification.md, 'Open ducts'): a channel
-    of height H between no-slip walls, u(y) = 6 Ubar (y/H)(1 - y/H) and
+    plane Poiseuille and Hagen-Poiseuille flow (doc/verification.md
+    Sec. 14). A pipe of radius R, periodic and driven at Ubar by
+    meanVelocityForce: u = 2 Ubar (1 - r^2/R^2), -dp/dx = 8 nu Ubar/R^2.
+    A channel of height H between no-slip walls, u(y) =
+    6 Ubar (y/H)(1 - y/H) and
     dp/dx = -12 nu Ubar/H^2 (kinematic), either fed through an inlet with
     OpenFOAM's fixedProfile (the parabola as a polynomial Function1) and
     left at a fixed outlet pressure, or periodic and driven at Ubar by
@@ -170,6 +173,104 @@ channelErrors runChannel(const int ny, const bool periodic)
     return {profile, gradient};
 }
 
+
+//- A straight pipe of radius 0.5 about y = z = 0.5, x in [0, 0.2] (cyclic
+//  ends, 2 cells), the five-block O-grid of benchmarks/scale/run: a square
+//  core of n x n cells and four blocks of n x n between it and the wall
+std::string pipeMesh(const int n)
+{
+    const std::string N = std::to_string(n);
+    return
+        "scale 1;\n"
+        "vertices (\n"
+        " (0 0.3 0.3) (0 0.7 0.3) (0 0.7 0.7) (0 0.3 0.7)\n"
+        " (0 0.1464466094 0.1464466094) (0 0.8535533906 0.1464466094)\n"
+        " (0 0.8535533906 0.8535533906) (0 0.1464466094 0.8535533906)\n"
+        " (0.2 0.3 0.3) (0.2 0.7 0.3) (0.2 0.7 0.7) (0.2 0.3 0.7)\n"
+        " (0.2 0.1464466094 0.1464466094) (0.2 0.8535533906 0.1464466094)\n"
+        " (0.2 0.8535533906 0.8535533906) (0.2 0.1464466094 0.8535533906));\n"
+        "blocks (\n"
+        " hex (0 1 2 3 8 9 10 11) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
+        " hex (4 5 1 0 12 13 9 8) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
+        " hex (5 6 2 1 13 14 10 9) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
+        " hex (6 7 3 2 14 15 11 10) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
+        " hex (7 4 0 3 15 12 8 11) (" + N + " " + N + " 2) simpleGrading (1 1 1));\n"
+        "edges (\n"
+        " arc 4 5 (0 0.5 0) arc 5 6 (0 1 0.5) arc 6 7 (0 0.5 1) arc 7 4 (0 0 0.5)\n"
+        " arc 12 13 (0.2 0.5 0) arc 13 14 (0.2 1 0.5) arc 14 15 (0.2 0.5 1)"
+        " arc 15 12 (0.2 0 0.5));\n"
+        "boundary (\n"
+        " inlet { type cyclic; neighbourPatch outlet; faces ((0 3 2 1)"
+        " (4 0 1 5) (5 1 2 6) (6 2 3 7) (7 3 0 4)); }\n"
+        " outlet { type cyclic; neighbourPatch inlet; faces ((8 9 10 11)"
+        " (12 13 9 8) (13 14 10 9) (14 15 11 10) (15 12 8 11)); }\n"
+        " wall { type wall; faces ((4 5 13 12) (5 6 14 13) (6 7 15 14)"
+        " (7 4 12 15)); }\n"
+        ");\n";
+}
+
+//- The periodic pipe at Ubar = 1 m/s, nu = 1 m^2/s, driven by
+//  meanVelocityForce, run to t = 0.6 s = 2.4 R^2/nu (the slowest transient
+//  decays as exp(-5.78 t nu/R^2): by 1e-6); the errors of
+//  u = 2 Ubar (1 - r^2/R^2) (largest over the cells, of Ubar) and of
+//  the driving gradient 8 nu Ubar/R^2 = 32 m/s^2 (relative)
+channelErrors runPipe(const int n)
+{
+    testCase tc
+    (
+        "periodicPipe" + std::to_string(n),
+        {
+            {"system/blockMeshDict", {"dictionary", pipeMesh(n)}},
+            {"system/controlDict", controlDictFile("0.6", "0.005")},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"system/fvOptions", {"dictionary",
+                "drive { type meanVelocityForce; selectionMode all;"
+                " fields (U); Ubar (1 0 0); }\n"}},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1; rho 1;\n"}},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\n"
+                "internalField uniform (1 0 0);\n"
+                "boundaryField { inlet { type cyclic; } outlet"
+                " { type cyclic; } wall { type noSlip; } }"}},
+            {"0/p", {"volScalarField",
+                "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+                "boundaryField { inlet { type cyclic; } outlet"
+                " { type cyclic; } wall { type zeroGradient; } }"}}
+        }
+    );
+    foamCase c(tc.dir());
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+    }
+    Foam::IOdictionary props
+    (
+        Foam::IOobject
+        (
+            "driveProperties", c.runTime.timeName(), "uniform", c.mesh,
+            Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE, false
+        )
+    );
+    const double R = 0.5, exactGradient = 32;
+    const Foam::vectorField& C = c.mesh.C().primitiveField();
+    const Foam::vectorField& U = c.fluid.U().primitiveField();
+    double profile = 0;
+    forAll(C, celli)
+    {
+        const double r2 =
+            Foam::sqr(C[celli].y() - 0.5) + Foam::sqr(C[celli].z() - 0.5);
+        profile =
+            std::max(profile, std::abs(U[celli].x() - 2*(1 - r2/(R*R))));
+    }
+    return
+    {
+        profile,
+        std::abs(props.get<Foam::scalar>("gradient") - exactGradient)
+       /exactGradient
+    };
+}
+
 } // End anonymous namespace
 
 
@@ -193,6 +294,26 @@ TEST(openDuct, channelFlowIsPlanePoiseuille)
         EXPECT_LT(fine.profile, 0.02);
         EXPECT_LT(fine.gradient, 0.02);
     }
+}
+
+
+// Hagen-Poiseuille: the periodic pipe on the O-grid, n = 4 and 8 cells
+// per block edge (the wall's circle resolved by 16 and 32 straight
+// faces): profile and driving gradient within the stated mesh errors
+// (on n = 8: 0.1 Ubar and 5 %; measured 0.021 and 1.1 %), each falling
+// by more than 2.2 from n = 4 to 8 (measured 2.9 and 2.8: order 1.5, the
+// polygonal wall's area and the O-grid's skewed cells).
+TEST(openDuct, periodicPipeFlowIsHagenPoiseuille)
+{
+    const channelErrors coarse = runPipe(4);
+    const channelErrors fine = runPipe(8);
+    std::cout << "    periodic pipe: profile error " << coarse.profile
+        << " -> " << fine.profile << " Ubar, gradient error "
+        << coarse.gradient << " -> " << fine.gradient << " (n 4 -> 8)\n";
+    EXPECT_GT(coarse.profile/fine.profile, 2.2);
+    EXPECT_GT(coarse.gradient/fine.gradient, 2.2);
+    EXPECT_LT(fine.profile, 0.1);
+    EXPECT_LT(fine.gradient, 0.05);
 }
 
 
