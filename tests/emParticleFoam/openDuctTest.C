@@ -177,36 +177,50 @@ channelErrors runChannel(const int ny, const bool periodic)
 //- A straight pipe of radius 0.5 about y = z = 0.5, x in [0, 0.2] (cyclic
 //  ends, 2 cells), the five-block O-grid of benchmarks/scale/run: a square
 //  core of n x n cells and four blocks of n x n between it and the wall
-std::string pipeMesh(const int n)
+std::string pipeMesh
+(
+    const int n,
+    const std::string& L = "0.2",
+    const int nx = 2,
+    const std::string& ends =
+        " inlet { type cyclic; neighbourPatch outlet; faces ((0 3 2 1)"
+        " (4 0 1 5) (5 1 2 6) (6 2 3 7) (7 3 0 4)); }\n"
+        " outlet { type cyclic; neighbourPatch inlet; faces ((8 9 10 11)"
+        " (12 13 9 8) (13 14 10 9) (14 15 11 10) (15 12 8 11)); }\n"
+)
 {
-    const std::string N = std::to_string(n);
-    return
+    const std::string N = std::to_string(n) + " " + std::to_string(n);
+    const std::string X = std::to_string(nx);
+    std::string text =
         "scale 1;\n"
         "vertices (\n"
         " (0 0.3 0.3) (0 0.7 0.3) (0 0.7 0.7) (0 0.3 0.7)\n"
         " (0 0.1464466094 0.1464466094) (0 0.8535533906 0.1464466094)\n"
         " (0 0.8535533906 0.8535533906) (0 0.1464466094 0.8535533906)\n"
-        " (0.2 0.3 0.3) (0.2 0.7 0.3) (0.2 0.7 0.7) (0.2 0.3 0.7)\n"
-        " (0.2 0.1464466094 0.1464466094) (0.2 0.8535533906 0.1464466094)\n"
-        " (0.2 0.8535533906 0.8535533906) (0.2 0.1464466094 0.8535533906));\n"
+        " (L 0.3 0.3) (L 0.7 0.3) (L 0.7 0.7) (L 0.3 0.7)\n"
+        " (L 0.1464466094 0.1464466094) (L 0.8535533906 0.1464466094)\n"
+        " (L 0.8535533906 0.8535533906) (L 0.1464466094 0.8535533906));\n"
         "blocks (\n"
-        " hex (0 1 2 3 8 9 10 11) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
-        " hex (4 5 1 0 12 13 9 8) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
-        " hex (5 6 2 1 13 14 10 9) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
-        " hex (6 7 3 2 14 15 11 10) (" + N + " " + N + " 2) simpleGrading (1 1 1)\n"
-        " hex (7 4 0 3 15 12 8 11) (" + N + " " + N + " 2) simpleGrading (1 1 1));\n"
+        " hex (0 1 2 3 8 9 10 11) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
+        " hex (4 5 1 0 12 13 9 8) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
+        " hex (5 6 2 1 13 14 10 9) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
+        " hex (6 7 3 2 14 15 11 10) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
+        " hex (7 4 0 3 15 12 8 11) (" + N + " " + X + ") simpleGrading (1 1 1));\n"
         "edges (\n"
         " arc 4 5 (0 0.5 0) arc 5 6 (0 1 0.5) arc 6 7 (0 0.5 1) arc 7 4 (0 0 0.5)\n"
-        " arc 12 13 (0.2 0.5 0) arc 13 14 (0.2 1 0.5) arc 14 15 (0.2 0.5 1)"
-        " arc 15 12 (0.2 0 0.5));\n"
-        "boundary (\n"
-        " inlet { type cyclic; neighbourPatch outlet; faces ((0 3 2 1)"
-        " (4 0 1 5) (5 1 2 6) (6 2 3 7) (7 3 0 4)); }\n"
-        " outlet { type cyclic; neighbourPatch inlet; faces ((8 9 10 11)"
-        " (12 13 9 8) (13 14 10 9) (14 15 11 10) (15 12 8 11)); }\n"
-        " wall { type wall; faces ((4 5 13 12) (5 6 14 13) (6 7 15 14)"
+        " arc 12 13 (L 0.5 0) arc 13 14 (L 1 0.5) arc 14 15 (L 0.5 1)"
+        " arc 15 12 (L 0 0.5));\n"
+        "boundary (\n" + ends
+      + " wall { type wall; faces ((4 5 13 12) (5 6 14 13) (6 7 15 14)"
         " (7 4 12 15)); }\n"
         ");\n";
+    // The far end's x
+    for (std::size_t at = text.find('L'); at != std::string::npos;
+         at = text.find('L', at))
+    {
+        text.replace(at, 1, L);
+    }
+    return text;
 }
 
 //- The periodic pipe at Ubar = 1 m/s, nu = 1 m^2/s, driven by
@@ -271,6 +285,80 @@ channelErrors runPipe(const int n)
     };
 }
 
+//- An open pipe of length 2 fed by OpenFOAM's mapped inlet: the inlet
+//  takes the velocity 0.5 downstream, scaled to the mean Ubar
+//  (setAverage), so the inflow develops with the pipe's own flow, no
+//  profile written by hand; outlet at p = 0. Run to t = 1.5 s (6 R^2/nu);
+//  the errors of the profile over x in [1, 1.6] and of the pressure
+//  gradient between x = 0.8 and 1.6 against Hagen-Poiseuille
+channelErrors runMappedPipe(const int n)
+{
+    const std::string ends =
+        " inlet { type mappedPatch; sampleMode nearestCell;"
+        " sampleRegion region0; samplePatch none; offset (0.5 0 0);"
+        " faces ((0 3 2 1) (4 0 1 5) (5 1 2 6) (6 2 3 7) (7 3 0 4)); }\n"
+        " outlet { type patch; faces ((8 9 10 11) (12 13 9 8) (13 14 10 9)"
+        " (14 15 11 10) (15 12 8 11)); }\n";
+    testCase tc
+    (
+        "mappedPipe" + std::to_string(n),
+        {
+            {"system/blockMeshDict", {"dictionary",
+                pipeMesh(n, "2", 20, ends)}},
+            {"system/controlDict", controlDictFile("1.5", "0.02")},
+            {"system/fvSolution", fvSolutionFile("")},
+            {"constant/transportProperties", {"dictionary",
+                "nu 1; rho 1;\n"}},
+            {"0/U", {"volVectorField",
+                "dimensions [0 1 -1 0 0 0 0];\n"
+                "internalField uniform (1 0 0);\n"
+                "boundaryField { inlet { type mapped; value uniform (1 0 0);"
+                " interpolationScheme cell; setAverage true;"
+                " average (1 0 0); } outlet { type zeroGradient; }"
+                " wall { type noSlip; } }"}},
+            {"0/p", {"volScalarField",
+                "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\n"
+                "boundaryField { inlet { type zeroGradient; } outlet"
+                " { type fixedValue; value uniform 0; }"
+                " wall { type zeroGradient; } }"}}
+        }
+    );
+    foamCase c(tc.dir());
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+    }
+    const double R = 0.5, exactGradient = 32, dx = 0.1;
+    const Foam::vectorField& C = c.mesh.C().primitiveField();
+    const Foam::vectorField& U = c.fluid.U().primitiveField();
+    const Foam::scalarField& p = c.fluid.p().primitiveField();
+    const Foam::scalarField& V = c.mesh.V().field();
+    double profile = 0, p1 = 0, v1 = 0, p2 = 0, v2 = 0;
+    forAll(C, celli)
+    {
+        const double x = C[celli].x();
+        const double r2 =
+            Foam::sqr(C[celli].y() - 0.5) + Foam::sqr(C[celli].z() - 0.5);
+        if (x > 1 && x < 1.6)
+        {
+            profile =
+                std::max(profile, std::abs(U[celli].x() - 2*(1 - r2/(R*R))));
+        }
+        if (std::abs(x - (0.8 + 0.5*dx)) < 0.1*dx)
+        {
+            p1 += p[celli]*V[celli];
+            v1 += V[celli];
+        }
+        if (std::abs(x - (1.6 - 0.5*dx)) < 0.1*dx)
+        {
+            p2 += p[celli]*V[celli];
+            v2 += V[celli];
+        }
+    }
+    const double gradient = (p1/v1 - p2/v2)/(0.8 - dx);
+    return {profile, std::abs(gradient - exactGradient)/exactGradient};
+}
+
 } // End anonymous namespace
 
 
@@ -314,6 +402,20 @@ TEST(openDuct, periodicPipeFlowIsHagenPoiseuille)
     EXPECT_GT(coarse.gradient/fine.gradient, 2.2);
     EXPECT_LT(fine.profile, 0.1);
     EXPECT_LT(fine.gradient, 0.05);
+}
+
+
+// The open pipe fed by OpenFOAM's mapped inlet develops Hagen-Poiseuille
+// flow by itself (n = 6: the wall's circle of 24 faces): profile and
+// pressure gradient away from the ends within the stated mesh errors
+// (0.1 Ubar and 5 %).
+TEST(openDuct, mappedInletPipeDevelopsHagenPoiseuille)
+{
+    const channelErrors e = runMappedPipe(6);
+    std::cout << "    open pipe, mapped inlet: profile error " << e.profile
+        << " Ubar, pressure gradient error " << e.gradient << " (n 6)\n";
+    EXPECT_LT(e.profile, 0.1);
+    EXPECT_LT(e.gradient, 0.05);
 }
 
 
