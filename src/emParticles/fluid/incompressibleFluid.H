@@ -48,6 +48,22 @@ Usage
         Ubar            (0.1 0 0);  // the mean velocity to hold [m/s]
     }
     \endverbatim
+    Open ducts with OpenFOAM's own boundary conditions (v1912, no
+    compiler at run time; tests/emParticleFoam/openDuctTest.C):
+      - a channel's developed inflow: fixedProfile with the parabola as a
+        polynomial Function1 of the wall distance,
+        \verbatim
+        inlet { type fixedProfile; direction (0 1 0); origin 0;
+                profile polynomial (((6 0 0) (1 0 0)) ((-6 0 0) (2 0 0))); }
+        \endverbatim
+        (u = 6 Ubar y (H - y)/H^2 for Ubar = 1, H = 1);
+      - a pipe's: the mapped inlet, which recycles the velocity a given
+        offset downstream at the mean it is told (the inlet patch of
+        type mappedPatch, sampleMode nearestCell, offset (0.5 0 0); U
+        { type mapped; setAverage true; average (Ubar 0 0);
+        interpolationScheme cell; value ...; }); fixedProfile gives only
+        profiles of one coordinate;
+      - outlet: p fixedValue, U zeroGradient; walls: noSlip.
 
 SourceFiles
     incompressibleFluid.C
