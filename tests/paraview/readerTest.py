@@ -24,7 +24,8 @@ CLOUD = 'emCloud'
 PARTICLE_FIELDS = ['Q', 'R', 'U', 'c', 'gamma', 'id', 'rho']
 FORCE_FIELDS = ['drag', 'lorentz', 'contact', 'nearField']
 FLUID_FIELDS = ['U', 'p', 'particleForce']
-DEPOSIT_FIELDS = ['depositedNumber', 'depositedMass']
+DEPOSIT_FIELDS = ['depositedNumber', 'depositedMass', 'depositedNumberDensity',
+                  'depositedMassDensity']
 STICK_PATCH = 'walls'
 
 passed = 0
@@ -210,6 +211,13 @@ def checkCase(case, decomposed):
         check(mass.sum() > 0 and (mass[number == 0] == 0).all(),
               '%s: depositedMass %g kg, only where particles deposited'
               % (label, mass.sum()))
+        for name, perFace in (('depositedNumberDensity', number),
+                              ('depositedMassDensity', mass)):
+            density = wall.CellData[name]
+            check((density[perFace > 0] > 0).all()
+                  and (density[perFace == 0] == 0).all(),
+                  '%s: %s positive exactly where particles deposited'
+                  % (label, name))
     return times
 
 
