@@ -189,8 +189,9 @@ std::string pipeMesh
         " (12 13 9 8) (13 14 10 9) (14 15 11 10) (15 12 8 11)); }\n"
 )
 {
-    const std::string N = std::to_string(n) + " " + std::to_string(n);
-    const std::string X = std::to_string(nx);
+    const std::string cells =
+        std::to_string(n) + " " + std::to_string(n) + " "
+      + std::to_string(nx) + ") simpleGrading (1 1 1";
     std::string text =
         "scale 1;\n"
         "vertices (\n"
@@ -201,13 +202,14 @@ std::string pipeMesh
         " (L 0.1464466094 0.1464466094) (L 0.8535533906 0.1464466094)\n"
         " (L 0.8535533906 0.8535533906) (L 0.1464466094 0.8535533906));\n"
         "blocks (\n"
-        " hex (0 1 2 3 8 9 10 11) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
-        " hex (4 5 1 0 12 13 9 8) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
-        " hex (5 6 2 1 13 14 10 9) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
-        " hex (6 7 3 2 14 15 11 10) (" + N + " " + X + ") simpleGrading (1 1 1)\n"
-        " hex (7 4 0 3 15 12 8 11) (" + N + " " + X + ") simpleGrading (1 1 1));\n"
+        " hex (0 1 2 3 8 9 10 11) (" + cells + ")\n"
+        " hex (4 5 1 0 12 13 9 8) (" + cells + ")\n"
+        " hex (5 6 2 1 13 14 10 9) (" + cells + ")\n"
+        " hex (6 7 3 2 14 15 11 10) (" + cells + ")\n"
+        " hex (7 4 0 3 15 12 8 11) (" + cells + "));\n"
         "edges (\n"
-        " arc 4 5 (0 0.5 0) arc 5 6 (0 1 0.5) arc 6 7 (0 0.5 1) arc 7 4 (0 0 0.5)\n"
+        " arc 4 5 (0 0.5 0) arc 5 6 (0 1 0.5) arc 6 7 (0 0.5 1)"
+        " arc 7 4 (0 0 0.5)\n"
         " arc 12 13 (L 0.5 0) arc 13 14 (L 1 0.5) arc 14 15 (L 0.5 1)"
         " arc 15 12 (L 0 0.5));\n"
         "boundary (\n" + ends
