@@ -867,8 +867,9 @@ TEST(particlePhysics, unnamedEffectsAreNotConstructed)
     EXPECT_EQ(cloud.forcePtr("magnetization"), nullptr);
     EXPECT_NE(cloud.forcePtr("drag"), nullptr);
     EXPECT_EQ(cloud.nExternalFields(), 0);
-    EXPECT_NE(text.find("not simulated: lorentz magnetization pairInteractions"),
-        std::string::npos) << text;
+    EXPECT_EQ(cloud.forcePtr("gravity"), nullptr);
+    EXPECT_NE(text.find("not simulated: gravity lorentz magnetization"
+        " pairInteractions"), std::string::npos) << text;
 }
 
 
