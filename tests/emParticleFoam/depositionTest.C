@@ -95,15 +95,21 @@ foamFile controlDict(const std::string& endTime)
     };
 }
 
-std::string cloudFile(const std::string& regions)
+std::string cloudFile
+(
+    const std::string& regions,
+    const std::string& floor = "floor { type stick; }",
+    const std::string& radius = "1e-3"
+)
 {
     return
         cloudProperties
         (
             "ballistic", particles(),
-            "inlet { type escape; } outlet { type escape; }"
-            " floor { type stick; } walls { type rebound; e 1; }",
-            "radius 1e-3; density 2000; charge 0; gamma 0; species 1;"
+            "inlet { type escape; } outlet { type escape; } " + floor
+          + " walls { type rebound; e 1; }",
+            "radius " + radius + "; density 2000; charge 0; gamma 0;"
+            " species 1;"
         )
       + "deposition { interval 1; regions { " + regions + " } }\n";
 }
@@ -431,6 +437,43 @@ TEST(deposition, parallelAndRestartedRunsEqualSerial)
     const csvRows second = csv(restarted.dir()/post/"1/landings.csv");
     landingsAfter.insert(landingsAfter.end(), second.begin() + 1, second.end());
     expectSameLandings(landingsAfter, landings);
+}
+
+
+// 'at surface': a particle deposits where its surface touches the floor
+// (at the end of the step), on the processor that holds the face, which
+// may not be the particle's: on 2 ranks every row and landing are the
+// serial run's. R = 0.02 m against 0.015 m of fall per step: every
+// particle that reaches the floor deposits so
+TEST(deposition, atSurfaceInParallelEqualsSerial)
+{
+    caseFiles f(files("2.5"));
+    f["constant/emCloudProperties"] = {"dictionary",
+        cloudFile(regions, "floor { type stick; at surface; }", "0.02")};
+    testCase serial("depositionAtSurfaceSerial", f);
+    run(serial, 1);
+    testCase parallel("depositionAtSurfaceParallel", f);
+    run(parallel, 2);
+    const Foam::fileName post("postProcessing/emCloud/0");
+    const csvRows reference = csv(serial.dir()/post/"deposition.csv");
+    ASSERT_GT(reference.size(), 50u);
+    expectBalance(reference);
+    EXPECT_GT(countsAt(reference, 2.5).at("deposited_floor"), 0);
+    // Deposited at the surface: at a step's end, the centre above the floor
+    const csvRows landed = csv(serial.dir()/post/"landings.csv");
+    ASSERT_GT(landed.size(), 1u);
+    for (std::size_t r = 1; r < landed.size(); ++r)
+    {
+        const double steps = std::stod(landed[r][1])/0.05;
+        EXPECT_NEAR(steps, std::round(steps), 1e-6) << "row " << r;
+        EXPECT_GT(std::stod(landed[r][3]), 0) << "row " << r;
+    }
+    EXPECT_EQ(csv(parallel.dir()/post/"deposition.csv"), reference);
+    expectSameLandings
+    (
+        csv(parallel.dir()/post/"landings.csv"),
+        csv(serial.dir()/post/"landings.csv")
+    );
 }
 
 
