@@ -145,6 +145,7 @@ TEST(settling, gravityIsReadFromConstantG)
     files.erase("constant/g");
     testCase tc("gravityMissing", files);
     foamCase c(tc.dir());
+    Foam::FatalError.throwExceptions();
     try
     {
         Foam::emParticleCloud cloud(c.fluid);
