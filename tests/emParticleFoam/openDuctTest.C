@@ -421,4 +421,27 @@ TEST(openDuct, mappedInletPipeDevelopsHagenPoiseuille)
 }
 
 
+// A bad fvOptions entry stops the fluid's construction, before any
+// output, naming the file
+TEST(openDuct, badFvOptionsAreRefusedAtConstruction)
+{
+    auto files = channelFiles(8, true);
+    files["system/fvOptions"] = {"dictionary",
+        "drive { type noSuchSource; selectionMode all; fields (U); }\n"};
+    testCase tc("badFvOptions", files);
+    Foam::FatalError.throwExceptions();
+    Foam::FatalIOError.throwExceptions();
+    std::string msg;
+    try
+    {
+        foamCase c(tc.dir());
+    }
+    catch (const Foam::error& err)
+    {
+        msg = err.message();
+    }
+    EXPECT_NE(msg.find("noSuchSource"), std::string::npos) << msg;
+}
+
+
 // ************************************************************************* //

@@ -141,6 +141,9 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
         }
         setRefCell(p_, piso_.dict(), pRefCell_, pRefValue_);
         mesh_.setFluxRequired(p_.name());
+
+        // fvOptions read now: a bad entry stops the run before any output
+        (void)fv::options::New(mesh_);
     }
     Info<< "Fluid: " << flowTypeNames[flow_] << " flow, nu " << nu_.value()
         << " m^2/s, rho " << rho_ << " kg/m^3" << endl;
