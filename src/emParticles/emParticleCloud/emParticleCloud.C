@@ -230,7 +230,10 @@ Foam::emParticleCloud::emParticleCloud
     (
         new cloudFunctionObjectList
         (
-            {*this, fluid_, fields_, *motion_, properties_}
+            {
+                *this, fluid_, fields_, *motion_, properties_,
+                patchInteraction_
+            }
         )
     );
     describe();
