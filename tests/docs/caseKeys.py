@@ -25,7 +25,9 @@
 #     as 'flow', 'scheme', 'interpolation', 'type', a friction 'model', a
 #     drag 'law' or a near-field 'basis' takes);
 #   - the system/controlDict keys the solver reads itself (a string literal
-#     in a statement on ...controlDict(), or on a dictionary bound to it);
+#     in a statement on ...controlDict(), or on a dictionary bound to it,
+#     or read from a dictionary of an IFstream of a fileName built with
+#     "controlDict": the file read before Time exists);
 #   - emFDScheme's input keys (in.<getter>("key", ...), onOff(in, "key"),
 #     and the {"key", Kind::value} tables it looks keys up through).
 #
@@ -435,6 +437,24 @@ class Sources:
                                          text[end:]):
                         keys.setdefault(u.group(1), []).append(
                             "%s:%d" % (rel, line_of(text, end + u.start())))
+            # controlDict read as a file before Time exists: a fileName
+            # built with "controlDict", an IFstream of it, a dictionary
+            # of that stream, and the keys read from the dictionary
+            for f in re.finditer(r'\bfileName\s+(\w+)\s*\(([^;]*)\)\s*;',
+                                 text):
+                if '"controlDict"' not in f.group(2):
+                    continue
+                for st in re.finditer(r'\bIFstream\s+(\w+)\s*\(\s*%s\s*\)'
+                                      % f.group(1), text):
+                    for d in re.finditer(r'\bdictionary\s+(\w+)\s*\(\s*%s'
+                                         r'\s*\)' % st.group(1), text):
+                        var = d.group(1)
+                        for u in re.finditer(
+                                r'\b%s\s*\.\s*\w+(?:\s*<[^>]*>)?\s*\(\s*'
+                                r'"(\w+)"' % var, text[d.end():]):
+                            keys.setdefault(u.group(1), []).append(
+                                "%s:%d" % (rel, line_of(
+                                    text, d.end() + u.start())))
         return keys
 
     # -- emFDScheme ------------------------------------------------------------
