@@ -503,3 +503,167 @@ TEST(coupling, unreachableToleranceStopsAtDtFloor)
 
 
 // ************************************************************************* //
+
+
+namespace
+{
+
+//- Columns of timeSeries.dat (0-based): K, w, fluid solves, skipped,
+//  why iterated (1: the bound was above TOL), the bound of w
+const int colK = 2, colW = 3, colSolves = 27, colSkipped = 28, colWhy = 29,
+    colBound = 30;
+
+//- The periodic box with the given particles and fluid density, to 0.3 s
+//  at dt 0.02, TOL 1e-3; skip: the staggered dictionary's
+//  skipConfirmingSolve
+caseFiles confirmingSolveFiles
+(
+    const std::string& rhoFluid,
+    const std::string& particles,
+    const std::string& skip
+)
+{
+    return
+    {
+        {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+        {"system/controlDict", controlDictFile("0.3", "0.02")},
+        {"system/fvSolution", fvSolutionFile
+        (
+            "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02;"
+            " skipConfirmingSolve " + skip + "; }\n"
+        )},
+        {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+            "(0 0 0)")},
+        {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho " + rhoFluid + ";"}},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic; coupling twoWay;\n"
+            "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+            "forces { drag { law Chow; } }\n"
+            "initialParticles { density 5000; charge 0; gamma 0;"
+            " species 1;\n" + particles + "patchInteraction {}\n"}}
+    };
+}
+
+//- Run the box with the confirming solve skipped where the bound allows
+//  and with the full iteration; their time series (a: skip, b: full)
+void runSkipAndFull
+(
+    const std::string& name,
+    const std::string& rhoFluid,
+    const std::string& particles,
+    std::vector<std::vector<double>>& a,
+    std::vector<std::vector<double>>& b
+)
+{
+    testCase ta(name + "Skip", confirmingSolveFiles(rhoFluid, particles, "yes"));
+    ASSERT_EQ(runInCase(ta.dir(), "emParticleFoam"), 0)
+        << fileText(ta.dir()/"log.test");
+    testCase tb(name + "Full", confirmingSolveFiles(rhoFluid, particles, "no"));
+    ASSERT_EQ(runInCase(tb.dir(), "emParticleFoam"), 0)
+        << fileText(tb.dir()/"log.test");
+    a = timeSeries(ta.dir());
+    b = timeSeries(tb.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 10u);
+}
+
+//- The largest difference of the particle and fluid momentum (columns
+//  18-23) between two runs, relative to the largest momentum of either
+double momentumDifference
+(
+    const std::vector<std::vector<double>>& a,
+    const std::vector<std::vector<double>>& b
+)
+{
+    double worst = 0, scale = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        for (int c = fluidMomentum; c < particleMomentum + 3; ++c)
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+            scale = std::max(scale, std::abs(a[r][c]));
+        }
+    }
+    return worst/std::max(scale, 1e-300);
+}
+
+} // End anonymous namespace
+
+
+// A strongly coupled scene (doc/numerics.md Sec. 12): the three particles
+// of twoWayConservesMomentumInPeriodicBox (327 kg, 2.6 kg and 0.57 kg) in a
+// fluid of density 1 (2 kg in the box), so that the second fluid solve of
+// a step changes the fluid by much more than TOL. With the confirming
+// solve skipped where the bound allows, the scene must still iterate
+// (the bound is above TOL: no step may skip), each accepted w_K must lie
+// below the bound computed before its iterate was solved, and the run
+// must be the full iteration's (no skip: the same solves, bit for bit).
+TEST(coupling, skipConfirmingSolveBoundHolds)
+{
+    std::vector<std::vector<double>> a, b;
+    runSkipAndFull("strongCoupling", "1", threeParticles, a, b);
+    double tightest = HUGE_VAL;
+    for (const auto& row : a)
+    {
+        EXPECT_EQ(row[colSkipped], 0) << "t = " << row[0];
+        EXPECT_EQ(row[colWhy], 1) << "t = " << row[0];
+        EXPECT_GE(row[colK], 2) << "t = " << row[0];
+        EXPECT_GT(row[colBound], 0) << "t = " << row[0];
+        EXPECT_LE(row[colW], row[colBound]) << "t = " << row[0];
+        tightest = std::min(tightest, row[colBound]/row[colW]);
+    }
+    for (const auto& row : b)
+    {
+        EXPECT_EQ(row[colWhy], 2) << "t = " << row[0];
+    }
+    EXPECT_EQ(momentumDifference(a, b), 0);
+    std::cout << "    " << a.size() << " steps, K " << a[0][colK] << " to "
+        << a.back()[colK] << ", smallest bound/w " << tightest << "\n";
+}
+
+
+// A weakly coupled scene (the rve's regime): ten small particles (R = 0.01
+// m, 0.02 kg each) started at 0.3 m/s in fluid of density 1000 (2000 kg).
+// The particles' own change makes w_1 > TOL, the fluid hardly moves: the
+// bound of w_2 is below TOL and each step takes one fluid solve. Its
+// result agrees with the full iteration's within the staggered
+// tolerance: each accepted step differs from the full iteration's by at
+// most the skipped iterate's w (<= TOL relative), so over N steps the
+// momentum by at most N TOL relative; measured far below (the bound is
+// far below TOL).
+TEST(coupling, skipConfirmingSolveInWeakCoupling)
+{
+    std::string particles = " particles (\n";
+    for (int i = 0; i < 10; ++i)
+    {
+        std::ostringstream p;
+        p   << "  { position (" << 0.1 + 0.18*i << ' ' << 0.15 + 0.07*i
+            << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
+            << " -0.1); radius 0.01; }\n";
+        particles += p.str();
+    }
+    particles += " ); }\n";
+    std::vector<std::vector<double>> a, b;
+    runSkipAndFull("weakCoupling", "1000", particles, a, b);
+    double solvesA = 0, solvesB = 0, worstBound = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        solvesA += a[r][colSolves];
+        solvesB += b[r][colSolves];
+        if (a[r][colSkipped])
+        {
+            worstBound = std::max(worstBound, a[r][colBound]);
+        }
+    }
+    const double n = a.size();
+    EXPECT_LE(solvesA/n, 1.1);
+    EXPECT_GE(solvesB/n, 1.9);
+    EXPECT_LE(worstBound, 1e-3);
+    const double d = momentumDifference(a, b);
+    EXPECT_LE(d, n*1e-3);
+    std::cout << "    fluid solves per step " << solvesA/n << " (full "
+        << solvesB/n << "), largest bound " << worstBound
+        << ", momentum difference " << d << " of the largest\n";
+}

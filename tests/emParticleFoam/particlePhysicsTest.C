@@ -1049,3 +1049,95 @@ TEST(particlePhysics, headOnContactThroughTheCloud)
 
 
 // ************************************************************************* //
+
+
+// An effect named at zero strength is not evaluated, and the log says so
+// beside the effects not simulated: magnetization with gamma 0 for every
+// particle (in a dipole field), and the Lorentz force with E and B zero
+// everywhere at every time (uniform, constant). With gamma 1e-3 the
+// magnetization is evaluated, and a B that is zero now but varies in time
+// keeps the Lorentz force. The particle (gamma 0, q/m 1 in the
+// zero-strength cloud) moves as without the two forces: the same
+// trajectory to the bit after 10 steps.
+TEST(particlePhysics, effectsNamedAtZeroStrengthAreNotEvaluated)
+{
+    const std::string particle = "{ position (1.03 0.41 0.37); U (0.1 0 0); }";
+    auto logOf = [&]
+    (
+        const std::string& name,
+        const std::string& forces,
+        const std::string& fields,
+        const std::string& gamma,
+        Foam::vector* end
+    )
+    {
+        testCase tc
+        (
+            name,
+            {
+                {"system/controlDict", controlDict("0.1", "0.01")},
+                {"constant/transportProperties", prescribedFlow()},
+                {"0/U", uniformU("(0.2 0 0)")},
+                {"constant/emCloudProperties", dynamicCloud
+                (
+                    particle, "drag { law Stokes; } " + forces, fields, "0.5",
+                    "radius 1e-3; density 5000; specificCharge 1; gamma "
+                  + gamma + "; species 1;"
+                )}
+            }
+        );
+        foamCase c(tc.dir());
+        testing::internal::CaptureStdout();
+        Foam::emParticleCloud cloud(c.fluid);
+        run(c, cloud);
+        std::cout.flush();
+        *end = only(cloud).r();
+        return testing::internal::GetCapturedStdout();
+    };
+    const std::string dipole =
+        "magneticField { type dipole; moment (0 0 1e5); origin (1 0.5 -0.3); }"
+        "\n";
+    const std::string zeroE =
+        "electricField { type uniform; value constant (0 0 0); }\n";
+    Foam::vector xZero, xNone, xGamma, xVarying;
+
+    const std::string zero = logOf
+    (
+        "zeroStrength", "lorentz {} magnetization {}",
+        "magneticField { type uniform; value constant (0 0 0); }\n" + zeroE,
+        "0", &xZero
+    );
+    EXPECT_NE(zero.find("named at zero strength, not evaluated: lorentz"
+        " magnetization\n"), std::string::npos) << zero;
+
+    const std::string none = logOf("noneNamed", "", "", "0", &xNone);
+    EXPECT_NE(none.find("named at zero strength, not evaluated: -"),
+        std::string::npos) << none;
+    EXPECT_EQ(xZero, xNone);
+
+    const std::string gamma = logOf
+    (
+        "gammaNonZero", "magnetization {}", dipole, "1e-3", &xGamma
+    );
+    EXPECT_NE(gamma.find("named at zero strength, not evaluated: -"),
+        std::string::npos) << gamma;
+    EXPECT_NE(xGamma, xNone);
+
+    const std::string gammaZero = logOf
+    (
+        "gammaZero", "magnetization {}", dipole, "0", &xGamma
+    );
+    EXPECT_NE(gammaZero.find("named at zero strength, not evaluated:"
+        " magnetization\n"), std::string::npos) << gammaZero;
+
+    const std::string varying = logOf
+    (
+        "varyingB", "lorentz {}",
+        "magneticField { type uniform;"
+        " value table ((0 (0 0 0)) (1 (0 0 100))); }\n",
+        "0", &xVarying
+    );
+    EXPECT_NE(varying.find("named at zero strength, not evaluated: -"),
+        std::string::npos) << varying;
+    EXPECT_NE(xVarying, xNone);
+}

@@ -62,6 +62,7 @@ Foam::scalar Foam::coupledSolver::iterate()
         if (staggered_.enabled)
         {
             fc = fluid_.iterateChange();
+            fluidMagnitude_ = fc.second;
         }
     }
 
@@ -78,6 +79,60 @@ Foam::scalar Foam::coupledSolver::iterate()
 }
 
 
+Foam::scalar Foam::coupledSolver::confirmingBound() const
+{
+    // Sec. 12: sum_cells |dU| <= sqrt(n) ||dU||_2, and sum_p |dv_p| <=
+    // response sum_p |du_p| <= response sqrt(N_p m) ||dU||_2, m the most
+    // particles reading one cell
+    const scalar e = fluid_.changeBound();
+    if (!(e < GREAT))
+    {
+        return GREAT;
+    }
+    scalar bound =
+        staggered_.wf
+       *relativeChange(Foam::sqrt(scalar(nCellsTotal_))*e, fluidMagnitude_);
+    const particleMotion::fluidResponse r = cloud_.motion().responseToFluid();
+    if (r.sampling > 0)
+    {
+        bound += staggered_.wp*relativeChange
+        (
+            r.response*Foam::sqrt(scalar(cloud_.nTotal()*r.sampling))*e,
+            particles_.magnitude
+        );
+    }
+    return bound;
+}
+
+
+emp::StepVerdict Foam::coupledSolver::withoutConfirmingSolve
+(
+    const emp::StepVerdict& verdict,
+    const scalar w0,
+    stepReport& report
+) const
+{
+    if (!staggered_.skipConfirmingSolve)
+    {
+        report.why = iterated::full;
+        return verdict;
+    }
+    // Every rank has the same (reduced) bound: the same decision
+    report.wBound = confirmingBound();
+    if (report.wBound > staggered_.coeffs.tol)
+    {
+        report.why = iterated::bound;
+        return verdict;
+    }
+    report.skipped = true;
+    return emp::stepVerdict
+    (
+        staggered_.coeffs, w0, report.wBound, int(report.K + 1),
+        runTime_.deltaTValue()
+    );
+}
+
+
 emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
 {
     {
@@ -86,6 +141,9 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
     }
 
     scalar w0 = 0;
+    report.wBound = 0;
+    report.skipped = false;
+    report.why = iterated::no;
     for (report.K = 1; ; ++report.K)
     {
         const scalar w = iterate();
@@ -108,6 +166,10 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
             (
                 staggered_.coeffs, w0, report.w, int(report.K), dt
             );
+            if (verdict.decision == emp::StepDecision::iterate)
+            {
+                verdict = withoutConfirmingSolve(verdict, w0, report);
+            }
         }
 
         // ... and the particles' own iteration's
@@ -273,6 +335,8 @@ void Foam::coupledSolver::writeSeries(const stepReport& report)
     writeVector(os, Pf);
     writeVector(os, s.momentum);
     writeVector(os, s.meanUstep);
+    os  << ' ' << report.fluidSolves << ' ' << label(report.skipped) << ' '
+        << label(report.why) << ' ' << report.wBound;
     os  << nl;
     os.flush();
 }
@@ -287,6 +351,22 @@ void Foam::coupledSolver::log(const stepReport& report) const
     Info<< "Time = " << runTime_.timeName() << "  dt " << report.dt
         << "  K " << report.K << "  w " << report.w << "  restarts "
         << report.restarts << "  Co " << fluid_.CourantNumber() << nl
+        << "    fluid solves " << report.fluidSolves;
+    if (report.skipped)
+    {
+        Info<< ", the confirming one skipped (bound of w_K+1 "
+            << report.wBound << " <= TOL)";
+    }
+    else if (report.why == iterated::bound)
+    {
+        Info<< ", iterated: the bound of w_K was " << report.wBound
+            << " > TOL";
+    }
+    else if (report.why == iterated::full)
+    {
+        Info<< ", iterated (skipConfirmingSolve no)";
+    }
+    Info<< nl
         << "    wall " << seconds(elapsed).c_str() << " s: fluid "
         << label(100*fluidTime_/total) << "%, particles "
         << label(100*(particleTime_ - pairTime_)/total) << "%, pairs "
@@ -336,6 +416,11 @@ Foam::coupledSolver::coupledSolver
     nSteps_(0),
     nFluidSolves_(0),
     sumK_(0),
+    nSkipped_(0),
+    nIteratedByBound_(0),
+    nIteratedFull_(0),
+    nCellsTotal_(returnReduce(fluid.mesh().nCells(), sumOp<label>())),
+    fluidMagnitude_(0),
     particles_(),
     stats_(),
     warnedOmegaH_(false),
@@ -353,7 +438,14 @@ Foam::coupledSolver::coupledSolver
             << ", K_d " << staggered_.coeffs.Kd << ", p "
             << staggered_.coeffs.p << ", wf " << staggered_.wf << ", wp "
             << staggered_.wp << ", dt in [" << staggered_.coeffs.dtMin
-            << ", " << staggered_.coeffs.dtMax << "]" << nl;
+            << ", " << staggered_.coeffs.dtMax << "]" << nl
+            << "    confirming fluid solve "
+            << (
+                   staggered_.skipConfirmingSolve
+                 ? "skipped where the bound of the next w_K is <= TOL"
+                 : "always solved (skipConfirmingSolve no)"
+               )
+            << nl;
     }
     else
     {
@@ -380,7 +472,9 @@ void Foam::coupledSolver::start()
         series_()
             << "# t dt K w restarts"
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
-            << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)" << nl;
+            << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)"
+            << " fluidSolves skipped iterated(0 no, 1 bound > TOL,"
+            << " 2 skipConfirmingSolve no) wBound" << nl;
     }
     cloud_.start();
 }
@@ -388,7 +482,12 @@ void Foam::coupledSolver::start()
 
 Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 {
-    stepReport report{0, 0, 0, 0, {emp::StepDecision::accept, 0, 1, 0}};
+    stepReport report
+    {
+        0, 0, 0, 0, {emp::StepDecision::accept, 0, 1, 0}, 0, 0, false,
+        iterated::no
+    };
+    const label solvesBefore = nFluidSolves_;
     fluid_.beginStep();
     for (;;)
     {
@@ -421,6 +520,7 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
     }
 
     report.dt = runTime_.deltaTValue();
+    report.fluidSolves = nFluidSolves_ - solvesBefore;
     {
         const scopedTimer timer(particleTime_);
         cloud_.endStep();
@@ -440,6 +540,9 @@ void Foam::coupledSolver::addToStatistics(const stepReport& report)
 {
     runStatistics& s = stats_;
     s.maxK = max(s.maxK, report.K);
+    nSkipped_ += report.skipped;
+    nIteratedByBound_ += (report.why == iterated::bound);
+    nIteratedFull_ += (report.why == iterated::full);
     s.restarts += report.restarts;
     s.dtMin = min(s.dtMin, report.dt);
     s.dtMax = max(s.dtMax, report.dt);
@@ -555,6 +658,11 @@ void Foam::coupledSolver::writeSummary() const
         << "maxHOverTau         " << s.hOverTau << ';' << nl
         << "maxParticleIterations " << s.particleIterations << ';' << nl
         << "fluidSolves         " << nFluidSolves_ << ';' << nl
+        << "fluidSolvesPerStep  "
+        << scalar(nFluidSolves_)/max(nSteps_, 1) << ';' << nl
+        << "fluidSolvesSkipped  " << nSkipped_ << ';' << nl
+        << "iteratedByBound     " << nIteratedByBound_ << ';' << nl
+        << "iteratedFull        " << nIteratedFull_ << ';' << nl
         << "errorEstimates      " << s.errorEstimates << ';' << nl
         << "maxPositionError    " << s.positionError << ';' << nl
         << "maxVelocityError    " << s.velocityError << ';' << nl
@@ -598,6 +706,14 @@ void Foam::coupledSolver::summary() const
         << seconds(firstStepParticleTime_).c_str()
         << " s (it allocates and first touches the per-particle arrays)"
         << nl;
+    if (staggered_.enabled)
+    {
+        Info<< "fluid solves per step "
+            << scalar(nFluidSolves_)/max(nSteps_, 1) << ": " << nSkipped_
+            << " confirming solves skipped (bound <= TOL), "
+            << nIteratedByBound_ << " steps iterated (bound > TOL), "
+            << nIteratedFull_ << " (skipConfirmingSolve no)" << nl;
+    }
     if (s.acceptedAtKd)
     {
         Info<< "Warning: " << s.acceptedAtKd << " steps were accepted at the"

@@ -13,7 +13,10 @@ Description
     verdict in plain sight: accept, or restart from t with the smaller dt
     Eq. (7.14) asks for, or stop at the dt floor. attempt() runs the
     iterates K = 1, 2, ... at one dt and returns the verdict; iterate() is
-    one fluid solve and one particle solve and returns w_K. record() writes
+    one fluid solve and one particle solve and returns w_K. An iterate
+    whose next iterate's w is bounded by TOL is accepted without that
+    iterate's fluid solve (withoutConfirmingSolve, doc/numerics.md
+    Sec. 12; skipConfirmingSolve in the 'staggered' dictionary). record() writes
     the time series row and the log; setNextDeltaT() applies the step
     control. Without a 'staggered' dictionary a step is one fluid and one
     particle solve at the fixed deltaT.
@@ -41,6 +44,10 @@ class coupledSolver
 {
 public:
 
+    //- Why a step iterated: not at all (accepted on w_1), the bound of
+    //  the next iterate's w was above TOL, or skipConfirmingSolve is off
+    enum class iterated { no = 0, bound = 1, full = 2 };
+
     //- What one accepted step did
     struct stepReport
     {
@@ -49,6 +56,20 @@ public:
         label restarts;
         scalar dt;
         emp::StepVerdict verdict;
+
+        //- The bound of the w of the iterate after the last one taken
+        //  (skipped) or of the accepted iterate's (computed before it
+        //  was solved; 0 when none was computed), doc/numerics.md Sec. 12
+        scalar wBound;
+
+        //- Fluid solves of the step (its restarts included)
+        label fluidSolves;
+
+        //- Was the confirming fluid solve skipped?
+        bool skipped;
+
+        //- Why the accepted attempt iterated
+        iterated why;
     };
 
 
@@ -80,6 +101,15 @@ private:
     label nSteps_, nFluidSolves_;
     scalar sumK_;
 
+    //- Confirming fluid solves skipped, steps iterated because the
+    //  bound was above TOL and because skipConfirmingSolve is off
+    label nSkipped_, nIteratedByBound_, nIteratedFull_;
+
+    //- The fluid cells of all processors and sum |U^K| of the last
+    //  iterate (the bound's relative fluid part)
+    const label nCellsTotal_;
+    scalar fluidMagnitude_;
+
     //- The last particle solve: its iteration, stiffness and step ratio
     emParticleCloud::iterationChange particles_;
 
@@ -110,6 +140,20 @@ private:
         //- Iterate K: the fluid with the particle forces of iterate K-1,
         //  the particles with the fluid of iterate K; returns w_K
         scalar iterate();
+
+        //- Collective: the bound of w_(K+1) after iterate K, from the
+        //  fluid's bound of its next change (doc/numerics.md Sec. 12)
+        scalar confirmingBound() const;
+
+        //- The verdict 'iterate' after iterate K reconsidered: accepted
+        //  when the bound of w_(K+1) is at most TOL (the verdict Eq. (7.14)
+        //  gives with that bound as w_(K+1)), else kept; into report
+        emp::StepVerdict withoutConfirmingSolve
+        (
+            const emp::StepVerdict& verdict,
+            const scalar w0,
+            stepReport& report
+        ) const;
 
         //- Iterates K = 1, 2, ... at the current dt until Eq. (7.14)
         //  accepts, asks for a restart or fails; K and w_K into report

@@ -26,6 +26,10 @@ Usage
         maxGrowth       2;      // largest dt factor per step, > 1
         minShrink       0.2;    // smallest dt factor per decision, (0, 1)
         maxRestartRatio 0.9;    // a restart shrinks dt at least this much
+        skipConfirmingSolve yes; // accept on the bound of the next
+                                // iterate's w when it is <= TOL, without
+                                // its fluid solve (doc/numerics.md
+                                // Sec. 12); no: iterate until w_K <= TOL
     }
     \endverbatim
 
@@ -48,12 +52,17 @@ struct staggeredIteration
     scalar wf;
     scalar wp;
 
+    //- Accept an iterate whose next iterate's w is bounded by TOL without
+    //  solving it (doc/numerics.md Sec. 12)
+    bool skipConfirmingSolve;
+
     explicit staggeredIteration(const fvMesh& mesh)
     :
         enabled(false),
         coeffs(),
         wf(1),
-        wp(1)
+        wp(1),
+        skipConfirmingSolve(true)
     {
         // controlDict's deltaT, not the time's: a restart's time carries
         // the step the run had reached (uniform/time)
@@ -75,7 +84,8 @@ struct staggeredIteration
             dict,
             {
                 "tolerance", "Kd", "p", "wf", "wp", "maxDeltaT", "minDeltaT",
-                "maxGrowth", "minShrink", "maxRestartRatio"
+                "maxGrowth", "minShrink", "maxRestartRatio",
+                "skipConfirmingSolve"
             }
         );
         enabled = true;
@@ -95,6 +105,7 @@ struct staggeredIteration
         (
             dict, "maxRestartRatio", coeffs.shrinkMin, 1 - SMALL, 0.9
         );
+        skipConfirmingSolve = readYesNo(dict, "skipConfirmingSolve", true);
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)

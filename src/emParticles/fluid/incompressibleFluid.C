@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "incompressibleFluid.H"
-#include "Vector2D.H"
 #include "checkedRead.H"
 #include "IOdictionary.H"
 #include "fvm.H"
@@ -126,7 +125,11 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
     forceStart_(),
     Uprev_(U_.primitiveField()),
     forceSolved_(),
-    solvedThisStep_(false)
+    solvedThisStep_(false),
+    rAU_(),
+    offDiagonal_(GREAT),
+    projection_(GREAT),
+    iterateChange2_(0)
 {
     if (flow_ == flowType::solved)
     {
@@ -177,6 +180,7 @@ void Foam::incompressibleFluid::solve()
         particleForce_
     );
 
+    boundOperator(UEqn);
     if (piso_.momentumPredictor())
     {
         Foam::solve(UEqn == -fvc::grad(p_));
@@ -212,6 +216,104 @@ void Foam::incompressibleFluid::solve()
         U_ = HbyA - rAU*fvc::grad(p_);
         U_.correctBoundaryConditions();
     }
+}
+
+
+void Foam::incompressibleFluid::boundOperator(const fvVectorMatrix& UEqn)
+{
+    // T = D^-1 N, D the diagonal A V and N the off-diagonal coefficients
+    // of the momentum matrix (those of the cells of coupled patches
+    // included): ||T||_2 <= sqrt(||T||_1 ||T||_inf), the largest column
+    // and row sums of |T| (doc/numerics.md Sec. 12)
+    const tmp<volScalarField> tA(UEqn.A());
+    volScalarField D(tA());
+    D.primitiveFieldRef() *= mesh_.V().field();
+    D.correctBoundaryConditions();
+    const scalarField& d = D.primitiveField();
+    scalarField rowSum(d.size(), Zero);
+    scalarField columnSum(d.size(), Zero);
+    const labelUList& own = UEqn.lduAddr().lowerAddr();
+    const labelUList& nei = UEqn.lduAddr().upperAddr();
+    const scalarField& upper = UEqn.upper();
+    const scalarField& lower = UEqn.lower();
+    forAll(own, facei)
+    {
+        const label o = own[facei], n = nei[facei];
+        rowSum[o] += mag(upper[facei]);
+        rowSum[n] += mag(lower[facei]);
+        columnSum[n] += mag(upper[facei])/d[o];
+        columnSum[o] += mag(lower[facei])/d[n];
+    }
+    forAll(mesh_.boundary(), patchi)
+    {
+        const labelUList& cells = mesh_.boundary()[patchi].faceCells();
+        const vectorField& ic = UEqn.internalCoeffs()[patchi];
+        const vectorField& bc = UEqn.boundaryCoeffs()[patchi];
+        const bool coupled = mesh_.boundary()[patchi].coupled();
+        const scalarField dNeighbour
+        (
+            coupled
+          ? D.boundaryField()[patchi].patchNeighbourField()()
+          : scalarField(cells.size(), GREAT)
+        );
+        const scalarField& phi = phi_.boundaryField()[patchi];
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            // H() takes the part of a boundary's diagonal coefficient that
+            // differs between components as an off-diagonal one
+            const scalar anisotropic =
+                cmptMax(cmptMag(ic[i] - vector::one*cmptAv(ic[i])));
+            rowSum[c] += anisotropic;
+            columnSum[c] += anisotropic/d[c];
+            if (coupled)
+            {
+                // The other side's coefficient of this cell differs from
+                // this side's by at most the face flux (a convection
+                // scheme's upper - lower = phi)
+                const scalar toNeighbour = cmptMax(cmptMag(bc[i]));
+                rowSum[c] += toNeighbour;
+                columnSum[c] += (toNeighbour + mag(phi[i]))/dNeighbour[i];
+            }
+        }
+    }
+    offDiagonal_ = Foam::sqrt(gMax(rowSum/d)*gMax(columnSum));
+    rAU_ = 1/tA().primitiveField();
+    projection_ = Foam::sqrt(gMax(rAU_)/gMin(rAU_));
+}
+
+
+Foam::scalar Foam::incompressibleFluid::changeBound() const
+{
+    if (!solvedThisStep_ || flow_ == flowType::prescribed)
+    {
+        return GREAT;
+    }
+    // The change of HbyA the particle force makes, ||rAU dF||_2, and of
+    // the start of the correctors (the momentum predictor, else U^K)
+    const vectorField& F = particleForce_.primitiveField();
+    scalar eF = 0;
+    forAll(F, celli)
+    {
+        eF += sqr(rAU_[celli])*magSqr(F[celli] - forceSolved_[celli]);
+    }
+    eF = Foam::sqrt(returnReduce(eF, sumOp<scalar>()));
+    const scalar rho = offDiagonal_, kappa = projection_;
+    scalar e = iterateChange2_;
+    if (piso_.momentumPredictor())
+    {
+        if (!(rho < 1))
+        {
+            return GREAT;
+        }
+        e = eF/(1 - rho);
+    }
+    // Each corrector: HbyA = rAU (b - N U), then the projection
+    for (label corr = 0; corr < piso_.nCorrPISO(); ++corr)
+    {
+        e = kappa*(eF + rho*e);
+    }
+    return e;
 }
 
 
@@ -256,18 +358,21 @@ bool Foam::incompressibleFluid::solveIterate()
 std::pair<Foam::scalar, Foam::scalar>
 Foam::incompressibleFluid::iterateChange()
 {
-    // One pass and one reduction (the sums of |U - U_prev| and |U| over
-    // the cells, in cell order as gSum(mag(...)) forms them, without its
-    // two temporary fields); then U_prev = U in place
+    // One pass and one reduction (the sums of |U - U_prev|, |U| and
+    // |U - U_prev|^2 over the cells, in cell order as gSum(mag(...))
+    // forms them, without its temporary fields); then U_prev = U in place
     const vectorField& U = U_.primitiveField();
-    Vector2D<scalar> sums(0, 0);
+    Vector<scalar> sums(0, 0, 0);
     forAll(U, celli)
     {
-        sums.x() += mag(U[celli] - Uprev_[celli]);
+        const vector dU(U[celli] - Uprev_[celli]);
+        sums.x() += mag(dU);
         sums.y() += mag(U[celli]);
+        sums.z() += magSqr(dU);
         Uprev_[celli] = U[celli];
     }
-    reduce(sums, sumOp<Vector2D<scalar>>());
+    reduce(sums, sumOp<Vector<scalar>>());
+    iterateChange2_ = Foam::sqrt(sums.z());
     return {sums.x(), sums.y()};
 }
 

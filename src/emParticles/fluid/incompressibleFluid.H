@@ -46,6 +46,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "pisoControl.H"
+#include "fvMatricesFwd.H"
 #include "Enum.H"
 #include <utility>
 
@@ -108,6 +109,28 @@ private:
 
         //- Has solve() run in this step?
         bool solvedThisStep_;
+
+        // What the last solve's operator says of the next solve's change
+        // (changeBound, doc/numerics.md Sec. 12)
+
+            //- 1/A of the momentum matrix [s]
+            scalarField rAU_;
+
+            //- rho_T: bound of the 2-norm of D^-1 N (the off-diagonal part
+            //  over the diagonal), sqrt(max row sum max column sum)
+            scalar offDiagonal_;
+
+            //- kappa: sqrt(max rAU/min rAU), the projection's 2-norm bound
+            scalar projection_;
+
+            //- 2-norm of U^K - U^(K-1) (iterateChange)
+            scalar iterateChange2_;
+
+
+    // Private Member Functions
+
+        //- rAU_, offDiagonal_ and projection_ of the momentum matrix
+        void boundOperator(const fvVectorMatrix& UEqn);
 
 
 public:
@@ -179,8 +202,17 @@ public:
             bool solveIterate();
 
             //- sum |U^K - U^(K-1)| and sum |U^K| over the cells, U^0 the
-            //  state at t; updates U^(K-1)
+            //  state at t; updates U^(K-1) (and the 2-norm changeBound
+            //  reads)
             std::pair<scalar, scalar> iterateChange();
+
+            //- Collective: a bound of the 2-norm over the cells of the
+            //  change the next solveIterate() would make to U, from the
+            //  change of particleForce since the last solve and of U
+            //  between the last two iterates, through the last solve's
+            //  operator (doc/numerics.md Sec. 12); GREAT when no solve
+            //  has run in this step or the operator gives no bound
+            scalar changeBound() const;
 
         //- sum(U V) over the cells of all processors [m^4/s]
         vector volumeIntegralU() const;

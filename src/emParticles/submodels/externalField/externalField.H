@@ -148,6 +148,13 @@ public:
             return true;
         }
 
+        //- Is the field zero everywhere at every time? Then a force of
+        //  this field alone is not evaluated (particleForce::vanishes)
+        virtual bool zero() const
+        {
+            return false;
+        }
+
         //- One line for the log
         virtual void describe(Ostream& os) const = 0;
 };

@@ -131,6 +131,18 @@ public:
             return false;
         }
 
+        //- Is the force zero for every particle whose |Q| and |gamma| are
+        //  at most maxQ and maxGamma, at every position and time? Then it
+        //  is named at zero strength and not evaluated (the log says so)
+        virtual bool vanishes
+        (
+            const scalar maxQ,
+            const scalar maxGamma
+        ) const
+        {
+            return false;
+        }
+
         //- Add this force to the linearized force F
         virtual void add
         (

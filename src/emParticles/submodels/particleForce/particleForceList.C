@@ -15,7 +15,8 @@ Foam::particleForceList::particleForceList
 :
     forces_(),
     order_(),
-    nCoupled_(0)
+    nCoupled_(0),
+    evaluated_()
 {
     for (const entry& e : dict)
     {
@@ -31,6 +32,7 @@ Foam::particleForceList::particleForceList
             particleForce::New(e.keyword(), fields, fluid, e.dict())
         );
     }
+    evaluated_.setSize(forces_.size(), true);
     for (const bool coupled : {true, false})
     {
         forAll(forces_, i)
@@ -97,7 +99,10 @@ void Foam::particleForceList::linearize
         {
             *Fcoupled = F;
         }
-        forces_[order_[k]].add(in, F);
+        if (evaluated_[order_[k]])
+        {
+            forces_[order_[k]].add(in, F);
+        }
     }
     if (nCoupled_ == order_.size() && Fcoupled)
     {
@@ -155,6 +160,39 @@ Foam::wordList Foam::particleForceList::inactive() const
         if (!find(name))
         {
             names.append(name);
+        }
+    }
+    return names;
+}
+
+
+bool Foam::particleForceList::setStrengths
+(
+    const scalar maxQ,
+    const scalar maxGamma
+)
+{
+    const scalar Q = returnReduce(maxQ, maxOp<scalar>());
+    const scalar gamma = returnReduce(maxGamma, maxOp<scalar>());
+    bool changed = false;
+    forAll(forces_, k)
+    {
+        const bool evaluated = !forces_[k].vanishes(Q, gamma);
+        changed = changed || evaluated != evaluated_[k];
+        evaluated_[k] = evaluated;
+    }
+    return changed;
+}
+
+
+Foam::wordList Foam::particleForceList::zeroStrength() const
+{
+    wordList names;
+    forAll(forces_, k)
+    {
+        if (!evaluated_[k])
+        {
+            names.append(forces_[k].type());
         }
     }
     return names;

@@ -8,7 +8,10 @@ Class
 
 Description
     The forces the cloud's 'forces' dictionary names, each constructed only
-    when named. linearize() sums them into the particle's linearized force
+    when named, and evaluated only when it has a strength somewhere
+    (setStrengths: a magnetization with gamma 0 for every particle, or in a
+    uniform B, a Lorentz force without charge or with E and B zero
+    everywhere at every time is named at zero strength and skipped). linearize() sums them into the particle's linearized force
     and, separately, the coupled ones (those that react on the fluid,
     particleForce::coupled()) into the force whose negative the fluid
     receives (Eq. 6.6). The coupled forces are added first, so the coupled
@@ -49,6 +52,10 @@ class particleForceList
 
     //- Number of coupled forces
     label nCoupled_;
+
+    //- Is force k (in the order of the dictionary) evaluated? Not when
+    //  named at zero strength (setStrengths)
+    boolList evaluated_;
 
 public:
 
@@ -102,6 +109,15 @@ public:
 
         //- The names of the forces not named (not simulated)
         wordList inactive() const;
+
+        //- Collective: the largest |Q| and |gamma| over the particles on
+        //  every processor decide which forces vanish (vanishes()): those
+        //  are not evaluated until a particle gives them a strength (an
+        //  injection). Returns whether that changed a force's state
+        bool setStrengths(const scalar maxQ, const scalar maxGamma);
+
+        //- The names of the forces named at zero strength (not evaluated)
+        wordList zeroStrength() const;
 };
 
 } // End namespace Foam

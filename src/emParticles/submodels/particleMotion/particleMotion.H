@@ -178,6 +178,24 @@ public:
             return nullptr;
         }
 
+        //- What bounds the particles' response to a change dU of the
+        //  fluid (doc/numerics.md Sec. 12): the largest number of particles
+        //  whose fluid velocity reads one same cell (0: the fluid moves no
+        //  particle), and 2 min(1, dt max beta/m) of the last solve, the
+        //  factor of |dv| <= response |du|
+        struct fluidResponse
+        {
+            label sampling;
+            scalar response;
+        };
+
+        //- Collective: the fluidResponse of the last solve (by default the
+        //  fluid moves no particle)
+        virtual fluidResponse responseToFluid() const
+        {
+            return {0, 0};
+        }
+
         //- Wall time of pair forces since the last call [s]
         //- The error estimate of the last accepted step
         virtual errorEstimate stepError() const

@@ -74,6 +74,12 @@ public:
         return valueFunction_->type() == "constant";
     }
 
+    //- Constant in time and zero
+    virtual bool zero() const
+    {
+        return steady() && value_ == vector::zero;
+    }
+
     virtual void describe(Ostream& os) const
     {
         os  << name_ << ": uniform " << valueFunction_->type()

@@ -66,6 +66,15 @@ public:
         return true;
     }
 
+    //- Zero without charge, or without E and B (each absent or zero
+    //  everywhere at every time)
+    virtual bool vanishes(const scalar maxQ, const scalar) const
+    {
+        return
+            maxQ == 0
+         || ((!E_ || E_->zero()) && (!B_ || B_->zero()));
+    }
+
     virtual void add
     (
         const particleForceInput& in,

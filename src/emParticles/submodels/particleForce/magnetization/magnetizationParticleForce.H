@@ -62,6 +62,12 @@ public:
         return true;
     }
 
+    //- Zero when every gamma is zero, or B is uniform (grad(B.B) = 0)
+    virtual bool vanishes(const scalar, const scalar maxGamma) const
+    {
+        return maxGamma == 0 || B_.uniformInSpace();
+    }
+
     virtual void add
     (
         const particleForceInput& in,

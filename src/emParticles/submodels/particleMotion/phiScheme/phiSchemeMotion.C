@@ -7,6 +7,7 @@
 #include "phiSchemeMotion.H"
 #include "emParticleCloud.H"
 #include "eigenVector.H"
+#include "particleCells.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 #include <cmath>
@@ -71,6 +72,19 @@ void Foam::phiSchemeMotion::setTime(const scalar t)
 {
     cloud_.fields.setTime(t);
     forces_.setTime(t);
+}
+
+
+bool Foam::phiSchemeMotion::setStrengths()
+{
+    scalar maxQ = 0;
+    scalar maxGamma = 0;
+    for (const emParticle& p : cloud_.particles)
+    {
+        maxQ = max(maxQ, mag(p.Q()));
+        maxGamma = max(maxGamma, mag(p.gamma()));
+    }
+    return forces_.setStrengths(maxQ, maxGamma);
 }
 
 
@@ -771,6 +785,7 @@ Foam::phiSchemeMotion::phiSchemeMotion
             << " writeForces no with patches of type contact"
             << exit(FatalIOError);
     }
+    setStrengths();
 }
 
 
@@ -837,6 +852,16 @@ void Foam::phiSchemeMotion::beginStep()
     if (interpolated)
     {
         fluidVelocity_.setOld(U0);
+    }
+
+    // A force named at zero strength stays so until a particle gives it
+    // one (an injection): only then is the cloud scanned each step
+    if (!forces_.zeroStrength().empty() && setStrengths())
+    {
+        Info<< "Cloud " << cloud_.particles.name() << " at t = "
+            << time.value() - dt << ": a particle gave a force strength;"
+            << " named at zero strength, not evaluated now:";
+        describeZeroStrength(Info);
     }
 
     // The fields and forces at t, for the old-time force F(t), Eq. (5.11)
@@ -1100,6 +1125,44 @@ void Foam::phiSchemeMotion::describe(Ostream& os) const
 }
 
 
+Foam::particleMotion::fluidResponse
+Foam::phiSchemeMotion::responseToFluid() const
+{
+    const label nTotal =
+        returnReduce(cloud_.particles.size(), sumOp<label>());
+    if (!usesFluid_ || nTotal == 0)
+    {
+        return {0, 0};
+    }
+    // d|dv|/dt <= (|J| |du| - beta |dv|)/m with |J| <= 2 beta (v x B does
+    // no work on dv): |dv| <= 2 min(1, beta dt/m) |du|
+    const scalar response =
+        2*min(scalar(1), report_.hOverTau*controls_.subSteps);
+    const scalarField& V = cloud_.fluid.mesh().V();
+    bool cellwise = !fluidVelocity_.interpolated();
+    perCell_.setSize(V.size(), 0);
+    label most = 0;
+    for (const emParticle& p : cloud_.particles)
+    {
+        if (!cellwise || !smallerThanCell(p.R(), V[p.cell()]))
+        {
+            cellwise = false;
+            break;
+        }
+        most = max(most, ++perCell_[p.cell()]);
+    }
+    for (const emParticle& p : cloud_.particles)
+    {
+        perCell_[p.cell()] = 0;
+    }
+    if (!returnReduce(cellwise, andOp<bool>()))
+    {
+        return {nTotal, response};
+    }
+    return {returnReduce(most, maxOp<label>()), response};
+}
+
+
 void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
 {
     forces_.describe(os);
@@ -1127,12 +1190,25 @@ void Foam::phiSchemeMotion::describeEffects(Ostream& os) const
     {
         inactive.append("pairInteractions");
     }
+    os  << "    named at zero strength, not evaluated:";
+    describeZeroStrength(os);
     os  << "    not simulated:";
     for (const word& name : inactive)
     {
         os  << ' ' << name;
     }
     os  << (inactive.empty() ? " -" : "") << nl;
+}
+
+
+void Foam::phiSchemeMotion::describeZeroStrength(Ostream& os) const
+{
+    const wordList names(forces_.zeroStrength());
+    for (const word& name : names)
+    {
+        os  << ' ' << name;
+    }
+    os  << (names.empty() ? " -" : "") << nl;
 }
 
 

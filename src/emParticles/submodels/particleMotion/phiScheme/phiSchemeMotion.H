@@ -244,6 +244,9 @@ private:
             //  (end_ is not a copy of it)
             bool firstSolve_;
 
+            //- Particles per cell (responseToFluid; zero between calls)
+            mutable labelList perCell_;
+
             //- Forces F(t) taken from the step before, and evaluated,
             //  over the run on this processor
             label nHeld_;
@@ -297,6 +300,14 @@ private:
 
         //- Evaluate the time dependences of the fields and forces
         void setTime(const scalar t);
+
+        //- Collective: the forces named at zero strength over the cloud's
+        //  particles (particleForceList::setStrengths); returns whether a
+        //  force's state changed
+        bool setStrengths();
+
+        //- The names of the forces named at zero strength, one line
+        void describeZeroStrength(Ostream& os) const;
 
         //- Where linearize() puts the coupled part: P when two-way, else
         //  nullptr (not wanted)
@@ -507,6 +518,11 @@ public:
         {
             return stepError_;
         }
+
+        //- Cell sampling: the most particles in one cell, when every
+        //  particle reads the cell it is in; else (interpolated, or a
+        //  particle over several cells) the particle count
+        virtual fluidResponse responseToFluid() const;
 
         virtual scalar takePairTime()
         {
