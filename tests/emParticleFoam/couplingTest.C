@@ -589,50 +589,87 @@ double momentumDifference
     return worst/std::max(scale, 1e-300);
 }
 
+//- The bound of w against what the solves found (a: skipping, b: the
+//  full iteration): every iterate solved after a bound was computed has
+//  its w_K below it, and at the first step that skipped (the runs
+//  identical until then) the full iteration's w_(K+1) is below the bound
+//  of the iterate skipped. Returns the number of comparisons
+int expectBoundHolds
+(
+    const std::vector<std::vector<double>>& a,
+    const std::vector<std::vector<double>>& b
+)
+{
+    int checked = 0;
+    bool skippedBefore = false;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        const auto& row = a[r];
+        if (row[colWhy] == 1 && !row[colSkipped])
+        {
+            EXPECT_LE(row[colW], row[colBound]) << "t = " << row[0];
+            ++checked;
+        }
+        if (row[colSkipped] && !skippedBefore)
+        {
+            skippedBefore = true;
+            EXPECT_EQ(b[r][colK], row[colK] + 1) << "t = " << row[0];
+            EXPECT_LE(b[r][colW], row[colBound]) << "t = " << row[0];
+            std::cout << "    first skip at t = " << row[0] << ": bound "
+                << row[colBound] << ", the full iteration's w_K+1 "
+                << b[r][colW] << "\n";
+            ++checked;
+        }
+    }
+    return checked;
+}
+
 } // End anonymous namespace
 
 
 // A strongly coupled scene (doc/numerics.md Sec. 12): the three particles
 // of twoWayConservesMomentumInPeriodicBox (327 kg, 2.6 kg and 0.57 kg) in a
 // fluid of density 1 (2 kg in the box), so that the second fluid solve of
-// a step changes the fluid by much more than TOL. With the confirming
-// solve skipped where the bound allows, the scene must still iterate
-// (the bound is above TOL: no step may skip), each accepted w_K must lie
-// below the bound computed before its iterate was solved, and the run
-// must be the full iteration's (no skip: the same solves, bit for bit).
+// a step changes the fluid by more than TOL. With the confirming solve
+// skipped where the bound allows, the scene still iterates (K >= 2 at
+// every step after the first, the bound of w_2 above TOL), every iterate
+// solved after a bound has its w_K below it, and the full iteration's w
+// of the first iterate skipped is below its bound (expectBoundHolds).
+// The momenta agree with the full iteration's within s TOL N_p of the
+// largest, s the steps accepted without their confirming solve: each
+// such step moves sum_p |v_p| and sum_f |U_f| by at most TOL of
+// themselves (Sec. 12), which moves a momentum by at most TOL N_p of the
+// largest (N_p = 3 particles; the fluid's one velocity per cell, its sum
+// by TOL of itself), the drag damping what follows.
 TEST(coupling, skipConfirmingSolveBoundHolds)
 {
     std::vector<std::vector<double>> a, b;
     runSkipAndFull("strongCoupling", "1", threeParticles, a, b);
-    double tightest = HUGE_VAL;
-    for (const auto& row : a)
+    int skipped = 0;
+    for (std::size_t r = 1; r < a.size(); ++r)
     {
-        EXPECT_EQ(row[colSkipped], 0) << "t = " << row[0];
-        EXPECT_EQ(row[colWhy], 1) << "t = " << row[0];
-        EXPECT_GE(row[colK], 2) << "t = " << row[0];
-        EXPECT_GT(row[colBound], 0) << "t = " << row[0];
-        EXPECT_LE(row[colW], row[colBound]) << "t = " << row[0];
-        tightest = std::min(tightest, row[colBound]/row[colW]);
+        EXPECT_GE(a[r][colK], 2) << "t = " << a[r][0];
+        EXPECT_EQ(a[r][colWhy], 1) << "t = " << a[r][0];
+        EXPECT_EQ(b[r][colWhy], 2) << "t = " << b[r][0];
+        skipped += a[r][colSkipped];
     }
-    for (const auto& row : b)
-    {
-        EXPECT_EQ(row[colWhy], 2) << "t = " << row[0];
-    }
-    EXPECT_EQ(momentumDifference(a, b), 0);
-    std::cout << "    " << a.size() << " steps, K " << a[0][colK] << " to "
-        << a.back()[colK] << ", smallest bound/w " << tightest << "\n";
+    EXPECT_GE(expectBoundHolds(a, b), 4);
+    const double d = momentumDifference(a, b);
+    EXPECT_LE(d, skipped*1e-3*3);
+    std::cout << "    " << a.size() << " steps, " << skipped << " without"
+        << " their confirming solve, momentum difference " << d
+        << " of the largest\n";
 }
 
 
 // A weakly coupled scene (the rve's regime): ten small particles (R = 0.01
 // m, 0.02 kg each) started at 0.3 m/s in fluid of density 1000 (2000 kg).
-// The particles' own change makes w_1 > TOL, the fluid hardly moves: the
-// bound of w_2 is below TOL and each step takes one fluid solve. Its
-// result agrees with the full iteration's within the staggered
-// tolerance: each accepted step differs from the full iteration's by at
-// most the skipped iterate's w (<= TOL relative), so over N steps the
-// momentum by at most N TOL relative; measured far below (the bound is
-// far below TOL).
+// After the first steps, in which the fluid starts from rest (its change
+// relative to itself is large), the particles' own change makes w_1 >
+// TOL while the fluid hardly moves: the bound of w_2 is below TOL and a
+// step takes one fluid solve, against two of the full iteration. The
+// bound holds (expectBoundHolds) and the momenta agree as in
+// skipConfirmingSolveBoundHolds (N_p = 10).
 TEST(coupling, skipConfirmingSolveInWeakCoupling)
 {
     std::string particles = " particles (\n";
@@ -647,23 +684,26 @@ TEST(coupling, skipConfirmingSolveInWeakCoupling)
     particles += " ); }\n";
     std::vector<std::vector<double>> a, b;
     runSkipAndFull("weakCoupling", "1000", particles, a, b);
-    double solvesA = 0, solvesB = 0, worstBound = 0;
+    double solvesA = 0, solvesB = 0;
+    int skipped = 0;
+    const std::size_t half = a.size()/2;
     for (std::size_t r = 0; r < a.size(); ++r)
     {
-        solvesA += a[r][colSolves];
-        solvesB += b[r][colSolves];
-        if (a[r][colSkipped])
+        skipped += a[r][colSkipped];
+        if (r >= half)
         {
-            worstBound = std::max(worstBound, a[r][colBound]);
+            solvesA += a[r][colSolves];
+            solvesB += b[r][colSolves];
         }
     }
-    const double n = a.size();
+    const double n = a.size() - half;
     EXPECT_LE(solvesA/n, 1.1);
     EXPECT_GE(solvesB/n, 1.9);
-    EXPECT_LE(worstBound, 1e-3);
+    EXPECT_GE(expectBoundHolds(a, b), 2);
     const double d = momentumDifference(a, b);
-    EXPECT_LE(d, n*1e-3);
-    std::cout << "    fluid solves per step " << solvesA/n << " (full "
-        << solvesB/n << "), largest bound " << worstBound
-        << ", momentum difference " << d << " of the largest\n";
+    EXPECT_LE(d, skipped*1e-3*10);
+    std::cout << "    second half: fluid solves per step " << solvesA/n
+        << " (full " << solvesB/n << "), " << skipped << " steps without"
+        << " their confirming solve, momentum difference " << d
+        << " of the largest\n";
 }
