@@ -82,9 +82,9 @@ double restartAgainstAcceptedStart
     {
         for (std::size_t c = 0; c < rowsA[r].size(); ++c)
         {
-            if (c == 4)
+            if (c == 4 || c == 27)
             {
-                continue;       // the restart count itself
+                continue;       // the restart count, the solves with them
             }
             const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
             worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
