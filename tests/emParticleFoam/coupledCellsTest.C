@@ -407,8 +407,10 @@ TEST(coupledCells, straddlingParticleRunsAsInTheMiddle)
             for (std::size_t c = 1; c < rows[k].size(); ++c)
             {
                 // not w_K (at convergence a round-off residual of
-                // 1e-11), the restarts, the particle count
-                if (c != 3 && c != 4 && c != 17)
+                // 1e-11), the restarts, the particle count, the bound of
+                // the next w_K (its sampling count differs for a particle
+                // over several cells)
+                if (c != 3 && c != 4 && c != 17 && c != 30)
                 {
                     worst = std::max
                     (
