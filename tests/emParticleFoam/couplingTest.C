@@ -557,10 +557,16 @@ void runSkipAndFull
     std::vector<std::vector<double>>& b
 )
 {
-    testCase ta(name + "Skip", confirmingSolveFiles(rhoFluid, particles, "yes"));
+    testCase ta
+    (
+        name + "Skip", confirmingSolveFiles(rhoFluid, particles, "yes")
+    );
     ASSERT_EQ(runInCase(ta.dir(), "emParticleFoam"), 0)
         << fileText(ta.dir()/"log.test");
-    testCase tb(name + "Full", confirmingSolveFiles(rhoFluid, particles, "no"));
+    testCase tb
+    (
+        name + "Full", confirmingSolveFiles(rhoFluid, particles, "no")
+    );
     ASSERT_EQ(runInCase(tb.dir(), "emParticleFoam"), 0)
         << fileText(tb.dir()/"log.test");
     a = timeSeries(ta.dir());

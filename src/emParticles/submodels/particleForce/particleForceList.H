@@ -11,8 +11,9 @@ Description
     when named, and evaluated only when it has a strength somewhere
     (setStrengths: a magnetization with gamma 0 for every particle, or in a
     uniform B, a Lorentz force without charge or with E and B zero
-    everywhere at every time is named at zero strength and skipped). linearize() sums them into the particle's linearized force
-    and, separately, the coupled ones (those that react on the fluid,
+    everywhere at every time is named at zero strength and skipped).
+    linearize() sums them into the particle's linearized force and,
+    separately, the coupled ones (those that react on the fluid,
     particleForce::coupled()) into the force whose negative the fluid
     receives (Eq. 6.6). The coupled forces are added first, so the coupled
     sum is the total's first part, taken without a second evaluation.
