@@ -82,9 +82,9 @@ double restartAgainstAcceptedStart
     {
         for (std::size_t c = 0; c < rowsA[r].size(); ++c)
         {
-            if (c == 4)
+            if (c == 4 || c == 27)
             {
-                continue;       // the restart count itself
+                continue;       // the restart count, the solves with them
             }
             const double scale = std::max(1e-30, std::abs(rowsA[r][c]));
             worst = std::max(worst, std::abs(rowsA[r][c] - rowsB[r][c])/scale);
@@ -503,3 +503,213 @@ TEST(coupling, unreachableToleranceStopsAtDtFloor)
 
 
 // ************************************************************************* //
+
+
+namespace
+{
+
+//- Columns of timeSeries.dat (0-based): K, w, fluid solves, skipped,
+//  why iterated (1: the bound was above TOL), the bound of w
+const int colK = 2, colW = 3, colSolves = 27, colSkipped = 28, colWhy = 29,
+    colBound = 30;
+
+//- The periodic box with the given particles and fluid density, to 0.3 s
+//  at dt 0.02, TOL 1e-3; skip: the staggered dictionary's
+//  skipConfirmingSolve
+caseFiles confirmingSolveFiles
+(
+    const std::string& rhoFluid,
+    const std::string& particles,
+    const std::string& skip
+)
+{
+    return
+    {
+        {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+        {"system/controlDict", controlDictFile("0.3", "0.02")},
+        {"system/fvSolution", fvSolutionFile
+        (
+            "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02;"
+            " skipConfirmingSolve " + skip + "; }\n"
+        )},
+        {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+            "(0 0 0)")},
+        {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho " + rhoFluid + ";"}},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic; coupling twoWay;\n"
+            "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+            "forces { drag { law Chow; } }\n"
+            "initialParticles { density 5000; charge 0; gamma 0;"
+            " species 1;\n" + particles + "patchInteraction {}\n"}}
+    };
+}
+
+//- Run the box with the confirming solve skipped where the bound allows
+//  and with the full iteration; their time series (a: skip, b: full)
+void runSkipAndFull
+(
+    const std::string& name,
+    const std::string& rhoFluid,
+    const std::string& particles,
+    std::vector<std::vector<double>>& a,
+    std::vector<std::vector<double>>& b
+)
+{
+    testCase ta
+    (
+        name + "Skip", confirmingSolveFiles(rhoFluid, particles, "yes")
+    );
+    ASSERT_EQ(runInCase(ta.dir(), "emParticleFoam"), 0)
+        << fileText(ta.dir()/"log.test");
+    testCase tb
+    (
+        name + "Full", confirmingSolveFiles(rhoFluid, particles, "no")
+    );
+    ASSERT_EQ(runInCase(tb.dir(), "emParticleFoam"), 0)
+        << fileText(tb.dir()/"log.test");
+    a = timeSeries(ta.dir());
+    b = timeSeries(tb.dir());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 10u);
+}
+
+//- The largest difference of the particle and fluid momentum (columns
+//  18-23) between two runs, relative to the largest momentum of either
+double momentumDifference
+(
+    const std::vector<std::vector<double>>& a,
+    const std::vector<std::vector<double>>& b
+)
+{
+    double worst = 0, scale = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        for (int c = fluidMomentum; c < particleMomentum + 3; ++c)
+        {
+            worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+            scale = std::max(scale, std::abs(a[r][c]));
+        }
+    }
+    return worst/std::max(scale, 1e-300);
+}
+
+//- The bound of w against what the solves found (a: skipping, b: the
+//  full iteration): every iterate solved after a bound was computed has
+//  its w_K below it, and at the first step that skipped (the runs
+//  identical until then) the full iteration's w_(K+1) is below the bound
+//  of the iterate skipped. Returns the number of comparisons
+int expectBoundHolds
+(
+    const std::vector<std::vector<double>>& a,
+    const std::vector<std::vector<double>>& b
+)
+{
+    int checked = 0;
+    bool skippedBefore = false;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        const auto& row = a[r];
+        if (row[colWhy] == 1 && !row[colSkipped])
+        {
+            EXPECT_LE(row[colW], row[colBound]) << "t = " << row[0];
+            ++checked;
+        }
+        if (row[colSkipped] && !skippedBefore)
+        {
+            skippedBefore = true;
+            EXPECT_EQ(b[r][colK], row[colK] + 1) << "t = " << row[0];
+            EXPECT_LE(b[r][colW], row[colBound]) << "t = " << row[0];
+            std::cout << "    first skip at t = " << row[0] << ": bound "
+                << row[colBound] << ", the full iteration's w_K+1 "
+                << b[r][colW] << "\n";
+            ++checked;
+        }
+    }
+    return checked;
+}
+
+} // End anonymous namespace
+
+
+// A strongly coupled scene (doc/numerics.md Sec. 13): the three particles
+// of twoWayConservesMomentumInPeriodicBox (327 kg, 2.6 kg and 0.57 kg) in a
+// fluid of density 1 (2 kg in the box), so that the second fluid solve of
+// a step changes the fluid by more than TOL. With the confirming solve
+// skipped where the bound allows, the scene still iterates (K >= 2 at
+// every step after the first, the bound of w_2 above TOL), every iterate
+// solved after a bound has its w_K below it, and the full iteration's w
+// of the first iterate skipped is below its bound (expectBoundHolds).
+// The momenta agree with the full iteration's within s TOL N_p of the
+// largest, s the steps accepted without their confirming solve: each
+// such step moves sum_p |v_p| and sum_f |U_f| by at most TOL of
+// themselves (Sec. 13), which moves a momentum by at most TOL N_p of the
+// largest (N_p = 3 particles; the fluid's one velocity per cell, its sum
+// by TOL of itself), the drag damping what follows.
+TEST(coupling, skipConfirmingSolveBoundHolds)
+{
+    std::vector<std::vector<double>> a, b;
+    runSkipAndFull("strongCoupling", "1", threeParticles, a, b);
+    int skipped = 0;
+    for (std::size_t r = 1; r < a.size(); ++r)
+    {
+        EXPECT_GE(a[r][colK], 2) << "t = " << a[r][0];
+        EXPECT_EQ(a[r][colWhy], 1) << "t = " << a[r][0];
+        EXPECT_EQ(b[r][colWhy], 2) << "t = " << b[r][0];
+        skipped += a[r][colSkipped];
+    }
+    EXPECT_GE(expectBoundHolds(a, b), 4);
+    const double d = momentumDifference(a, b);
+    EXPECT_LE(d, skipped*1e-3*3);
+    std::cout << "    " << a.size() << " steps, " << skipped << " without"
+        << " their confirming solve, momentum difference " << d
+        << " of the largest\n";
+}
+
+
+// A weakly coupled scene (the rve's regime): ten small particles (R = 0.01
+// m, 0.02 kg each) started at 0.3 m/s in fluid of density 1000 (2000 kg).
+// After the first steps, in which the fluid starts from rest (its change
+// relative to itself is large), the particles' own change makes w_1 >
+// TOL while the fluid hardly moves: the bound of w_2 is below TOL and a
+// step takes one fluid solve, against two of the full iteration. The
+// bound holds (expectBoundHolds) and the momenta agree as in
+// skipConfirmingSolveBoundHolds (N_p = 10).
+TEST(coupling, skipConfirmingSolveInWeakCoupling)
+{
+    std::string particles = " particles (\n";
+    for (int i = 0; i < 10; ++i)
+    {
+        std::ostringstream p;
+        p   << "  { position (" << 0.1 + 0.18*i << ' ' << 0.15 + 0.07*i
+            << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
+            << " -0.1); radius 0.01; }\n";
+        particles += p.str();
+    }
+    particles += " ); }\n";
+    std::vector<std::vector<double>> a, b;
+    runSkipAndFull("weakCoupling", "1000", particles, a, b);
+    double solvesA = 0, solvesB = 0;
+    int skipped = 0;
+    const std::size_t half = a.size()/2;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        skipped += a[r][colSkipped];
+        if (r >= half)
+        {
+            solvesA += a[r][colSolves];
+            solvesB += b[r][colSolves];
+        }
+    }
+    const double n = a.size() - half;
+    EXPECT_LE(solvesA/n, 1.1);
+    EXPECT_GE(solvesB/n, 1.9);
+    EXPECT_GE(expectBoundHolds(a, b), 2);
+    const double d = momentumDifference(a, b);
+    EXPECT_LE(d, skipped*1e-3*10);
+    std::cout << "    second half: fluid solves per step " << solvesA/n
+        << " (full " << solvesB/n << "), " << skipped << " steps without"
+        << " their confirming solve, momentum difference " << d
+        << " of the largest\n";
+}
