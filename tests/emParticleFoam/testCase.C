@@ -86,11 +86,12 @@ int emptest::runParallel(const Foam::fileName& dir, const int nProcs)
 std::map<std::pair<long, int>, std::vector<double>> emptest::trajectories
 (
     const Foam::fileName& dir,
-    const double dt
+    const double dt,
+    const std::string& start
 )
 {
     std::map<std::pair<long, int>, std::vector<double>> rows;
-    std::ifstream is(dir/"postProcessing/emCloud/0/trajectories.dat");
+    std::ifstream is(dir/"postProcessing/emCloud"/start/"trajectories.dat");
     std::string line;
     while (std::getline(is, line))
     {

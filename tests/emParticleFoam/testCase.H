@@ -55,11 +55,13 @@ std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir);
 
 //- The rows t id x y z Ux Uy Uz of the cloud's trajectories function
 //  object (postProcessing/emCloud/0/trajectories.dat) as (x y z Ux Uy Uz),
-//  keyed by (step, id), the step being t/dt rounded
+//  keyed by (step, id), the step being t/dt rounded; start: the time the
+//  run started from (postProcessing/emCloud/<start>/)
 std::map<std::pair<long, int>, std::vector<double>> trajectories
 (
     const Foam::fileName& dir,
-    const double dt
+    const double dt,
+    const std::string& start = "0"
 );
 
 //- The whole text of a file (empty if it cannot be read)

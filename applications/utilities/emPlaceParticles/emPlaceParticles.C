@@ -78,7 +78,9 @@ Usage
     }
     minGap          0;              // optional, >= 0 [m]: least gap
     region          box (0 0 0) (2 1 1);  // optional, default: mesh bounds
-    velocity        (0 0 0);        // optional, U of every particle [m/s]
+    velocity        (0 0 0);        // optional, U of every particle [m/s],
+                                    // or 'fluid': the start time's fluid
+                                    // velocity U in each particle's cell
     periodic        (true false false);   // optional, per direction; a
                                     // periodic direction's region spans
                                     // the mesh (one period)
@@ -115,7 +117,8 @@ Usage
 
 #include "argList.H"
 #include "Time.H"
-#include "polyMesh.H"
+#include "fvMesh.H"
+#include "volFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "Switch.H"
@@ -363,6 +366,7 @@ struct placementInput
     boundBox region;
     std::array<bool, 3> periodic;
     vector U;
+    bool fluidU;
     bool cloud;
     word cloudName;
 
@@ -373,7 +377,8 @@ struct placementInput
         controls(readLabelAtLeast(dict, "seed", 0)),
         region(readRegion(dict, mesh.bounds())),
         periodic(readPeriodic(dict, region, mesh.bounds())),
-        U(dict.getOrDefault<vector>("velocity", Zero)),
+        U(Zero),
+        fluidU(readFluidVelocity(dict, U)),
         cloud(readOutput(dict)),
         cloudName(dict.getOrDefault<word>("cloudName", "emCloud"))
     {
@@ -404,6 +409,30 @@ struct placementInput
                 << dict.name() << " do not fit: " << e.what()
                 << exit(FatalIOError);
         }
+    }
+
+    //- velocity: a vector (into U), or 'fluid' (returns true)
+    static bool readFluidVelocity(const dictionary& dict, vector& U)
+    {
+        const entry* e = dict.findEntry("velocity", keyType::LITERAL);
+        if (!e)
+        {
+            return false;
+        }
+        if (e->stream()[0].isWord())
+        {
+            const word v(dict.get<word>("velocity"));
+            if (v != "fluid")
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'velocity' in " << dict.name() << " is '" << v
+                    << "', valid are fluid and a vector [m/s]"
+                    << exit(FatalIOError);
+            }
+            return true;
+        }
+        U = dict.get<vector>("velocity");
+        return false;
     }
 
     static bool readOutput(const dictionary& dict)
@@ -437,7 +466,8 @@ void writePositions
 (
     const fileName& path,
     const placementInput& in,
-    const emp::Packing& p
+    const emp::Packing& p,
+    const List<vector>& U
 )
 {
     const bool withRadius = !in.radius.monodisperse();
@@ -458,7 +488,7 @@ void writePositions
     os  << nl << "particles" << nl << "(" << nl;
     for (std::size_t i = 0; i < p.x.size(); ++i)
     {
-        os  << "    { position " << toFoam(p.x[i]) << "; U " << in.U << ";";
+        os  << "    { position " << toFoam(p.x[i]) << "; U " << U[i] << ";";
         if (withRadius)
         {
             os  << " radius " << p.R[i] << ";";
@@ -557,6 +587,7 @@ void writeCloud
     const cloudDefaults& defaults,
     const emp::Packing& p,
     const labelList& cellOf,
+    const List<vector>& U,
     const label firstId
 )
 {
@@ -586,7 +617,7 @@ void writeCloud
         (
             new emParticle
             (
-                mesh, toFoam(p.x[i]), cellOf[i], in.U,
+                mesh, toFoam(p.x[i]), cellOf[i], U[i],
                 props.R, props.rho, props.Q, props.gamma, props.c,
                 firstId + label(i)
             )
@@ -689,7 +720,17 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
     #include "createTime.H"
-    #include "createPolyMesh.H"
+    // An fvMesh: 'velocity fluid' reads the start time's U
+    fvMesh mesh
+    (
+        IOobject
+        (
+            fvMesh::defaultRegion,
+            runTime.timeName(),
+            runTime,
+            IOobject::MUST_READ
+        )
+    );
 
     const IOdictionary dict
     (
@@ -803,15 +844,34 @@ int main(int argc, char *argv[])
     }
     const label nPlaced = sum(counts);
 
+    // Each particle's velocity: the given one, or the fluid's in its cell
+    List<vector> velocities(packing.x.size(), in.U);
+    if (in.fluidU)
+    {
+        const volVectorField U
+        (
+            IOobject
+            (
+                "U", runTime.timeName(), mesh,
+                IOobject::MUST_READ, IOobject::NO_WRITE, false
+            ),
+            mesh
+        );
+        forAll(velocities, i)
+        {
+            velocities[i] = U[cellOf[i]];
+        }
+    }
+
     fileName path(runTime.constantPath()/"emCloudPositions");
     if (in.cloud)
     {
-        writeCloud(mesh, in, *defaults, packing, cellOf, firstId);
+        writeCloud(mesh, in, *defaults, packing, cellOf, velocities, firstId);
         path = runTime.timePath()/cloud::prefix/in.cloudName;
     }
     else
     {
-        writePositions(path, in, packing);
+        writePositions(path, in, packing, velocities);
     }
 
     Info<< "Placed " << nPlaced << " particles in "

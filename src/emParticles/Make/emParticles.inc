@@ -9,12 +9,14 @@ EMP_INC = \
     -I$(EMP_SRC)/lnInclude \
     -I$(LIB_SRC)/finiteVolume/lnInclude \
     -I$(LIB_SRC)/meshTools/lnInclude \
-    -I$(LIB_SRC)/lagrangian/basic/lnInclude
+    -I$(LIB_SRC)/lagrangian/basic/lnInclude \
+    -I$(LIB_SRC)/lagrangian/distributionModels/distributionModel
 
 EMP_FOAM_LIBS = \
     -lfiniteVolume \
     -lmeshTools \
-    -llagrangian
+    -llagrangian \
+    -ldistributionModels
 
 EMP_LIBS = \
     -L$(FOAM_USER_LIBBIN) \

@@ -28,7 +28,8 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     ({
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
-        "patchInteraction", "writeForces", "fluidVelocity", "tracking"
+        "patchInteraction", "writeForces", "fluidVelocity", "tracking",
+        "injectors"
     });
     valid.append
     (
@@ -104,6 +105,7 @@ void Foam::emParticleCloud::describe() const
     motion_->describe(Info);
     Info<< ", " << exchange_.couplingName() << " coupling" << nl;
     motion_->describeEffects(Info);
+    injectors_->describe(Info);
     if (fastCells_.valid())
     {
         Info<< "    tracking lazy: "
@@ -167,6 +169,7 @@ Foam::emParticleCloud::emParticleCloud
     exchange_(fluid, properties_),
     motion_(),
     functions_(),
+    injectors_(),
     fastCells_(),
     moveSpace_(),
     nLazyMoves_(0),
@@ -216,6 +219,10 @@ Foam::emParticleCloud::emParticleCloud
         // so); a restart keeps the written order, the continuous run's
         sortByCell(*this);
     }
+    injectors_.reset
+    (
+        new particleInjectorList(*this, fluid_.U(), properties_)
+    );
     motion_ = particleMotion::New
     (
         properties_,
@@ -247,6 +254,9 @@ void Foam::emParticleCloud::beginStep()
     // left (only a removal changes it until here: deposits at surfaces);
     // else a pass of its own. The count is exact either way, so that a
     // restarted run sorts at the same steps
+    // New particles first: they start the step with the others
+    injectors_->inject(*this);
+
     const bool counted = movedSize_ >= 0 && movedSize_ == size();
     movedSize_ = -1;
     if (debug && counted)
@@ -327,6 +337,7 @@ bool Foam::emParticleCloud::writeObject
     }
     const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
     motion_->writeFields(*this);
+    injectors_->write(*this);
     writeCloudState(*this);
     return ok;
 }
@@ -339,6 +350,11 @@ void Foam::emParticleCloud::info() const
         << " escaped, " << patchInteraction_.nDeposited() << " deposited, "
         << returnReduce(patchInteraction_.nReinserted(), sumOp<label>())
         << " re-inserted";
+    if (injectors_->size())
+    {
+        Info<< ", " << injectors_->nIntroduced() << " introduced, "
+            << injectors_->nRefused() << " refused";
+    }
     motion_->info(Info);
     if (debug)
     {

@@ -29,7 +29,8 @@ Description
       - patch interactions (particlePatchInteraction.H) and re-insertion
         across processors (parallelReinsertion.H);
       - where the particles come from (particleInjection.H,
-        initialOverlaps.H);
+        initialOverlaps.H) and the injectors feeding it during the run
+        (particleInjectorList.H), run at the start of every step;
       - function objects: trajectories, the parity report
         (cloudFunctionObject.H).
 
@@ -49,6 +50,7 @@ Usage
     electricField   { type uniform; value constant (0 0 1); }
     magneticField   { type uniform; value constant (0 0 1000); }
     initialParticles { ... }        // particleInjection.H
+    injectors       { inlet { type patch; ... } }  // particleInjectorList.H
     patchInteraction { walls { type rebound; e 1; } }
     trajectories    { interval 100; }   // trajectoriesFunctionObject.H
     writeForces     no;             // yes: forceBreakdown.H (dynamic)
@@ -90,6 +92,7 @@ SourceFiles
 #include "cloudStatistics.H"
 #include "convexCells.H"
 #include "moveParticles.H"
+#include "particleInjectorList.H"
 
 namespace Foam
 {
@@ -131,6 +134,9 @@ private:
         autoPtr<particleMotion> motion_;
 
         autoPtr<cloudFunctionObjectList> functions_;
+
+        //- The injectors and the count of particles introduced
+        autoPtr<particleInjectorList> injectors_;
 
         //- tracking lazy: the cells where a move may skip tracking
         autoPtr<convexCells> fastCells_;
@@ -223,6 +229,19 @@ public:
                 return motion_->force(name);
             }
 
+            //- Particles introduced into the cloud so far on all
+            //  processors: the initial ones and those injected (written
+            //  with every time: particleInjectorList.H)
+            label nIntroduced() const
+            {
+                return injectors_->nIntroduced();
+            }
+
+            const particleInjectorList& injectors() const
+            {
+                return *injectors_;
+            }
+
             //- Number of particles on all processors
             label nTotal() const
             {
@@ -266,7 +285,8 @@ public:
         // beginStep(), solveParticles(), endStep(); the staggered
         // iteration calls solveParticles() once per fluid iterate.
 
-            //- Store the state at t and the forces at t
+            //- Inject the step's particles (collective), store the state
+            //  at t and the forces at t
             void beginStep();
 
             //- Particle sub-solve with the fluid frozen at its current
