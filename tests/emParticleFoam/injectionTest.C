@@ -295,7 +295,9 @@ TEST(injection, newParticlesNeverOverlap)
         << '\n';
     EXPECT_GT(refused, 0);
     EXPECT_GE(injected, 5);
-    EXPECT_NEAR(injected + refused + c.get<Foam::scalar>("carry"), 100, 1e-9);
+    // 1000/s over 0.1 s: every one of the 100 drawn is injected or refused
+    EXPECT_EQ(injected + refused, 100);
+    EXPECT_NEAR(c.get<Foam::scalar>("carry"), 0, 1e-9);
     const std::string log = fileText(tc.dir()/"log.test");
     EXPECT_NE
     (
