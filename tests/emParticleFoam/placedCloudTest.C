@@ -20,6 +20,8 @@ Description
 #include <gtest/gtest.h>
 #include "testCase.H"
 #include <sys/wait.h>
+#include <cmath>
+#include <cstdio>
 #include <vector>
 #include <algorithm>
 #include <sstream>
@@ -362,3 +364,67 @@ TEST(placedCloud, badEntriesWriteNothing)
 
 
 // ************************************************************************* //
+
+
+// velocity fluid: each particle starts with the fluid velocity of its cell.
+// In the shear flow U = (0.2 + 0.4 y + 0.1 z, 0, 0) on the 0.2 m cells,
+// each particle's U is the value at its cell's centre, and the particles
+// do not all start alike
+TEST(placedCloud, fluidVelocityStartsEachParticleInItsCell)
+{
+    auto f = files("includeFile");
+    f["system/emPlaceParticlesDict"] = {"dictionary",
+        "nParticles 40; seed 7; radius { type constant; value 0.03; }\n"
+        "velocity fluid; output includeFile;\n"};
+    testCase tc("placedFluidVelocity", f);
+    writeLinearField
+    (
+        tc.dir(), "U", "0", Foam::dimVelocity,
+        Foam::vector(0.2, 0, 0), Foam::vector::zero,
+        Foam::tensor(0, 0.4, 0.1, 0, 0, 0, 0, 0, 0)
+    );
+    ASSERT_EQ(runInCase(tc.dir(), "emPlaceParticles"), 0)
+        << fileText(tc.dir()/"log.test");
+
+    std::istringstream is(fileText(tc.dir()/"constant/emCloudPositions"));
+    std::string line;
+    int n = 0;
+    double lo = 1e300, hi = -1e300;
+    while (std::getline(is, line))
+    {
+        double x, y, z, u, v, w;
+        if
+        (
+            std::sscanf
+            (
+                line.c_str(), " { position (%lf %lf %lf); U (%lf %lf %lf);",
+                &x, &y, &z, &u, &v, &w
+            ) != 6
+        )
+        {
+            continue;
+        }
+        const double yc = 0.1 + 0.2*std::floor(y/0.2);
+        const double zc = 0.1 + 0.2*std::floor(z/0.2);
+        EXPECT_NEAR(u, 0.2 + 0.4*yc + 0.1*zc, 1e-12) << line;
+        EXPECT_EQ(v, 0);
+        EXPECT_EQ(w, 0);
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+        ++n;
+    }
+    EXPECT_EQ(n, 40);
+    EXPECT_GT(hi - lo, 0.1);
+
+    // Anything else than a vector or fluid is refused
+    f["system/emPlaceParticlesDict"] = {"dictionary",
+        "nParticles 40; seed 7; radius { type constant; value 0.03; }\n"
+        "velocity wind; output includeFile;\n"};
+    testCase bad("placedBadVelocity", f);
+    EXPECT_NE(runInCase(bad.dir(), "emPlaceParticles"), 0);
+    EXPECT_NE
+    (
+        fileText(bad.dir()/"log.test").find("Entry 'velocity'"),
+        std::string::npos
+    ) << fileText(bad.dir()/"log.test");
+}
