@@ -14,6 +14,7 @@ EMP_INC = \
 
 EMP_FOAM_LIBS = \
     -lfiniteVolume \
+    -lfvOptions \
     -lmeshTools \
     -llagrangian \
     -ldistributionModels
