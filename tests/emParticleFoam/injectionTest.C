@@ -50,7 +50,9 @@ std::map<std::string, std::pair<std::string, std::string>> ductFiles
 (
     const std::string& injectors,
     const std::string& endTime,
-    const std::string& writeInterval
+    const std::string& writeInterval,
+    const std::string& walls = "rebound; e 1",
+    const std::string& extra = ""
 )
 {
     return
@@ -81,9 +83,9 @@ std::map<std::string, std::pair<std::string, std::string>> ductFiles
             "motion tracer;\n"
             "initialParticles { radius 0.02; density 1000; charge 0;"
             " gamma 0; species 1; particles (); }\n"
-            "patchInteraction { walls { type rebound; e 1; }"
+            "patchInteraction { walls { type " + walls + "; }"
             " inlet { type escape; } outlet { type escape; } }\n"
-            "trajectories { interval 1; }\n"
+            "trajectories { interval 1; }\n" + extra + "\n"
             "injectors\n{\n" + injectors + "\n}\n"}}
     };
 }
@@ -308,7 +310,9 @@ TEST(injection, newParticlesNeverOverlap)
 
 // Serial and continuous (A), 2 ranks (y split: the inlet on both) and
 // restarted at 0.1 (B), serial restarted at 0.1 (C): the same particles,
-// the same trajectories to 1e-12, the same injection state at the end.
+// the same trajectories to 1e-12, the same injection state at the end, and
+// at every step the balance introduced = in flight + deposited + escaped
+// with the serial run's counts (the deposition function object).
 TEST(injection, parallelAndRestartedRunsInjectTheSerialParticles)
 {
     const auto files = ductFiles
@@ -324,20 +328,21 @@ TEST(injection, parallelAndRestartedRunsInjectTheSerialParticles)
             "pulse", "numberRate table ((0 0) (0.05 0) (0.0501 800)"
             " (0.15 800) (0.1501 0) (1 0))", fixedSize("0.05")
         ),
-        "0.2", "10"
+        "0.2", "10", "stick", "deposition { interval 1; landings no; }"
     );
     testCase a("injectionSerial", files);
     testCase b("injectionParallelRestart", files);
     testCase c("injectionSerialRestart", files);
 
-    // A shear flow: the fluid velocity each particle starts with depends
-    // on where it is drawn
+    // A shear flow, across the duct too: the fluid velocity each particle
+    // starts with depends on where it is drawn; particles deposit on the
+    // bottom wall (stick) and, from 0.17 s on, escape through the outlet
     for (const testCase* tc : {&a, &b, &c})
     {
         writeLinearField
         (
             tc->dir(), "U", "0", Foam::dimVelocity,
-            Foam::vector(0.2, 0, 0), Foam::vector::zero,
+            Foam::vector(12, -2, 0), Foam::vector::zero,
             Foam::tensor(0, 0.4, 0.1, 0, 0, 0, 0, 0, 0)
         );
     }
@@ -401,6 +406,59 @@ TEST(injection, parallelAndRestartedRunsInjectTheSerialParticles)
         std::cout << "    " << tc->dir().name() << ": " << rows.size()
             << " particle-steps, largest difference " << worst << '\n';
         EXPECT_LT(worst, 1e-12);
+    }
+
+    // The balance: introduced = in flight + deposited + escaped at every
+    // step of each run (deposition.csv's 'lost' is 0), parallel and
+    // restarted alike, and the same counts as the serial run's
+    const auto balance = [](const Foam::fileName& file)
+    {
+        std::vector<std::vector<double>> rows;
+        std::istringstream is(fileText(file));
+        std::string line;
+        std::getline(is, line);
+        while (std::getline(is, line))
+        {
+            std::replace(line.begin(), line.end(), ',', ' ');
+            std::istringstream ls(line);
+            std::vector<double> r;
+            double v;
+            while (ls >> v)
+            {
+                r.push_back(v);
+            }
+            rows.push_back(r);
+        }
+        return rows;
+    };
+    const Foam::fileName csv("postProcessing/emCloud/0/deposition.csv");
+    const auto ra = balance(a.dir()/csv);
+    ASSERT_GT(ra.size(), 15u);
+    EXPECT_GT(ra.back()[3], 5) << "deposited";
+    EXPECT_GT(ra.back()[4], 5) << "escaped";
+    for (const testCase* tc : {&a, &b, &c})
+    {
+        auto rows = balance(tc->dir()/csv);
+        if (tc != &a)
+        {
+            const auto later = balance
+            (
+                tc->dir()/"postProcessing/emCloud/0.1/deposition.csv"
+            );
+            ASSERT_FALSE(later.empty()) << tc->dir();
+            rows.insert(rows.end(), later.begin() + 1, later.end());
+        }
+        ASSERT_EQ(rows.size(), ra.size()) << tc->dir();
+        for (std::size_t r = 0; r < rows.size(); ++r)
+        {
+            EXPECT_EQ(rows[r][5], 0) << tc->dir() << " row " << r;
+            EXPECT_EQ(rows[r][1], rows[r][2] + rows[r][3] + rows[r][4]);
+            for (const int k : {1, 2, 3, 4})
+            {
+                EXPECT_EQ(rows[r][k], ra[r][k])
+                    << tc->dir() << " row " << r << " column " << k;
+            }
+        }
     }
 
     const Foam::dictionary sa(injectionState(a.dir()/"0.2"));

@@ -234,7 +234,7 @@ Foam::emParticleCloud::emParticleCloud
         (
             {
                 *this, fluid_, fields_, *motion_, properties_,
-                patchInteraction_
+                patchInteraction_, *injectors_
             }
         )
     );
@@ -257,9 +257,6 @@ void Foam::emParticleCloud::beginStep()
     // left (only a removal changes it until here: deposits at surfaces);
     // else a pass of its own. The count is exact either way, so that a
     // restarted run sorts at the same steps
-    // New particles first: they start the step with the others
-    injectors_->inject(*this);
-
     const bool counted = movedSize_ >= 0 && movedSize_ == size();
     movedSize_ = -1;
     if (debug && counted)
@@ -312,6 +309,11 @@ void Foam::emParticleCloud::endStep()
     nLazyMoves_ += td.lazyMoves;
     nCellTests_ += td.cellTests;
     patchInteraction_.depositAtSurface(*this);
+
+    // The particles due by the end of this accepted step: never those of
+    // a rejected attempt (beginStep runs again on a restart of the step);
+    // they take the next step with the others
+    injectors_->inject(*this);
     functions_->postMove();
 }
 

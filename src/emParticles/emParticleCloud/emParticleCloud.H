@@ -30,7 +30,7 @@ Description
         across processors (parallelReinsertion.H);
       - where the particles come from (particleInjection.H,
         initialOverlaps.H) and the injectors feeding it during the run
-        (particleInjectorList.H), run at the start of every step;
+        (particleInjectorList.H), run at the end of every accepted step;
       - function objects: trajectories, the parity report
         (cloudFunctionObject.H).
 
@@ -285,15 +285,15 @@ public:
         // beginStep(), solveParticles(), endStep(); the staggered
         // iteration calls solveParticles() once per fluid iterate.
 
-            //- Inject the step's particles (collective), store the state
-            //  at t and the forces at t
+            //- Store the state at t and the forces at t
             void beginStep();
 
             //- Particle sub-solve with the fluid frozen at its current
             //  iterate; with twoWay coupling sets the fluid's reverse force
             iterationChange solveParticles();
 
-            //- Accept the current iterate: track the particles
+            //- Accept the current iterate: track the particles, then add
+            //  the particles the injectors have due by t + dt (collective)
             void endStep();
 
             //- Advance every particle over the current time step

@@ -33,6 +33,7 @@ SourceFiles
 #include "particleMotion.H"
 #include "runTimeSelectionTables.H"
 #include "PtrList.H"
+#include "particleInjectorList.H"
 
 namespace Foam
 {
@@ -52,6 +53,9 @@ public:
 
         //- The patch interactions (counts; landings are taken from it)
         particlePatchInteraction& patches;
+
+        //- The injectors and the count of particles introduced
+        const particleInjectorList& injectors;
     };
 
 

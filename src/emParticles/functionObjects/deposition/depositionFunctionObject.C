@@ -278,8 +278,7 @@ Foam::depositionFunctionObject::depositionFunctionObject
     writeLandings_(readYesNo(dict, "landings", true)),
     stickPatches_(),
     escapePatches_(),
-    regions_(),
-    nIntroduced_(0)
+    regions_()
 {
     checkKeys(dict, {"interval", "landings", "regions"});
     typedef particlePatchInteraction::interactionType interactionType;
@@ -346,12 +345,6 @@ void Foam::depositionFunctionObject::report()
 
 void Foam::depositionFunctionObject::atStart()
 {
-    // The initial cloud, and on a restart what deposited and escaped
-    // before it
-    nIntroduced_ =
-        returnReduce(cloud_.particles.size(), sumOp<label>())
-      + label(cloud_.patches.nDeposited() + 0.5)
-      + returnReduce(cloud_.patches.nEscaped(), sumOp<label>());
     if (Pstream::master())
     {
         openFiles();

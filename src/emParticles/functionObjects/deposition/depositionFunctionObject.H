@@ -29,9 +29,9 @@ Description
         at the time within the step its centre reached the face (at the
         step's end for 'at surface').
 
-    'introduced' counts the particles present at the start of the time
-    loop, with those deposited or escaped before a restart: the initial
-    cloud (introduced()).
+    'introduced' is the cloud's count of particles introduced so far, the
+    initial ones and those the injectors fed (particleInjectorList.H),
+    kept apart from the counts it is balanced against.
 
     A region is a part of a stick patch: the faces of a faceZone on it,
     or those whose centres lie in an axis-aligned box. A region's count is
@@ -95,9 +95,6 @@ class depositionFunctionObject
 
     List<region> regions_;
 
-    //- The particles introduced before the time loop started
-    label nIntroduced_;
-
     //- The files (master only), opened at the start
     autoPtr<OFstream> counts_;
     autoPtr<OFstream> landings_;
@@ -108,10 +105,11 @@ class depositionFunctionObject
         //- Read and check one region
         region readRegion(const word& name, const dictionary& dict) const;
 
-        //- The particles introduced up to now
+        //- The particles introduced up to now: initial and injected
+        //  (particleInjectorList.H, written with every time)
         label introduced() const
         {
-            return nIntroduced_;
+            return cloud_.injectors.nIntroduced();
         }
 
         //- Sum over this processor's faces of a field's patch values
