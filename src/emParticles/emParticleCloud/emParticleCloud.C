@@ -310,9 +310,10 @@ void Foam::emParticleCloud::endStep()
     nCellTests_ += td.cellTests;
     patchInteraction_.depositAtSurface(*this);
 
-    // The particles due by the end of this accepted step: never those of
-    // a rejected attempt (beginStep runs again on a restart of the step);
-    // they take the next step with the others
+    // The particles due by the end of this accepted step (not at its
+    // start: a rejected attempt, retried with a smaller dt, would have
+    // added particles due by a later time); they take the next step with
+    // the others
     injectors_->inject(*this);
     functions_->postMove();
 }

@@ -10,8 +10,9 @@ Description
     The cloud's injectors (particleInjector.H), each a named entry of the
     optional 'injectors' dictionary, run in the order of their names at the
     end of every accepted time step (after the move: a step the solver
-    rejects and retries with a smaller dt injects nothing twice), the new
-    particles taking the next step with the others; and the count of the particles introduced
+    rejects and retries with a smaller dt adds no particle due later than
+    the accepted step's end), the new particles taking the next step with
+    the others; and the count of the particles introduced
     into the cloud so far (the initial ones and those injected), with the
     next free particle id.
 
