@@ -464,8 +464,8 @@ const std::vector<malformedInput> malformedInputs
         {CP + ".integration", "'subSteps'"}),
 
     // forces and each force's dictionary
-    box("forceUnknown", cloud, "lorentz         {}", "gravity {}",
-        {CP + ".forces", "gravity", "lorentz", "drag"}),
+    box("forceUnknown", cloud, "lorentz         {}", "buoyancy {}",
+        {CP + ".forces", "buoyancy", "lorentz", "drag"}),
     box("forceNotDictionary", cloud, "lorentz         {}", "lorentz on;",
         {CP + ".forces", "'lorentz'", "not a dictionary"}),
     box("lorentzKey", cloud, "lorentz         {}", "lorentz { E 1; }",
