@@ -29,7 +29,8 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
     ({
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
-        "patchInteraction", "writeForces", "fluidVelocity", "tracking"
+        "patchInteraction", "writeForces", "fluidVelocity", "tracking",
+        "injectors"
     });
     valid.append
     (
@@ -109,6 +110,7 @@ void Foam::emParticleCloud::describe() const
     motion_->describe(Info);
     Info<< ", " << exchange_.couplingName() << " coupling" << nl;
     motion_->describeEffects(Info);
+    injectors_->describe(Info);
     if (fastCells_.valid())
     {
         Info<< "    tracking lazy: "
@@ -172,6 +174,7 @@ Foam::emParticleCloud::emParticleCloud
     exchange_(fluid, properties_),
     motion_(),
     functions_(),
+    injectors_(),
     fastCells_(),
     moveSpace_(),
     nLazyMoves_(0),
@@ -221,6 +224,10 @@ Foam::emParticleCloud::emParticleCloud
         // so); a restart keeps the written order, the continuous run's
         sortByCell(*this);
     }
+    injectors_.reset
+    (
+        new particleInjectorList(*this, fluid_.U(), properties_)
+    );
     motion_ = particleMotion::New
     (
         properties_,
@@ -232,7 +239,7 @@ Foam::emParticleCloud::emParticleCloud
         (
             {
                 *this, fluid_, fields_, *motion_, properties_,
-                patchInteraction_
+                patchInteraction_, *injectors_
             }
         )
     );
@@ -327,6 +334,12 @@ void Foam::emParticleCloud::endStep()
     nLazyMoves_ += td.lazyMoves;
     nCellTests_ += td.cellTests;
     patchInteraction_.depositAtSurface(*this);
+
+    // The particles due by the end of this accepted step (not at its
+    // start: a rejected attempt, retried with a smaller dt, would have
+    // added particles due by a later time); they take the next step with
+    // the others
+    injectors_->inject(*this);
     functions_->postMove();
 }
 
@@ -355,6 +368,7 @@ bool Foam::emParticleCloud::writeObject
     }
     const bool ok = Cloud<emParticle>::writeObject(fmt, ver, cmp, valid);
     motion_->writeFields(*this);
+    injectors_->write(*this);
     writeCloudState(*this);
     return ok;
 }
@@ -367,6 +381,11 @@ void Foam::emParticleCloud::info() const
         << " escaped, " << patchInteraction_.nDeposited() << " deposited, "
         << returnReduce(patchInteraction_.nReinserted(), sumOp<label>())
         << " re-inserted";
+    if (injectors_->size())
+    {
+        Info<< ", " << injectors_->nIntroduced() << " introduced, "
+            << injectors_->nRefused() << " refused";
+    }
     motion_->info(Info);
     if (debug)
     {
