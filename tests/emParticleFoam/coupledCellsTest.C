@@ -128,7 +128,7 @@ TEST(coupledCells, cellsAcrossCyclicPatchesEqualImageScan)
 // finds another cell there.
 TEST(coupledCells, aWalkIsSkippedOnlyWhereItFindsNothing)
 {
-    Foam::FatalError.throwExceptions();
+    const bool wasThrowing = Foam::FatalError.throwExceptions();
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0, 1);
     Foam::DynamicList<Foam::label> cells;
@@ -191,7 +191,8 @@ TEST(coupledCells, aWalkIsSkippedOnlyWhereItFindsNothing)
     );
     Foam::particleCellSearch::debug = 0;
     EXPECT_GT(several, 300);
-    Foam::FatalError.dontThrowExceptions();
+    // as the binary runs every other test (testMain.C)
+    Foam::FatalError.throwExceptions(wasThrowing);
 }
 
 
