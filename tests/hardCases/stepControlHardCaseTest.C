@@ -201,7 +201,8 @@ Foam::fileName gyrate
     const std::string& endTime,
     const std::string& deltaT,
     const std::string& B,
-    const std::string& integration
+    const std::string& integration,
+    const std::string& particles = "{ position (1 0.5 0.5); U (0.01 0 0); }"
 )
 {
     testCase tc
@@ -216,7 +217,7 @@ Foam::fileName gyrate
                 cloudProperties
                 (
                     "dynamic",
-                    "{ position (1 0.5 0.5); U (0.01 0 0); }",
+                    particles,
                     "walls { type rebound; e 1; }",
                     "radius 1e-3; density 5000; specificCharge 1; gamma 0;"
                     " species 1;"
@@ -312,6 +313,45 @@ TEST(stepControlHardCase, summaryAndOmegaHWarning)
       + s.at("wallTime.pairs") + s.at("wallTime.output")
       + s.at("wallTime.other");
     EXPECT_NEAR(parts, s.at("wallTime.total"), 1e-6 + 1e-6*parts);
+
+    // The processor time of the same span (one thread: at most its wall
+    // time, plus one 10 ms tick)
+    ASSERT_EQ(s.count("cpuTime"), 1u);
+    EXPECT_GE(s.at("cpuTime"), 0);
+    EXPECT_LE(s.at("cpuTime"), s.at("wallTime.total") + 0.011);
+}
+
+
+// The summary's processor time is the time loop's, not the process's: 20000
+// particles read from the dictionary (about 0.5 s of processor time before
+// the first step, measured) and two short steps
+TEST(stepControlHardCase, summaryCpuTimeLeavesOutTheStartUp)
+{
+    std::string particles;
+    for (int i = 0; i < 20000; ++i)
+    {
+        particles +=
+            "{ position (1 " + std::to_string(0.1 + 0.008*(i % 100))
+          + " " + std::to_string(0.1 + 0.004*(i/100)) + "); U (0 0 0); }\n";
+    }
+    const Foam::fileName dir =
+        gyrate
+        (
+            "cpuTime", "0.1", "0.05", "0",
+            "phi 0.5; tolerance 1e-12; maxIterations 20;", particles
+        );
+    const auto s = runSummary(dir);
+    ASSERT_EQ(s.count("cpuTime"), 1u);
+
+    // The process's own figure, the last line OpenFOAM prints
+    const std::regex executionTime("ExecutionTime = ([-+0-9.eE]+) s");
+    const std::string log = fileText(dir/"log.test");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, executionTime)) << log;
+    const double process = std::stod(m[1].str());
+    EXPECT_GE(process - s.at("cpuTime"), 0.1)
+        << "process " << process << " s, time loop " << s.at("cpuTime") << " s";
+    EXPECT_LE(s.at("cpuTime"), s.at("wallTime.total") + 0.011);
 }
 
 

@@ -457,6 +457,7 @@ Foam::coupledSolver::coupledSolver
     nextDeltaT_(runTime.deltaTValue()),
     writeOrigin_(runTime.startTime().value()),
     started_(wallClock::now()),
+    cpuStarted_(runTime.elapsedCpuTime()),
     fluidTime_(0),
     particleTime_(0),
     pairTime_(0),
@@ -746,7 +747,9 @@ void Foam::coupledSolver::writeSummary() const
         << "    firstStepParticles " << firstStepParticleTime_ << ';' << nl
         << "    output          " << outputTime_ << ';' << nl
         << "    other           " << other << ';' << nl
-        << '}' << nl;
+        << '}' << nl
+        << "cpuTime             " << runTime_.elapsedCpuTime() - cpuStarted_
+        << ';' << nl;
 }
 
 

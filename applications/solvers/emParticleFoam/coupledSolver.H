@@ -21,7 +21,10 @@ Description
     control. Without a 'staggered' dictionary a step is one fluid and one
     particle solve at the fixed deltaT.
 
-    Timing: every share of the log is wall time, summed by scopedTimer.
+    Timing: every share of the log is wall time, summed by scopedTimer;
+    the run summary adds the processor time (user + system, OpenFOAM's
+    cpuTime: 10 ms ticks) from the solver's construction to the end, the
+    time loop's cost that does not depend on the machine's load.
 
 SourceFiles
     coupledSolver.C
@@ -100,6 +103,9 @@ private:
     //  continuous run does
     scalar writeOrigin_;
     const wallClock::time_point started_;
+
+    //- The processor time at construction (Time's cpuTime)
+    const double cpuStarted_;
     double fluidTime_, particleTime_, pairTime_, outputTime_;
 
     //- The particle phase (pairs included) of the run's first step, which
