@@ -24,6 +24,9 @@ set format x "%g"
 set grid
 csv = "accuracyCost.csv"
 if (!exists("scenes")) scenes = "helix stokes rve"    # gnuplot -e "scenes='...'"
+# what the machine was doing (Allrun: machine.txt), for the title
+if (!exists("machine")) machine = system("head -1 machine.txt 2>/dev/null")
+if (machine eq "") machine = "machine not recorded"
 title(s) = (s eq "helix") ? "helix: Sec. 3.1 particle, quadratic drag" : \
            (s eq "stokes") ? "stokes: Stokes settling in B" : "rve: case 6 reduced, two-way coupled"
 ints = "phi05 phi1 exp"
@@ -33,7 +36,7 @@ pos(v) = (v > 0) ? v : NaN
 sel(s, k, col) = (strcol(1) eq s && strcol(2) eq k) ? pos(column(col)) : NaN
 
 set output "workPrecision.png"
-set multiplot layout 2,words(scenes) title "accuracyCost: error against wall time (median of the repeats, bars min-max; the machine was shared, see doc/performance-log.md)"
+set multiplot layout 2,words(scenes) title "accuracyCost: error against the time loop's wall time (median of the repeats, bars min-max), measured ".machine noenhanced
 do for [row = 1:2] {
     do for [i = 1:words(scenes)] {
         s = word(scenes, i)
@@ -66,7 +69,7 @@ unset multiplot
 set output "errorEstimate.png"
 set key
 set terminal pngcairo size 1300,600 font ",10"
-set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run"
+set multiplot layout 1,2 title "accuracyCost: the run's error estimate (step doubling summed over the steps) against the reference, every run (".machine.")" noenhanced
 set key bottom right font ",8"
 F = 3
 sints = "phi05 phi1 exp expDt"
