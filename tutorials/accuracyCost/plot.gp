@@ -30,7 +30,7 @@ if (machine eq "") machine = "machine not recorded"
 title(s) = (s eq "helix") ? "helix: Sec. 3.1 particle, quadratic drag" : \
            (s eq "stokes") ? "stokes: Stokes settling in B" : "rve: case 6 reduced, two-way coupled"
 ints = "phi05 phi1 exp"
-intName(m) = (m eq "phi05") ? "phi 0.5" : (m eq "phi1") ? "phi 1" : (m eq "exp") ? "exponential" : "exponential, dt_lim 0.0125 s"
+intName(m) = (m eq "phi05") ? "phi 0.5" : (m eq "phi1") ? "phi 1" : (m eq "exp") ? "exponential" : "exponential, the reference's fluid"
 knobs = "dt_lim TOL K_d mesh tolerance skin expDt"
 pos(v) = (v > 0) ? v : NaN
 sel(s, k, col) = (strcol(1) eq s && strcol(2) eq k) ? pos(column(col)) : NaN
