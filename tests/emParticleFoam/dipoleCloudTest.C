@@ -8,7 +8,8 @@ Description
     the whole cloud, stepped with evolve(): momentum of a cloud of induced
     dipoles in contact, energy without drag against the shifted dipole
     potential at the integrator's order, and two particles released
-    nearly side by side that end head to tail along the field.
+    nearly side by side that end head to tail along the field; two
+    particles of different contrasts against the closed form.
 
 \*---------------------------------------------------------------------------*/
 
@@ -254,6 +255,67 @@ TEST(dipoleCloud, cloudConservesMomentum)
     EXPECT_GT(scale, 1e-9);
     EXPECT_LT(Foam::mag(P), 1e-12*scale);
     EXPECT_LT(closest, 2*R);
+}
+
+
+// Two materials: particles head to tail along B = 0.03 T (z), centres
+// d = 2.5 R apart, particle 0 of its own contrast beta 0.2 ('beta' in its
+// entry), particle 1 of the law's 0.5 (the cloud-wide default). Their
+// moments m_i = 4 pi beta_i R^3 B/mu0 differ, and the force on 1 is the
+// shifted closed form -3 mu0 m0 m1/(2 pi d^4) (1 - (d/rc)^4) along z
+// (attraction, dipoleForce.H). Released at rest without drag or contact,
+// over one step of 1e-4 s each gains F dt/m, equal and opposite, to
+// 1e-3 (in the step they move 1e-7 of d: the force changes by 1e-4 of
+// itself). Both with the law's beta the force would be 2.5 times this,
+// both with 0.2 0.4 times. The particles keep the contrasts they were
+// given.
+TEST(dipoleCloud, pairOfTwoContrastsMatchesTheClosedForm)
+{
+    const double d = 2.5*R, beta0 = 0.2;
+    testCase tc
+    (
+        "dipoleTwoContrasts",
+        caseFiles
+        (
+            "1e-4", "1e-4",
+            dipoleCloud
+            (
+                "{ position (1 0.5 0.5); U (0 0 0); beta " + str(beta0)
+              + "; }\n{ position (1 0.5 " + str(0.5 + d) + "); U (0 0 0); }",
+                "model none;", "", 10
+            )
+        )
+    );
+    foamCase c(tc.dir());
+    Foam::emParticleCloud cloud(c.fluid);
+    while (c.runTime.loop())
+    {
+        c.fluid.solve();
+        cloud.evolve();
+    }
+    const double k = emp::magneticCoupling(1);
+    const Eigen::Vector3d B(0, 0, Bz);
+    const double m0 = emp::inducedMoment(beta0, R, B, k).z();
+    const double m1 = emp::inducedMoment(beta, R, B, k).z();
+    const double rc = cutoff*2*R;
+    const double F =
+        -3*k*m0*m1/(2*M_PI*std::pow(d, 4))*(1 - std::pow(d/rc, 4));
+    const double mass = rho*4.0/3.0*M_PI*R*R*R;
+    ASSERT_EQ(cloud.size(), 2);
+    double Uz[2] = {0, 0}, betas[2] = {0, 0};
+    for (const Foam::emParticle& p : cloud)
+    {
+        Uz[p.id()] = p.U().z();
+        betas[p.id()] = p.beta();
+    }
+    const double expected = F*1e-4/mass;
+    std::cout << "    two contrasts: U_z " << Uz[0] << ", " << Uz[1]
+        << " m/s, closed form -/+ " << expected << " m/s\n";
+    ASSERT_LT(expected, 0);
+    EXPECT_NEAR(Uz[1], expected, 1e-3*std::abs(expected));
+    EXPECT_NEAR(Uz[0], -expected, 1e-3*std::abs(expected));
+    EXPECT_EQ(betas[0], beta0);
+    EXPECT_EQ(betas[1], beta);
 }
 
 

@@ -213,6 +213,33 @@ TEST(inputErrors, dipoleContrastOutOfRange)
 }
 
 
+// A particle's own contrast ('beta' of initialParticles, a particle's
+// entry or the defaults) outside (-1/2, 1) is refused as the law's is,
+// naming the particle's dictionary; so is one of the time's cloud read
+// from disk (initialCloudTest: the field checks)
+TEST(inputErrors, particleContrastOutOfRange)
+{
+    for (const char* beta : {"1", "-0.5", "-0.7"})
+    {
+        const std::string msg = cloudError("particleBeta", cloudProperties
+            (
+                "dynamic",
+                "{ position (1 0.5 0.5); U (0 0 0); beta "
+              + std::string(beta) + "; }",
+                "walls { type rebound; e 1; }", defaults
+            )
+          + "integration { phi 0.5; tolerance 1e-12; maxIterations 20; }\n"
+            "forces {}\n" + uniformB
+          + "pairInteractions { contact { model springDashpot; kn 100;"
+            " e 1; }\n dipole { field magnetic; fluidRelativePermeability"
+            " 1; beta 0.5; cutoff 4; } }\n");
+        EXPECT_NE(msg.find("'beta'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("particles[0]"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("(-0.5, 1)"), std::string::npos) << msg;
+    }
+}
+
+
 // A cut-off inside the contact distance (cutoff < 1 in units of R_i + R_j)
 TEST(inputErrors, dipoleCutoffBelowContact)
 {

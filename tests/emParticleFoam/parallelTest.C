@@ -33,7 +33,10 @@ using namespace emptest;
 // positions and the pairs of its own ones (pairHalo.H, the halo's cut
 // the dipole cut-off 4 x 2R): the trajectories (every 10 steps, by id)
 // equal the serial run's to 1e-9, and the pairs across the boundary did
-// move (particle 0 moves by more than 5 mm).
+// move (particle 0 moves by more than 3 mm: 4.7 mm, its partner across
+// the boundary of its own contrast 0.3, the law's 0.6 for particle 0).
+// Particles 1 and 2 carry their own contrasts across the processor and
+// the cyclic boundaries: the halo sends each slot's contrast.
 TEST(parallel, dipolePairsAcrossProcessorsEqualSerial)
 {
     const auto files = withStillFluid
@@ -71,7 +74,7 @@ TEST(parallel, dipolePairsAcrossProcessorsEqualSerial)
     const auto first = a.find({0, 0});
     const auto last = a.find({30, 0});
     ASSERT_TRUE(first != a.end() && last != a.end());
-    EXPECT_GT(std::abs(last->second[0] - first->second[0]), 5e-3);
+    EXPECT_GT(std::abs(last->second[0] - first->second[0]), 3e-3);
 }
 
 

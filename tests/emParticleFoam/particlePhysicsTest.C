@@ -606,7 +606,7 @@ TEST(particlePhysics, volFieldMatchesAnalyticLinearField)
             {
                 const Foam::point x = C[celli] + d;
                 const Foam::emParticle p(c.mesh, x, celli, Foam::Zero, 1e-3,
-                    1000, 0, 0, 1, 0);
+                    1000, 0, 0, 1, 0, 0);
                 const Foam::vector exactF = exact.value(x, -1);
                 const Foam::vector expected =
                     scheme == "cell" ? exactF - (G & d) : exactF;

@@ -976,6 +976,79 @@ TEST(restart, serialAndParallelMixAcrossRestarts)
 }
 
 
+// The particles' own contrasts are state written with each time (the
+// lagrangian field beta): the dipole chain (particles 1 and 2 of beta 0.3
+// and 0.9, the others the law's 0.6) run in serial to 0.2, decomposePar
+// -latestTime, 2 ranks to 0.4, reconstructPar -latestTime, equals the
+// serial run to 0.4, every particle by id to 1e-9 of the largest position
+// or velocity (the round-off of the parallel sums), and the reconstructed
+// field beta holds each particle's contrast. A run that lost them (every
+// particle the law's 0.6) differs by more than 1e-6 (measured 3e-4).
+TEST(restart, dipoleContrastsThroughDecomposeAndReconstruct)
+{
+    const auto files = [](const std::string& endTime)
+    {
+        caseFiles f(withStillFluid
+        ({
+            {"system/controlDict", controlDict(endTime)},
+            {"constant/emCloudProperties",
+                {"dictionary", dipoleChainCloud(1000)}}
+        }));
+        f["system/decomposeParDict"] =
+        {
+            "dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"
+        };
+        return f;
+    };
+    testCase a("contrastsSerial", files("0.4"));
+    chainStep(a.dir(), "emParticleFoam");
+    testCase b("contrastsMixed", files("0.2"));
+    chainStep(b.dir(), "emParticleFoam");
+    setEndTime(b.dir(), "0.4");
+    chainStep
+    (
+        b.dir(),
+        "decomposePar -latestTime -force > log.decomposePar 2>&1 && "
+      + mpirunCommand(2, "emParticleFoam")
+      + " && reconstructPar -latestTime > log.reconstructPar 2>&1"
+    );
+    ASSERT_FALSE(HasFatalFailure());
+
+    const auto pa = particlesById(a.dir()/"0.4");
+    const auto pb = particlesById(b.dir()/"0.4");
+    ASSERT_EQ(pa.size(), 8u);
+    ASSERT_EQ(pb.size(), 8u);
+    double scale = 1e-300, worst = 0;
+    for (const auto& p : pa)
+    {
+        ASSERT_EQ(pb.count(p.first), 1u) << "id " << p.first;
+        for (std::size_t c = 0; c < p.second.size(); ++c)
+        {
+            scale = std::max(scale, std::abs(p.second[c]));
+            worst = std::max
+            (
+                worst, std::abs(p.second[c] - pb.at(p.first)[c])
+            );
+        }
+    }
+    std::cout << "    contrasts, serial vs decomposed and reconstructed at"
+        << " 0.4: largest difference " << worst/scale << '\n';
+    EXPECT_LT(worst/scale, 1e-9);
+
+    const Foam::fileName c(b.dir()/"0.4/lagrangian/emCloud");
+    const std::vector<double> id(numbers(c/"id")), beta(numbers(c/"beta"));
+    ASSERT_EQ(beta.size(), id.size());
+    ASSERT_EQ(id.size(), 9u);
+    for (std::size_t i = 1; i < id.size(); ++i)
+    {
+        const long n = std::lround(id[i]);
+        EXPECT_EQ(beta[i], n == 1 ? 0.3 : n == 2 ? 0.9 : 0.6) << "id " << n;
+    }
+}
+
+
 // With adaptive steps the steps that land on the write times depend on
 // where the write times are counted from: a restart counted them from its
 // own start time (0.18 + 0.02 is not 10 x 0.02 to the bit), so its next

@@ -426,8 +426,8 @@ std::string emptest::dipoleChainCloud(const int interval)
         (
             "dynamic",
             "{ position (0.97 0.5 0.5); U (0 0 0); }\n"
-            "{ position (1.03 0.5 0.52); U (0 0 0); }\n"
-            "{ position (0.03 0.3 0.5); U (0 0 0); }\n"
+            "{ position (1.03 0.5 0.52); U (0 0 0); beta 0.3; }\n"
+            "{ position (0.03 0.3 0.5); U (0 0 0); beta 0.9; }\n"
             "{ position (1.97 0.31 0.49); U (0 0 0); }\n"
             "{ position (0.92 0.7 0.4); U (0.02 0 0); }\n"
             "{ position (1.06 0.73 0.45); U (0 0 0); }\n"

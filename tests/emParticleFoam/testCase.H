@@ -214,7 +214,9 @@ std::string cloudProperties
 //- The emCloudProperties body of the dipole tests from disk (parallel,
 //  restart): eight induced dipoles (B along x1) in pairs across the
 //  processor boundary x1 = 1 of a 2-way split and across the cyclic pair,
-//  spring-dashpot contact, no drag, trajectories every 'interval' steps
+//  spring-dashpot contact, no drag, trajectories every 'interval' steps.
+//  Particles 1 and 2 have their own contrast (beta 0.3 and 0.9, each in
+//  a pair across a boundary), the others the law's 0.6
 std::string dipoleChainCloud(const int interval);
 
 } // End namespace emptest

@@ -13,15 +13,16 @@ Description
 
       - cloud: the cloud itself, as an OpenFOAM lagrangian cloud in the
         start time, <startTime>/lagrangian/<cloudName>/ (positions and
-        coordinates, U, R, rho, Q, gamma, c, id, origProcId, origId) with
-        OpenFOAM's uniform/lagrangian/<cloudName>/cloudProperties and the
-        marker cloudState ('writtenBy emPlaceParticles;'), in the case's
+        coordinates, U, R, rho, Q, gamma, c, beta, id, origProcId, origId)
+        with OpenFOAM's uniform/lagrangian/<cloudName>/cloudProperties and
+        the marker cloudState ('writtenBy emPlaceParticles;'), in the case's
         writeFormat (binary when controlDict asks; ascii with 17
         significant digits, an exact round trip). The solver reads it as
         it reads a restart, in time linear in N, and checks it as it
         checks injected particles (initialCloud.H). The properties other
-        than the radius (density, the charge, gamma, species) are the
-        defaults of initialParticles in constant/<cloudName>Properties,
+        than the radius (density, the charge, gamma, species, beta) are
+        the defaults of initialParticles in constant/<cloudName>Properties
+        (beta: else the dipole pair law's, particleProperties.H),
         which then lists no particles (its 'radius', if given, must be the
         one placed). decomposePar distributes the cloud of a decomposed
         case. An old cloud of the start time is replaced;
@@ -506,6 +507,9 @@ class cloudDefaults
 
     scalar Rmax_;
 
+    //- The contrast when initialParticles gives none: the cloud's
+    scalar betaDefault_;
+
     //- Properties of the last radius asked for
     mutable scalar lastR_;
     mutable particleProperties last_;
@@ -516,6 +520,7 @@ public:
     :
         defaults_(),
         Rmax_(0.5*cmptMin(mesh.bounds().span())),
+        betaDefault_(0),
         lastR_(-1),
         last_()
     {
@@ -557,6 +562,7 @@ public:
         }
         defaults_ = dict;
         defaults_.name() = dict.name();
+        betaDefault_ = particleProperties::cloudContrast(cloudProperties);
 
         // Every entry checked now, before anything is placed or written
         (void)properties(in.radius.Rmin());
@@ -571,7 +577,7 @@ public:
             dictionary dict(defaults_);
             dict.name() = defaults_.name();
             dict.set("radius", R);
-            last_ = particleProperties(dict, Rmax_);
+            last_ = particleProperties(dict, Rmax_, betaDefault_);
             lastR_ = R;
         }
         return last_;
@@ -619,7 +625,7 @@ void writeCloud
             (
                 mesh, toFoam(p.x[i]), cellOf[i], U[i],
                 props.R, props.rho, props.Q, props.gamma, props.c,
-                firstId + label(i)
+                props.beta, firstId + label(i)
             )
         );
     }

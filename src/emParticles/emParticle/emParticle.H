@@ -14,8 +14,9 @@ Description
     State: velocity U (at the end of the step being computed), the mean
     velocity Ustep over that step (displacement/dt), radius R, density rho,
     charge Q, magnetization
-    constant gamma (Eq. 3.15), near-field species sign c (Eq. 11.1) and a
-    persistent id. Written fields: U, R, rho, Q, gamma, c, id.
+    constant gamma (Eq. 3.15), near-field species sign c (Eq. 11.1), the
+    contrast beta of its induced dipole (dipolePairLaw.H) and a
+    persistent id. Written fields: U, R, rho, Q, gamma, c, beta, id.
 
     Tracking moves the particle along the straight displacement
     dr = dt Ustep; the cloud sets U and Ustep before tracking (for the
@@ -90,6 +91,9 @@ class emParticle
 
         //- Species sign of the near-field model, Eq. (11.1) [-]
         scalar c_;
+
+        //- Contrast of the induced dipole, (p - f)/(p + 2 f) [-]
+        scalar beta_;
 
         //- Persistent identifier
         label id_;
@@ -196,6 +200,7 @@ public:
             const scalar Q,
             const scalar gamma,
             const scalar c,
+            const scalar beta,
             const label id
         );
 
@@ -245,6 +250,7 @@ public:
             inline scalar Q() const;
             inline scalar gamma() const;
             inline scalar c() const;
+            inline scalar beta() const;
             inline label id() const;
 
             //- Volume [m^3]
@@ -322,7 +328,14 @@ public:
 
     // I-O
 
-        static void readFields(Cloud<emParticle>& c);
+        //- Read the written fields; a cloud written without beta (before
+        //  the field existed) takes betaDefault (the cloud's,
+        //  particleProperties::cloudContrast)
+        static void readFields
+        (
+            Cloud<emParticle>& c,
+            const scalar betaDefault
+        );
 
         static void writeFields(const Cloud<emParticle>& c);
 

@@ -37,6 +37,7 @@ inline Foam::emParticle::emParticle
     const scalar Q,
     const scalar gamma,
     const scalar c,
+    const scalar beta,
     const label id
 )
 :
@@ -48,6 +49,7 @@ inline Foam::emParticle::emParticle
     Q_(Q),
     gamma_(gamma),
     c_(c),
+    beta_(beta),
     id_(id),
     r_(particle::position()),
     state_(trackState::inSync),
@@ -108,6 +110,12 @@ inline Foam::scalar Foam::emParticle::gamma() const
 inline Foam::scalar Foam::emParticle::c() const
 {
     return c_;
+}
+
+
+inline Foam::scalar Foam::emParticle::beta() const
+{
+    return beta_;
 }
 
 

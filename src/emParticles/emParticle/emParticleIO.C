@@ -12,10 +12,10 @@
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-// U_, Ustep_ and the five scalars are laid out without padding
+// U_, Ustep_ and the six scalars are laid out without padding
 const std::size_t Foam::emParticle::sizeofFields
 (
-    2*sizeof(vector) + 5*sizeof(scalar)
+    2*sizeof(vector) + 6*sizeof(scalar)
 );
 
 
@@ -37,6 +37,7 @@ Foam::emParticle::emParticle
     Q_(0),
     gamma_(0),
     c_(0),
+    beta_(0),
     id_(-1),
     r_(Zero),
     state_(trackState::stale),
@@ -46,7 +47,8 @@ Foam::emParticle::emParticle
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> U_ >> Ustep_ >> R_ >> rho_ >> Q_ >> gamma_ >> c_ >> id_;
+            is  >> U_ >> Ustep_ >> R_ >> rho_ >> Q_ >> gamma_ >> c_ >> beta_
+                >> id_;
         }
         else
         {
@@ -92,7 +94,11 @@ namespace Foam
 }
 
 
-void Foam::emParticle::readFields(Cloud<emParticle>& c)
+void Foam::emParticle::readFields
+(
+    Cloud<emParticle>& c,
+    const scalar betaDefault
+)
 {
     const bool valid = c.size();
 
@@ -110,6 +116,19 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
     const tmp<IOField<scalar>> Q(readCloudField<scalar>(c, "Q", valid));
     const tmp<IOField<scalar>> gamma(readCloudField<scalar>(c, "gamma", valid));
     const tmp<IOField<scalar>> cs(readCloudField<scalar>(c, "c", valid));
+
+    // beta: a cloud written before the field existed has none
+    IOobject betaIO(c.fieldIOobject("beta", IOobject::MUST_READ));
+    const bool withBeta =
+        returnReduce
+        (
+            valid && betaIO.typeHeaderOk<IOField<scalar>>(true), orOp<bool>()
+        );
+    scalarField beta(c.size(), betaDefault);
+    if (withBeta)
+    {
+        beta = readCloudField<scalar>(c, "beta", valid)();
+    }
     const tmp<IOField<label>> id(readCloudField<label>(c, "id", valid));
 
     label i = 0;
@@ -122,6 +141,7 @@ void Foam::emParticle::readFields(Cloud<emParticle>& c)
         p.Q_ = Q()[i];
         p.gamma_ = gamma()[i];
         p.c_ = cs()[i];
+        p.beta_ = beta[i];
         p.id_ = id()[i];
         p.r_ = p.position();
         p.state_ = trackState::inSync;
@@ -135,7 +155,7 @@ namespace Foam
 {
     // One per-particle field: filled, written and freed before the next,
     // so that a write holds one field's memory at a time (at 10^6
-    // particles 24 MB, not the 68 MB of all seven), where the step's own
+    // particles 24 MB, not the 76 MB of all eight), where the step's own
     // arrays are still held
     template<class Type, class Get>
     static void writeCloudField
@@ -167,6 +187,7 @@ void Foam::emParticle::writeFields(const Cloud<emParticle>& c)
     writeCloudField<scalar>(c, "Q", [](P p) { return p.Q_; });
     writeCloudField<scalar>(c, "gamma", [](P p) { return p.gamma_; });
     writeCloudField<scalar>(c, "c", [](P p) { return p.c_; });
+    writeCloudField<scalar>(c, "beta", [](P p) { return p.beta_; });
     writeCloudField<label>(c, "id", [](P p) { return p.id_; });
 }
 
@@ -185,6 +206,7 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const emParticle& p)
             << token::SPACE << p.Q_
             << token::SPACE << p.gamma_
             << token::SPACE << p.c_
+            << token::SPACE << p.beta_
             << token::SPACE << p.id_;
     }
     else

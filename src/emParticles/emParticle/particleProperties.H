@@ -23,7 +23,16 @@ Usage
     chargeDensity   1;      // or charge, or specificCharge
     gamma           0;      // magnetization constant of Eq. (3.15)
     species         1;      // near-field sign c of Eq. (11.1): 1 or -1
+    beta            0.5;    // optional, in (-1/2, 1): the contrast of the
+                            // induced dipole of the dipole pair law
+                            // (dipolePairLaw.H); default the law's 'beta'
+                            // (cloudContrast), 0 without that law
     \endverbatim
+
+    The contrast beta = (p - f)/(p + 2 f) of the particle's permeability
+    (or permittivity) p to the fluid's f, of the field the dipole law
+    names; it scales the particle's induced moment, 4 pi beta R^3 F/k
+    (kernels/dipoleForce.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +41,7 @@ Usage
 
 #include "checkedRead.H"
 #include "mathematicalConstants.H"
+#include "scalarList.H"
 
 namespace Foam
 {
@@ -43,6 +53,7 @@ struct particleProperties
     scalar Q;
     scalar gamma;
     scalar c;
+    scalar beta;
 
     particleProperties() = default;
 
@@ -52,14 +63,16 @@ struct particleProperties
         const scalar rho,
         const scalar Q,
         const scalar gamma,
-        const scalar c
+        const scalar c,
+        const scalar beta
     )
     :
         R(R),
         rho(rho),
         Q(Q),
         gamma(gamma),
-        c(c)
+        c(c),
+        beta(beta)
     {}
 
     //- The keys read from a dictionary
@@ -68,18 +81,25 @@ struct particleProperties
         return
         {
             "radius", "density", "charge", "chargeDensity",
-            "specificCharge", "gamma", "species"
+            "specificCharge", "gamma", "species", "beta"
         };
     }
 
-    //- Read from dict, the radius in (0, Rmax]
-    particleProperties(const dictionary& dict, const scalar Rmax)
+    //- Read from dict, the radius in (0, Rmax]; beta when dict gives
+    //  none: betaDefault (the cloud's, cloudContrast)
+    particleProperties
+    (
+        const dictionary& dict,
+        const scalar Rmax,
+        const scalar betaDefault
+    )
     :
         R(readRadius(dict, Rmax)),
         rho(readPositive(dict, "density")),
         Q(readCharge(dict, 4.0/3.0*constant::mathematical::pi*pow3(R), rho)),
         gamma(dict.get<scalar>("gamma")),
-        c(dict.get<scalar>("species"))
+        c(dict.get<scalar>("species")),
+        beta(dict.found("beta") ? readContrast(dict, "beta") : betaDefault)
     {
         if (c != 1 && c != -1)
         {
@@ -103,6 +123,38 @@ struct particleProperties
                 << " the box's smallest side)" << exit(FatalIOError);
         }
         return R;
+    }
+
+    //- Is beta a contrast (p - f)/(p + 2 f) of positive material
+    //  constants p, f: -1/2 (p = 0) < beta < 1 (p infinite)?
+    static bool isContrast(const scalar beta)
+    {
+        return beta > -0.5 && beta < 1;
+    }
+
+    //- The contrast dict gives under key, in (-1/2, 1)
+    static scalar readContrast(const dictionary& dict, const word& key)
+    {
+        const scalar beta = dict.get<scalar>(key);
+        if (!isContrast(beta))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' in " << dict.name() << " is "
+                << beta << ", valid range is (-0.5, 1): the contrast"
+                << " (p - f)/(p + 2 f) of positive material constants"
+                << exit(FatalIOError);
+        }
+        return beta;
+    }
+
+    //- The cloud-wide contrast: 'beta' of the dipole pair law in the
+    //  cloud properties (pairInteractions/dipole), 0 without that law
+    static scalar cloudContrast(const dictionary& cloudProperties)
+    {
+        const dictionary* pairs =
+            cloudProperties.findDict("pairInteractions");
+        const dictionary* dipole = pairs ? pairs->findDict("dipole") : nullptr;
+        return dipole ? readContrast(*dipole, "beta") : 0;
     }
 
     //- Q from exactly one of charge, chargeDensity, specificCharge
@@ -145,13 +197,14 @@ struct particleProperties
 inline Ostream& operator<<(Ostream& os, const particleProperties& p)
 {
     return os << p.R << token::SPACE << p.rho << token::SPACE << p.Q
-        << token::SPACE << p.gamma << token::SPACE << p.c;
+        << token::SPACE << p.gamma << token::SPACE << p.c
+        << token::SPACE << p.beta;
 }
 
 
 inline Istream& operator>>(Istream& is, particleProperties& p)
 {
-    return is >> p.R >> p.rho >> p.Q >> p.gamma >> p.c;
+    return is >> p.R >> p.rho >> p.Q >> p.gamma >> p.c >> p.beta;
 }
 
 } // End namespace Foam

@@ -11,6 +11,7 @@
 #include "initialCloud.H"
 #include "parallelReinsertion.H"
 #include "checkedRead.H"
+#include "particleProperties.H"
 #include "cellOrder.H"
 #include "moveParticles.H"
 #include "IOPosition.H"
@@ -65,7 +66,8 @@ void Foam::emParticleCloud::createParticles()
     {
         injectInitialParticles
         (
-            *this, mesh_, properties_.subDict("initialParticles")
+            *this, mesh_, properties_.subDict("initialParticles"),
+            particleProperties::cloudContrast(properties_)
         );
         checkInitialOverlaps
         (
@@ -81,7 +83,10 @@ void Foam::emParticleCloud::createParticles()
     {
         readPositionsFormat(*this);
     }
-    emParticle::readFields(*this);
+    emParticle::readFields
+    (
+        *this, particleProperties::cloudContrast(properties_)
+    );
     checkCloudCount(*this);
     if (source == cloudSource::restart)
     {
@@ -99,7 +104,8 @@ void Foam::emParticleCloud::createParticles()
     Info<< "Cloud " << name() << ": read the initial cloud of "
         << nTotal() << " particles from " << dir << " ("
         << describeCloudFiles(*this).c_str() << "); checked as a particle"
-        << " list is (radius, density, charge, gamma, species, unique ids,"
+        << " list is (radius, density, charge, gamma, species, beta, unique"
+        << " ids,"
         << " no overlaps); initialParticles is not read" << endl;
 }
 

@@ -8,6 +8,7 @@
 #include "initialOverlaps.H"
 #include "Time.H"
 #include "sharedId.H"
+#include "particleProperties.H"
 #include "IOPosition.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -138,6 +139,10 @@ void Foam::checkInitialCloud
         if (p.c() != 1 && p.c() != -1)
         {
             stopField(cloud, "c", i, p, p.c(), "1 or -1 (species)");
+        }
+        if (!particleProperties::isContrast(p.beta()))
+        {
+            stopField(cloud, "beta", i, p, p.beta(), "(-0.5, 1) (contrast)");
         }
         if (!(mag(p.U()) < VGREAT))
         {

@@ -13,7 +13,8 @@ void Foam::injectInitialParticles
 (
     Cloud<emParticle>& cloud,
     const fvMesh& mesh,
-    const dictionary& dict
+    const dictionary& dict,
+    const scalar betaDefault
 )
 {
     // Every key of a particle may be a default for all particles
@@ -53,7 +54,7 @@ void Foam::injectInitialParticles
         pdict.name() = dict.name() + "/particles[" + Foam::name(i) + "]";
         checkKeys(pdict, particleKeys);
 
-        props[i] = particleProperties(pdict, Rmax);
+        props[i] = particleProperties(pdict, Rmax, betaDefault);
         positions[i] = pdict.get<vector>("position");
         velocities[i] = pdict.get<vector>("U");
         cells[i] = locator.find(positions[i]);
@@ -92,7 +93,7 @@ void Foam::injectInitialParticles
                 new emParticle
                 (
                     mesh, positions[i], cells[i], velocities[i],
-                    p.R, p.rho, p.Q, p.gamma, p.c, i
+                    p.R, p.rho, p.Q, p.gamma, p.c, p.beta, i
                 )
             );
         }

@@ -29,6 +29,7 @@ Usage
         chargeDensity   1;
         gamma           0;
         species         1;
+        beta            0.5;    // optional: default the dipole law's
 
         particles
         (
@@ -54,12 +55,15 @@ namespace Foam
 {
 
 //- Add the particles listed in the initialParticles dictionary; stops with
-//  an error naming the particle when one lies outside the mesh
+//  an error naming the particle when one lies outside the mesh. A
+//  particle's contrast beta when neither it nor the defaults give one:
+//  betaDefault (particleProperties::cloudContrast)
 void injectInitialParticles
 (
     Cloud<emParticle>& cloud,
     const fvMesh& mesh,
-    const dictionary& dict
+    const dictionary& dict,
+    const scalar betaDefault
 );
 
 } // End namespace Foam

@@ -113,7 +113,7 @@ void Foam::reinsertPending
             emParticle* p = new emParticle
             (
                 mesh, q.x, cells[k], q.U, q.props.R, q.props.rho,
-                q.props.Q, q.props.gamma, q.props.c, q.id
+                q.props.Q, q.props.gamma, q.props.c, q.props.beta, q.id
             );
             p->Ustep() = q.remaining*q.Ustep;
             remaining.set(q.id, q.remaining);

@@ -255,7 +255,7 @@ bool Foam::particlePatchInteraction::reinsert(emParticle& p)
         ({
             p.position() + translation_[patchi] + nudge_*normal_[patchi],
             p.U(), p.Ustep(),
-            {p.R(), p.rho(), p.Q(), p.gamma(), p.c()},
+            {p.R(), p.rho(), p.Q(), p.gamma(), p.c(), p.beta()},
             p.id(), 1 - p.stepFraction(),
             cells.size() ? imageProcs_[patchi][facei] : -1,
             cells.size() ? cells[facei] : -1

@@ -385,7 +385,8 @@ inline bool operator==
         a.x == b.x && a.U == b.U && a.Ustep == b.Ustep
      && a.props.R == b.props.R && a.props.rho == b.props.rho
      && a.props.Q == b.props.Q && a.props.gamma == b.props.gamma
-     && a.props.c == b.props.c && a.id == b.id
+     && a.props.c == b.props.c && a.props.beta == b.props.beta
+     && a.id == b.id
      && a.remaining == b.remaining && a.proc == b.proc
      && a.cell == b.cell;
 }

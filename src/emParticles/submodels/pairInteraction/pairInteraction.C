@@ -130,6 +130,7 @@ void Foam::pairInteraction::evaluateMoments
           : law.moment
             (
                 R_[k],
+                beta_[k],
                 toEigen(momentField_->value(toFoam(x[k]), -1))
             );
     }
@@ -288,11 +289,13 @@ void Foam::pairInteraction::ownFirst()
         gatherInto(R_, slots);
         gatherInto(m_, slots);
         gatherInto(w_, slots);
+        gatherInto(beta_, slots);
         gatherInto(id_, slots);
     }
     R_.resize(nOwn_);
     m_.resize(nOwn_);
     w_.resize(nOwn_);
+    beta_.resize(nOwn_);
     id_.resize(nOwn_);
 }
 
@@ -361,7 +364,7 @@ void Foam::pairInteraction::buildUniverse
             )
         );
     }
-    universe_.build(halo_.get(), migrants, {R_, m_, w_, id_});
+    universe_.build(halo_.get(), migrants, {R_, m_, w_, beta_, id_});
     if (moveContacts_)
     {
         moveContacts();
@@ -654,15 +657,16 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         }
     }
 
-    // Radius, mass and pair weight: fixed over the step. The weight is
-    // the product of the weighted laws' factors (the others' are 1). Into
-    // the own particles' slots, or in cloud order when the lists are
-    // built again (the build's layout)
+    // Radius, mass, pair weight and contrast: fixed over the step. The
+    // weight is the product of the weighted laws' factors (the others'
+    // are 1). Into the own particles' slots, or in cloud order when the
+    // lists are built again (the build's layout)
     if (rebuild_)
     {
         R_.resize(nOwn_);
         m_.resize(nOwn_);
         w_.resize(nOwn_);
+        beta_.resize(nOwn_);
         id_.resize(nOwn_);
     }
     label i = 0;
@@ -677,12 +681,13 @@ void Foam::pairInteraction::beginStep(const Cloud<emParticle>& particles)
         R_[k] = p.R();
         m_[k] = p.mass();
         w_[k] = wp;
+        beta_[k] = p.beta();
         id_[k] = ids[i];
         ++i;
     }
     if (!rebuild_)
     {
-        universe_.exchangeProperties({R_, m_, w_, id_});
+        universe_.exchangeProperties({R_, m_, w_, beta_, id_});
         if (moveContacts_)
         {
             moveContacts();

@@ -176,7 +176,7 @@ void Foam::pairUniverse::build
         }
     }
 
-    // Each halo particle's properties and holders: id R m w nh h...
+    // Each halo particle's properties and holders: id R m w beta nh h...
     PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
     for (label q = 0; q < nProcs; ++q)
     {
@@ -185,7 +185,7 @@ void Foam::pairUniverse::build
         {
             continue;
         }
-        DynamicList<scalar> values(label(list.size())*7);
+        DynamicList<scalar> values(label(list.size())*8);
         for (const label i : list)
         {
             sendTo_[q].push_back(int(i));
@@ -193,6 +193,7 @@ void Foam::pairUniverse::build
             values.append(slots.R[i]);
             values.append(slots.m[i]);
             values.append(slots.w[i]);
+            values.append(slots.beta[i]);
             values.append(double(holderStart_[i + 1] - holderStart_[i]));
             for (label h = holderStart_[i]; h < holderStart_[i + 1]; ++h)
             {
@@ -212,6 +213,7 @@ void Foam::pairUniverse::build
     slots.R.reserve(nAll);
     slots.m.reserve(nAll);
     slots.w.reserve(nAll);
+    slots.beta.reserve(nAll);
     anchor_.reserve(nAll);
     role_.reserve(nAll);
     owner_.reserve(nAll);
@@ -235,16 +237,17 @@ void Foam::pairUniverse::build
             slots.R.push_back(values[at + 1]);
             slots.m.push_back(values[at + 2]);
             slots.w.push_back(values[at + 3]);
-            const label nh = label(values[at + 4]);
+            slots.beta.push_back(values[at + 4]);
+            const label nh = label(values[at + 5]);
             for (label h = 0; h < nh; ++h)
             {
-                holders_.push_back(label(values[at + 5 + h]));
+                holders_.push_back(label(values[at + 6 + h]));
             }
             holderStart_.push_back(label(holders_.size()));
             anchor_.push_back(anchors.count(id) ? 1 : 0);
             role_.push_back(remote);
             owner_.push_back(q);
-            at += 5 + nh;
+            at += 6 + nh;
         }
     }
     ++nBuilds_;
@@ -357,7 +360,7 @@ void Foam::pairUniverse::exchangeProperties(const slotData& slots)
         {
             continue;
         }
-        scalarList values(label(sendTo_[q].size())*4);
+        scalarList values(label(sendTo_[q].size())*5);
         label at = 0;
         for (const int i : sendTo_[q])
         {
@@ -366,6 +369,7 @@ void Foam::pairUniverse::exchangeProperties(const slotData& slots)
             values[at++] = slots.R[k];
             values[at++] = slots.m[k];
             values[at++] = slots.w[k];
+            values[at++] = slots.beta[k];
         }
         UOPstream os(q, bufs);
         os << values;
@@ -381,7 +385,7 @@ void Foam::pairUniverse::exchangeProperties(const slotData& slots)
         }
         UIPstream is(q, bufs);
         const scalarList values(is);
-        for (label at = 0; at + 3 < values.size(); at += 4)
+        for (label at = 0; at + 4 < values.size(); at += 5)
         {
             const int k = find(long(values[at]));
             if (k < 0 || role_[k] != absent)
@@ -398,6 +402,7 @@ void Foam::pairUniverse::exchangeProperties(const slotData& slots)
             slots.R[k] = values[at + 1];
             slots.m[k] = values[at + 2];
             slots.w[k] = values[at + 3];
+            slots.beta[k] = values[at + 4];
         }
     }
 }

@@ -77,6 +77,9 @@ public:
         std::vector<double>& R;
         std::vector<double>& m;
         std::vector<double>& w;
+
+        //- The contrast of the induced dipole (dipolePairLaw)
+        std::vector<double>& beta;
         std::vector<long>& id;
     };
 

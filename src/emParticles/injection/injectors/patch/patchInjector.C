@@ -417,6 +417,7 @@ Foam::patchInjector::patchInjector
     maxAttempts_(label(readInRange(dict, "maxAttempts", 1, labelMax, 10))),
     properties_(),
     Rmax_(0.5*cmptMin(mesh.bounds().span())),
+    betaDefault_(particleProperties::cloudContrast(dict.topDict())),
     density_(readPositive(dict, "density")),
     locator_(mesh),
     localBox_(mesh.points(), false),
@@ -464,7 +465,7 @@ Foam::patchInjector::patchInjector
 
     // Every property checked now, before anything is written
     properties_.set("radius", 0.5*sizes_->maxValue());
-    (void)particleProperties(properties_, Rmax_);
+    (void)particleProperties(properties_, Rmax_, betaDefault_);
 }
 
 
@@ -560,14 +561,14 @@ Foam::label Foam::patchInjector::inject
         if (owner[k] == Pstream::myProcNo())
         {
             properties_.set("radius", 0.5*d[k]);
-            const particleProperties p(properties_, Rmax_);
+            const particleProperties p(properties_, Rmax_, betaDefault_);
             cloud.addParticle
             (
                 new emParticle
                 (
                     mesh_, x[k], cell[k],
                     fluidVelocity_ ? U_[cell[k]] : velocity_,
-                    p.R, p.rho, p.Q, p.gamma, p.c, firstId + added
+                    p.R, p.rho, p.Q, p.gamma, p.c, p.beta, firstId + added
                 )
             );
         }

@@ -78,6 +78,8 @@ Usage
         chargeDensity   1e-3;           // or charge, or specificCharge
         gamma           0;
         species         1;
+        beta            0.5;            // optional: default the dipole
+                                        // law's (particleProperties.H)
     }
     \endverbatim
     The largest diameter must be at most the patch's width (the second
@@ -148,6 +150,10 @@ class patchInjector
         //- Particle properties but radius, and the largest radius
         dictionary properties_;
         scalar Rmax_;
+
+        //- The contrast of a particle when the injector gives none: the
+        //  cloud's (particleProperties::cloudContrast)
+        const scalar betaDefault_;
         scalar density_;
 
         const cellLocator locator_;

@@ -136,11 +136,13 @@ public:
             return word::null;
         }
 
-        //- The moment induced in a particle of radius R by the applied
-        //  field F at its centre (laws that use moments)
+        //- The moment induced in a particle of radius R and contrast beta
+        //  (the particle's, particleProperties.H) by the applied field F
+        //  at its centre (laws that use moments)
         virtual Eigen::Vector3d moment
         (
             const scalar R,
+            const scalar beta,
             const Eigen::Vector3d& F
         ) const
         {

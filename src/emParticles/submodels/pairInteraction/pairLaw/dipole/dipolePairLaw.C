@@ -6,6 +6,7 @@
 
 #include "dipolePairLaw.H"
 #include "checkedRead.H"
+#include "particleProperties.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -57,27 +58,11 @@ Foam::scalar Foam::dipolePairLaw::readCoupling
 }
 
 
-Foam::scalar Foam::dipolePairLaw::readBeta(const dictionary& dict)
-{
-    // The open interval of the Clausius-Mossotti factor of positive
-    // material constants: -1/2 (particle 0) < beta < 1 (particle infinite)
-    const scalar beta = dict.get<scalar>("beta");
-    if (!(beta > -0.5 && beta < 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'beta' in " << dict.name() << " is " << beta
-            << ", valid range is (-0.5, 1): the contrast (p - f)/(p + 2 f)"
-            << " of positive material constants" << exit(FatalIOError);
-    }
-    return beta;
-}
-
-
 Foam::dipolePairLaw::dipolePairLaw(const dictionary& dict)
 :
     field_(readField(dict)),
     k_(readCoupling(dict, field_)),
-    beta_(readBeta(dict)),
+    beta_(particleProperties::readContrast(dict, "beta")),
     // Below 1 the cut-off would be inside the contact distance
     cutoff_(readInRange(dict, "cutoff", 1, 20))
 {}
@@ -85,7 +70,7 @@ Foam::dipolePairLaw::dipolePairLaw(const dictionary& dict)
 
 void Foam::dipolePairLaw::describe(Ostream& os) const
 {
-    os  << "induced dipoles (" << field_ << "), beta " << beta_
+    os  << "induced dipoles (" << field_ << "), default beta " << beta_
         << " coupling " << k_ << ", shifted-force cut-off " << cutoff_
         << " x (R_i + R_j)";
 }

@@ -27,8 +27,12 @@ Description
     the neighbour search and, in parallel, the halo take their range from
     the largest of the laws' ranges, here cutoff x the largest diameter.
 
-    The contrast beta is one per cloud (all particles of one material);
-    the moment scales with R^3. The applied field may vary in space and
+    The contrast beta is the particle's own ('beta' of initialParticles,
+    an injector or emPlaceParticles, written with each time as the
+    lagrangian field beta: particleProperties.H); this law's 'beta' is the
+    cloud-wide default, taken by every particle whose dictionary gives
+    none (and by a cloud read from a time written without the field).
+    The moment scales with beta R^3. The applied field may vary in space and
     time (uniform, linearGradient, dipole); a volField is refused (the
     moments are evaluated at the positions of other processors' particles
     too, where no cell is known).
@@ -42,7 +46,8 @@ Usage
                                // electric (electricField, E [V/m])
         fluidRelativePermeability 1;   // magnetic: mu_r of the fluid, > 0
      // fluidRelativePermittivity 2.5; // electric: eps_r of the fluid, > 0
-        beta        0.5;       // contrast (p - f)/(p + 2 f), in (-1/2, 1)
+        beta        0.5;       // default contrast (p - f)/(p + 2 f) of
+                               // the particles, in (-1/2, 1)
         cutoff      4;         // rc/(R_i + R_j), in [1, 20]
     }
     \endverbatim
@@ -71,7 +76,7 @@ class dipolePairLaw
     //- The fluid's coupling k (muF, or 1/(eps0 epsF))
     const scalar k_;
 
-    //- The contrast
+    //- The contrast of the particles that give none
     const scalar beta_;
 
     //- The cut-off in contact distances
@@ -80,8 +85,6 @@ class dipolePairLaw
     static word readField(const dictionary& dict);
 
     static scalar readCoupling(const dictionary& dict, const word& field);
-
-    static scalar readBeta(const dictionary& dict);
 
 public:
 
@@ -120,10 +123,11 @@ public:
     virtual Eigen::Vector3d moment
     (
         const scalar R,
+        const scalar beta,
         const Eigen::Vector3d& F
     ) const
     {
-        return emp::inducedMoment(beta_, R, F, k_);
+        return emp::inducedMoment(beta, R, F, k_);
     }
 
     //- The shifted energy of the pair (the potential of add())
