@@ -5,9 +5,12 @@
 #
 #   chains.py CASE B3 [CASE B3 ...]
 #
-# Per case, from postProcessing/emCloud/0/trajectories.dat (t id x y z U)
-# and postProcessing/topLayer/0/U (the fluid velocity in the cells next to
-# the moving wall), writes CASE/chains.csv, one row per trajectory time:
+# Per case, from postProcessing/emCloud/0/trajectories.dat (t id x y z U),
+# postProcessing/topWall/0/force.dat (OpenFOAM's forces function object:
+# the fluid's force on the moving wall) and
+# postProcessing/emCloud/0/wallForces.csv (the cloud's wallForces: the
+# particles' contact force on it), writes CASE/chains.csv, one row per
+# trajectory time:
 #   t, chainFraction, meanChainLength, order, bonds
 # and prints one row of stress.csv for the case:
 #   B3, tau, tauFluid, tauParticles, chainFraction, meanChainLength, order
@@ -21,12 +24,14 @@
 #   order        <P2(cos theta)> = <(3 cos^2 theta - 1)/2> over the bonds,
 #                theta the angle of the bond to the field (x3): 1 along
 #                it, 0 isotropic, -1/2 across it (0 when there is no bond)
-#   tau          shear stress on the moving wall [Pa]: -F1/A of the fluid's
-#                traction, mu (U_wall - <u1>)/(dz/2) over the top cell
-#                layer (a flat wall: the pressure has no x1 part), averaged
-#                over the last 40 % of the run; tauParticles the particles' contact
-#                force on the wall along x1: zero, the wall contact has no
-#                friction (its force is normal to the wall)
+#   tau          shear stress on the moving wall [Pa], tauFluid +
+#                tauParticles, each -F1/A of a force on the wall along x1
+#                averaged over the last 40 % of the run: tauFluid the
+#                fluid's traction (forces: pressure + viscous; on a flat
+#                wall the pressure has no x1 part), tauParticles the
+#                particles' contact force (wallForces, sampled every
+#                step; zero with frictionless walls, whose contact force
+#                is normal to the wall)
 # The statistics of the last time are those of stress.csv.
 #------------------------------------------------------------------------------
 import math
@@ -38,9 +43,6 @@ AREA = 1.0      # area of the moving wall [m^2]
 R = 0.05        # particle radius [m] (system/emPlaceParticlesDict)
 BOND = 1.02     # bond distance / (R_i + R_j): in contact
 TAIL = 0.4      # the stress is averaged over this last fraction of the run
-MU = 1.0        # fluid viscosity nu rho [Pa s] (constant/transportProperties)
-UWALL = 0.02    # speed of the moving wall [m/s] (0/U)
-DZ = 1.0/8      # cell height [m] (system/blockMeshDict)
 
 
 def trajectories(case):
@@ -85,20 +87,34 @@ def statistics(x):
     return fraction, length, order/bonds if bonds else 0, bonds
 
 
-def wallStress(case):
-    """-F1/A of the fluid on the wall, mu (U_wall - <u1>)/(dz/2), averaged
-    over the last TAIL of the run"""
+def tailMean(path, column):
+    """Mean of a column of a postProcessing file ('(', ')' and ',' as
+    blanks; comment and header lines skipped) over the last TAIL of its
+    times"""
     rows = []
-    with open(os.path.join(case, 'postProcessing/topLayer/0/U')) as f:
+    with open(path) as f:
         for line in f:
-            if line.startswith('#') or not line.strip():
+            if line.startswith('#') or not line.strip() or line[0].isalpha():
                 continue
-            v = [float(x) for x in line.replace('(', ' ').replace(')', ' ').split()]
-            u1 = v[1::3]
-            rows.append((v[0], MU*(UWALL - sum(u1)/len(u1))/(0.5*DZ)))
+            v = [float(x) for x in line.replace('(', ' ').replace(')', ' ')
+                 .replace(',', ' ').split()]
+            rows.append((v[0], v[column]))
     tEnd = rows[-1][0]
-    tail = [tau for t, tau in rows if t >= (1 - TAIL)*tEnd]
+    tail = [x for t, x in rows if t >= (1 - TAIL)*tEnd]
     return sum(tail)/len(tail)
+
+
+def wallStress(case):
+    """(tauFluid, tauParticles): -F1/A of the fluid's total force on the
+    top wall (force.dat: t, total, pressure, viscous) and of the
+    particles' (wallForces.csv: t, then Fx Fy Fz contacts per contact
+    patch, bottom and top in the order of patchInteraction's patches)"""
+    fluid = tailMean(os.path.join(case, 'postProcessing/topWall/0/force.dat'), 1)
+    path = os.path.join(case, 'postProcessing/emCloud/0/wallForces.csv')
+    header = open(path).readline().strip().split(',')
+    particles = tailMean(path, header.index('Fx_top'))
+    # + 0.0: a zero force is written 0, not -0
+    return -fluid/AREA + 0.0, -particles/AREA + 0.0
 
 
 def main(args):
@@ -110,9 +126,10 @@ def main(args):
                 s = statistics(rows[t])
                 out.write('%g,%.4f,%.3f,%.4f,%d\n' % ((t,) + s))
         last = statistics(rows[max(rows)])
-        tau = wallStress(case)
-        print('%s,%.6g,%.6g,0,%.4f,%.3f,%.4f'
-              % (B, tau, tau, last[0], last[1], last[2]))
+        fluid, particles = wallStress(case)
+        print('%s,%.6g,%.6g,%.6g,%.4f,%.3f,%.4f'
+              % (B, fluid + particles, fluid, particles, last[0], last[1],
+                 last[2]))
 
 
 if __name__ == '__main__':

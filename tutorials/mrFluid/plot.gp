@@ -16,7 +16,9 @@ set ytics nomirror
 set y2tics
 set y2range [0:100]
 set yrange [0:*]
-plot 'stress.csv' every ::1 using 1:2 with linespoints lw 2 pt 7 title 'stress (fluid traction)', \
+plot 'stress.csv' every ::1 using 1:2 with linespoints lw 2 pt 7 title 'stress (fluid + particles)', \
+     '' every ::1 using 1:3 with linespoints lw 1 pt 6 title 'fluid traction', \
+     '' every ::1 using 1:4 with linespoints lw 1 pt 4 title 'particle contact', \
      '' every ::1 using 1:($5*100) axes x1y2 with linespoints lw 2 pt 5 dt 2 title 'in chains (last time)'
 
 set output 'chains.png'

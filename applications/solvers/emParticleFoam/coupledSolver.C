@@ -643,7 +643,13 @@ void Foam::coupledSolver::addToStatistics(const stepReport& report)
 void Foam::coupledSolver::record(const stepReport& report)
 {
     const scopedTimer timer(outputTime_);
-    const bool due = runTime_.writeTime() || !runTime_.run();
+    // The last step: Time::run()'s own test, without calling run(), which
+    // executes the function objects (a second time in the step: forces
+    // and probes wrote each step twice)
+    const bool last =
+        runTime_.value()
+     >= runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
+    const bool due = runTime_.writeTime() || last;
     if (due || nSteps_ % seriesInterval_ == 0)
     {
         writeSeries(report);

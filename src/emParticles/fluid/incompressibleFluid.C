@@ -20,19 +20,30 @@
 
 namespace Foam
 {
-    static IOdictionary transportProperties(const fvMesh& mesh)
+    //- constant/transportProperties, registered on the mesh (read once,
+    //  owned by the registry) as OpenFOAM's solvers keep it: the forces
+    //  function object looks its nu up there
+    static const IOdictionary& transportProperties(const fvMesh& mesh)
     {
-        return IOdictionary
-        (
-            IOobject
+        const word name("transportProperties");
+        if (!mesh.foundObject<IOdictionary>(name))
+        {
+            regIOobject::store
             (
-                "transportProperties",
-                mesh.time().constant(),
-                mesh,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE
-            )
-        );
+                new IOdictionary
+                (
+                    IOobject
+                    (
+                        name,
+                        mesh.time().constant(),
+                        mesh,
+                        IOobject::MUST_READ,
+                        IOobject::NO_WRITE
+                    )
+                )
+            );
+        }
+        return mesh.lookupObject<IOdictionary>(name);
     }
 
     //- The transportProperties, every key checked

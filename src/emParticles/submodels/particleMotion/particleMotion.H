@@ -43,6 +43,7 @@ namespace Foam
 {
 
 class particleForce;
+class wallInteraction;
 
 /*---------------------------------------------------------------------------*\
                         Class particleMotion Declaration
@@ -174,6 +175,12 @@ public:
 
         //- The force of the given name, nullptr if none
         virtual const particleForce* force(const word& name) const
+        {
+            return nullptr;
+        }
+
+        //- The contact walls' interaction, nullptr if none
+        virtual const wallInteraction* walls() const
         {
             return nullptr;
         }

@@ -128,6 +128,35 @@ Eigen::Vector3d Foam::wallInteraction::force
         ++crossings_;
         return Eigen::Vector3d::Zero();
     }
+    return siteForces(p, x, v, near, nullptr);
+}
+
+
+void Foam::wallInteraction::addPatchForces
+(
+    const emParticle& p,
+    const Eigen::Vector3d& x,
+    const Eigen::Vector3d& v,
+    std::vector<Eigen::Vector3d>& perPatch
+) const
+{
+    const std::vector<emp::WallCandidate> near(faces_->near(x));
+    if (!faces_->behind(x, near))
+    {
+        (void)siteForces(p, x, v, near, &perPatch);
+    }
+}
+
+
+Eigen::Vector3d Foam::wallInteraction::siteForces
+(
+    const emParticle& p,
+    const Eigen::Vector3d& x,
+    const Eigen::Vector3d& v,
+    const std::vector<emp::WallCandidate>& near,
+    std::vector<Eigen::Vector3d>* perPatch
+) const
+{
     const scalar R = p.R();
     const scalar m = p.mass();
     Eigen::Vector3d F = Eigen::Vector3d::Zero();
@@ -150,6 +179,10 @@ Eigen::Vector3d Foam::wallInteraction::force
             friction_[k].add(wall, sum);
         }
         F += sum.F;
+        if (perPatch)
+        {
+            (*perPatch)[k] += sum.F;
+        }
     }
     return F;
 }

@@ -103,6 +103,18 @@ class wallInteraction
         //- Read the laws of the contact patches
         void readLaws(const fvMesh& mesh, const particlePatchInteraction&);
 
+        //- The walls' force on p at x, v from the faces near x (the
+        //  centre in front of them), also added per contact patch into
+        //  perPatch unless nullptr
+        Eigen::Vector3d siteForces
+        (
+            const emParticle& p,
+            const Eigen::Vector3d& x,
+            const Eigen::Vector3d& v,
+            const std::vector<emp::WallCandidate>& near,
+            std::vector<Eigen::Vector3d>* perPatch
+        ) const;
+
 
 public:
 
@@ -135,6 +147,23 @@ public:
             const Eigen::Vector3d& x,
             const Eigen::Vector3d& v
         ) const;
+
+        //- Add each contact patch's force on particle p at x, v into
+        //  perPatch (indexed as patchNames()); for output: a centre on
+        //  or behind a wall adds nothing and is not counted
+        void addPatchForces
+        (
+            const emParticle& p,
+            const Eigen::Vector3d& x,
+            const Eigen::Vector3d& v,
+            std::vector<Eigen::Vector3d>& perPatch
+        ) const;
+
+        //- The contact patches' names, in the order of addPatchForces
+        const wordList& patchNames() const
+        {
+            return names_;
+        }
 
         //- Forget the failed iterates counted so far (a solve begins)
         void clearCrossings()

@@ -514,6 +514,11 @@ public:
             return forces_.find(name);
         }
 
+        virtual const wallInteraction* walls() const
+        {
+            return walls_.get();
+        }
+
         virtual errorEstimate stepError() const
         {
             return stepError_;
