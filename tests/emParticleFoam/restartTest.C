@@ -875,6 +875,39 @@ std::map<long, std::vector<double>> particlesById(const Foam::fileName& t)
 }
 
 
+//- The largest difference of two times' clouds of eight particles,
+//  matched by id (a reconstructed cloud is in processor order), relative
+//  to the largest position or velocity; a failure and 1 when the clouds
+//  do not hold the same eight ids
+double particlesDifference(const Foam::fileName& ta, const Foam::fileName& tb)
+{
+    const auto a = particlesById(ta);
+    const auto b = particlesById(tb);
+    if (a.size() != 8u || b.size() != a.size())
+    {
+        ADD_FAILURE() << a.size() << " particles in " << ta << ", "
+            << b.size() << " in " << tb << " (8 expected)";
+        return 1;
+    }
+    double scale = 1e-300, worst = 0;
+    for (const auto& p : a)
+    {
+        const auto q = b.find(p.first);
+        if (q == b.end())
+        {
+            ADD_FAILURE() << "id " << p.first << " not in " << tb;
+            return 1;
+        }
+        for (std::size_t c = 0; c < p.second.size(); ++c)
+        {
+            scale = std::max(scale, std::abs(p.second[c]));
+            worst = std::max(worst, std::abs(p.second[c] - q->second[c]));
+        }
+    }
+    return worst/scale;
+}
+
+
 //- Run a step of a mixed chain, failing the test with the log if it fails
 void chainStep(const Foam::fileName& dir, const std::string& command)
 {
@@ -938,27 +971,10 @@ TEST(restart, serialAndParallelMixAcrossRestarts)
     stage("0.6", 3);
     chainStep(dir, reconstruct + " && emParticleFoam");
 
-    // The particles by id (a reconstructed cloud is in processor order)
-    const auto a06 = particlesById(a.dir()/"0.6");
-    const auto b06 = particlesById(dir/"0.6");
-    ASSERT_EQ(a06.size(), 8u);
-    ASSERT_EQ(b06.size(), 8u);
-    double scale = 1e-300, worst = 0;
-    for (const auto& pa : a06)
-    {
-        ASSERT_EQ(b06.count(pa.first), 1u) << "id " << pa.first;
-        for (std::size_t c = 0; c < pa.second.size(); ++c)
-        {
-            scale = std::max(scale, std::abs(pa.second[c]));
-            worst = std::max
-            (
-                worst, std::abs(pa.second[c] - b06.at(pa.first)[c])
-            );
-        }
-    }
+    const double worst = particlesDifference(a.dir()/"0.6", dir/"0.6");
     std::cout << "    mixed chain, particles at 0.6: largest difference "
-        << worst/scale << " of the largest position or velocity\n";
-    EXPECT_LT(worst/scale, 1e-9);
+        << worst << " of the largest position or velocity\n";
+    EXPECT_LT(worst, 1e-9);
 
     // A copied marker that disagrees with the whole cloud is refused
     chainStep(dir, decompose);
@@ -983,7 +999,8 @@ TEST(restart, serialAndParallelMixAcrossRestarts)
 // serial run to 0.4, every particle by id to 1e-9 of the largest position
 // or velocity (the round-off of the parallel sums), and the reconstructed
 // field beta holds each particle's contrast. A run that lost them (every
-// particle the law's 0.6) differs by more than 1e-6 (measured 3e-4).
+// particle the law's 0.6 after the restart) differs by 7e-2 of the
+// largest value (measured).
 TEST(restart, dipoleContrastsThroughDecomposeAndReconstruct)
 {
     const auto files = [](const std::string& endTime)
@@ -1016,26 +1033,10 @@ TEST(restart, dipoleContrastsThroughDecomposeAndReconstruct)
     );
     ASSERT_FALSE(HasFatalFailure());
 
-    const auto pa = particlesById(a.dir()/"0.4");
-    const auto pb = particlesById(b.dir()/"0.4");
-    ASSERT_EQ(pa.size(), 8u);
-    ASSERT_EQ(pb.size(), 8u);
-    double scale = 1e-300, worst = 0;
-    for (const auto& p : pa)
-    {
-        ASSERT_EQ(pb.count(p.first), 1u) << "id " << p.first;
-        for (std::size_t c = 0; c < p.second.size(); ++c)
-        {
-            scale = std::max(scale, std::abs(p.second[c]));
-            worst = std::max
-            (
-                worst, std::abs(p.second[c] - pb.at(p.first)[c])
-            );
-        }
-    }
+    const double worst = particlesDifference(a.dir()/"0.4", b.dir()/"0.4");
     std::cout << "    contrasts, serial vs decomposed and reconstructed at"
-        << " 0.4: largest difference " << worst/scale << '\n';
-    EXPECT_LT(worst/scale, 1e-9);
+        << " 0.4: largest difference " << worst << '\n';
+    EXPECT_LT(worst, 1e-9);
 
     const Foam::fileName c(b.dir()/"0.4/lagrangian/emCloud");
     const std::vector<double> id(numbers(c/"id")), beta(numbers(c/"beta"));

@@ -205,9 +205,9 @@ class pairInteraction
         pairUniverse universe_;
 
         //- Per slot: the force of the last evaluation, and radius, mass,
-        //  pair weight, contrast (beta) and id taken once per step (an own particle's
-        //  written into its slot, the only copy; in cloud order while a
-        //  build is due, as the build takes them)
+        //  pair weight, contrast (beta) and id taken once per step (an
+        //  own particle's written into its slot, the only copy; in cloud
+        //  order while a build is due, as the build takes them)
         std::vector<Eigen::Vector3d> F_;
         std::vector<double> R_, m_, w_, beta_;
         std::vector<long> id_;
