@@ -875,6 +875,39 @@ std::map<long, std::vector<double>> particlesById(const Foam::fileName& t)
 }
 
 
+//- The largest difference of two times' clouds of eight particles,
+//  matched by id (a reconstructed cloud is in processor order), relative
+//  to the largest position or velocity; a failure and 1 when the clouds
+//  do not hold the same eight ids
+double particlesDifference(const Foam::fileName& ta, const Foam::fileName& tb)
+{
+    const auto a = particlesById(ta);
+    const auto b = particlesById(tb);
+    if (a.size() != 8u || b.size() != a.size())
+    {
+        ADD_FAILURE() << a.size() << " particles in " << ta << ", "
+            << b.size() << " in " << tb << " (8 expected)";
+        return 1;
+    }
+    double scale = 1e-300, worst = 0;
+    for (const auto& p : a)
+    {
+        const auto q = b.find(p.first);
+        if (q == b.end())
+        {
+            ADD_FAILURE() << "id " << p.first << " not in " << tb;
+            return 1;
+        }
+        for (std::size_t c = 0; c < p.second.size(); ++c)
+        {
+            scale = std::max(scale, std::abs(p.second[c]));
+            worst = std::max(worst, std::abs(p.second[c] - q->second[c]));
+        }
+    }
+    return worst/scale;
+}
+
+
 //- Run a step of a mixed chain, failing the test with the log if it fails
 void chainStep(const Foam::fileName& dir, const std::string& command)
 {
@@ -938,27 +971,10 @@ TEST(restart, serialAndParallelMixAcrossRestarts)
     stage("0.6", 3);
     chainStep(dir, reconstruct + " && emParticleFoam");
 
-    // The particles by id (a reconstructed cloud is in processor order)
-    const auto a06 = particlesById(a.dir()/"0.6");
-    const auto b06 = particlesById(dir/"0.6");
-    ASSERT_EQ(a06.size(), 8u);
-    ASSERT_EQ(b06.size(), 8u);
-    double scale = 1e-300, worst = 0;
-    for (const auto& pa : a06)
-    {
-        ASSERT_EQ(b06.count(pa.first), 1u) << "id " << pa.first;
-        for (std::size_t c = 0; c < pa.second.size(); ++c)
-        {
-            scale = std::max(scale, std::abs(pa.second[c]));
-            worst = std::max
-            (
-                worst, std::abs(pa.second[c] - b06.at(pa.first)[c])
-            );
-        }
-    }
+    const double worst = particlesDifference(a.dir()/"0.6", dir/"0.6");
     std::cout << "    mixed chain, particles at 0.6: largest difference "
-        << worst/scale << " of the largest position or velocity\n";
-    EXPECT_LT(worst/scale, 1e-9);
+        << worst << " of the largest position or velocity\n";
+    EXPECT_LT(worst, 1e-9);
 
     // A copied marker that disagrees with the whole cloud is refused
     chainStep(dir, decompose);
@@ -973,6 +989,64 @@ TEST(restart, serialAndParallelMixAcrossRestarts)
     const std::string log = fileText(dir/"log.test");
     EXPECT_NE(log.find("over all processors"), std::string::npos) << log;
     EXPECT_FALSE(Foam::isDir(dir/"processor0/0.7"));
+}
+
+
+// The particles' own contrasts are state written with each time (the
+// lagrangian field beta): the dipole chain (particles 1 and 2 of beta 0.3
+// and 0.9, the others the law's 0.6) run in serial to 0.2, decomposePar
+// -latestTime, 2 ranks to 0.4, reconstructPar -latestTime, equals the
+// serial run to 0.4, every particle by id to 1e-9 of the largest position
+// or velocity (the round-off of the parallel sums), and the reconstructed
+// field beta holds each particle's contrast. A run that lost them (every
+// particle the law's 0.6 after the restart) differs by 7e-2 of the
+// largest value (measured).
+TEST(restart, dipoleContrastsThroughDecomposeAndReconstruct)
+{
+    const auto files = [](const std::string& endTime)
+    {
+        caseFiles f(withStillFluid
+        ({
+            {"system/controlDict", controlDict(endTime)},
+            {"constant/emCloudProperties",
+                {"dictionary", dipoleChainCloud(1000)}}
+        }));
+        f["system/decomposeParDict"] =
+        {
+            "dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"
+        };
+        return f;
+    };
+    testCase a("contrastsSerial", files("0.4"));
+    chainStep(a.dir(), "emParticleFoam");
+    testCase b("contrastsMixed", files("0.2"));
+    chainStep(b.dir(), "emParticleFoam");
+    setEndTime(b.dir(), "0.4");
+    chainStep
+    (
+        b.dir(),
+        "decomposePar -latestTime -force > log.decomposePar 2>&1 && "
+      + mpirunCommand(2, "emParticleFoam")
+      + " && reconstructPar -latestTime > log.reconstructPar 2>&1"
+    );
+    ASSERT_FALSE(HasFatalFailure());
+
+    const double worst = particlesDifference(a.dir()/"0.4", b.dir()/"0.4");
+    std::cout << "    contrasts, serial vs decomposed and reconstructed at"
+        << " 0.4: largest difference " << worst << '\n';
+    EXPECT_LT(worst, 1e-9);
+
+    const Foam::fileName c(b.dir()/"0.4/lagrangian/emCloud");
+    const std::vector<double> id(numbers(c/"id")), beta(numbers(c/"beta"));
+    ASSERT_EQ(beta.size(), id.size());
+    ASSERT_EQ(id.size(), 9u);
+    for (std::size_t i = 1; i < id.size(); ++i)
+    {
+        const long n = std::lround(id[i]);
+        EXPECT_EQ(beta[i], n == 1 ? 0.3 : n == 2 ? 0.9 : 0.6) << "id " << n;
+    }
 }
 
 
