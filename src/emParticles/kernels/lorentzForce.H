@@ -9,6 +9,14 @@ Description
         F = Q (E + v x B)                                   Eq. (2.1)
         omega = Q |B| / m                                   Sec. 2
 
+    The force appears in two forms: as a value (lorentzForce, for the FD
+    scheme and as the reference), and as the particle update takes it
+    (addElectric, addMagnetic: Q E into the explicit part of a
+    LinearizedForce, Q v x B as its part linear in v, which the update
+    solves exactly, particleUpdate.H). The solver's lorentz force
+    (lorentzParticleForce) builds its force with the second; at any v the
+    two agree (linearizedForce).
+
     omega is signed with Q: with B = |B| e3 the velocity turns as
     (v0 cos(omega t), -v0 sin(omega t)), Eq. (2.5). The gyration radius is
     v_perp/|omega|, Eq. (2.6).
@@ -22,7 +30,7 @@ Reference
 #ifndef emp_lorentzForce_H
 #define emp_lorentzForce_H
 
-#include <Eigen/Dense>
+#include "particleUpdate.H"
 
 namespace emp
 {
@@ -37,6 +45,39 @@ inline Eigen::Vector3d lorentzForce
 )
 {
     return Q*(E + v.cross(B));
+}
+
+
+//- Add Q E, the part of Eq. (2.1) that does not depend on v, to the
+//  explicit part of F
+inline void addElectric
+(
+    LinearizedForce& F,
+    const double Q,
+    const Eigen::Vector3d& E
+)
+{
+    F.Fexplicit += Q*E;
+}
+
+
+//- Add a part Q v x B of Eq. (2.1) to F: exactly (Q, B) when it is the
+//  first such part, else their sum as the single term 1 v x (Q_1 B_1 + Q B)
+inline void addMagnetic
+(
+    LinearizedForce& F,
+    const double Q,
+    const Eigen::Vector3d& B
+)
+{
+    if (F.Q == 0)
+    {
+        F.Q = Q;
+        F.B = B;
+        return;
+    }
+    F.B = F.Q*F.B + Q*B;
+    F.Q = 1;
 }
 
 

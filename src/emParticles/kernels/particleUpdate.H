@@ -127,26 +127,6 @@ inline LinearizedForce fromCoupled(const CoupledForce& P)
 }
 
 
-//- Add a part Q v x B: exactly (Q, B) when it is the first such part,
-//  else their sum as the single term 1 v x (Q_1 B_1 + Q B)
-inline void addMagnetic
-(
-    LinearizedForce& F,
-    const double Q,
-    const Eigen::Vector3d& B
-)
-{
-    if (F.Q == 0)
-    {
-        F.Q = Q;
-        F.B = B;
-        return;
-    }
-    F.B = F.Q*F.B + Q*B;
-    F.Q = 1;
-}
-
-
 //- Add a drag-like part beta (u - v), beta >= 0: exactly (beta, u) when
 //  it is the first such part, else the coefficients add and u becomes
 //  their beta-weighted mean, so that the sum of the parts is kept

@@ -6,6 +6,7 @@
 
 #include "lorentzParticleForce.H"
 #include "eigenVector.H"
+#include "lorentzForce.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -46,7 +47,7 @@ void Foam::lorentzParticleForce::add
     const scalar Q = in.p.Q();
     if (E_)
     {
-        F.Fexplicit += Q*toEigen(E_->valueAt(in.x, in.celli, in.at));
+        emp::addElectric(F, Q, toEigen(E_->valueAt(in.x, in.celli, in.at)));
     }
     if (B_)
     {
