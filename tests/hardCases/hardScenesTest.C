@@ -9,13 +9,17 @@ Description
     Every row checks what any scene must keep: exit status 0, no NaN or
     Inf in the time series, the particle count, and a bound on every
     particle velocity component that follows from energy (stated per row);
-    rows with a closed form also check the final speed against it.
+    rows with a closed form also check the final speed against it, and the
+    gyration rows the position and velocity at every step against the
+    closed form of the motion (the turning direction and the phase).
 
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
 #include "testCase.H"
 #include <cmath>
+#include <complex>
+#include <functional>
 #include <sstream>
 
 using namespace emptest;
@@ -49,6 +53,17 @@ struct scene
 
     //- The walls' patch interaction (empty: rebound, e = 1)
     std::string walls;
+
+    //- Closed form (x y z Ux Uy Uz) of particle 0 after n steps of
+    //  deltaT (the cloud writes trajectories every step), and the
+    //  tolerances of position and velocity; empty: none
+    std::function<std::vector<double>(long n)> closedForm;
+    double positionTol, velocityTol;
+
+    //- Scenes of equal masses without an energy source, that write
+    //  trajectories every step: the total kinetic energy may exceed the
+    //  initial one by at most this fraction; 0 (as left out): not checked
+    double kineticGain;
 };
 
 std::string str(const double x)
@@ -61,6 +76,40 @@ std::string str(const double x)
 
 const std::string charged =
     "radius 1e-3; density 5000; specificCharge 1; gamma 0; species 1;";
+
+//- The motion of the gyration rows in the plane across B = B e3, as
+//  complex numbers z = x + i y, w = Ux + i Uy. Newton's law with the
+//  Lorentz force and Stokes drag, m dv/dt = Q v x B - (m/tau_p) v, is
+//  dw/dt = lambda w with lambda = -1/tau_p - i omega, omega = Q B/m: the
+//  velocity turns clockwise about B for Q B > 0 (Eq. 2.5: v0 e1 goes
+//  towards -e2) while it decays, w(t) = w0 exp(lambda t), z(t) = z0 +
+//  w0 (exp(lambda t) - 1)/lambda. The exponential step is exact for it.
+//  The trapezoidal step (phi 0.5) multiplies w by g = (1 + lambda h/2)/
+//  (1 - lambda h/2) per step and moves z by h (w_n + w_n+1)/2, so after
+//  n steps w0 g^n and z0 + w0 (g^n - 1)/lambda: the same turning
+//  direction, arg g = -2 atan(omega h/2) per step without drag (the
+//  Cayley rotation) instead of -omega h
+std::vector<double> gyrationClosedForm
+(
+    const long n,
+    const double h,
+    const double omega,
+    const double rate,
+    const bool trapezoidal
+)
+{
+    typedef std::complex<double> complex;
+    const complex lambda(-rate, -omega);
+    const complex growth =
+        trapezoidal
+      ? std::pow((1.0 + 0.5*h*lambda)/(1.0 - 0.5*h*lambda), double(n))
+      : std::exp(lambda*(double(n)*h));
+    const complex w0(0.01, 0), z0(1, 0.5);
+    const complex w = w0*growth;
+    const complex z = z0 + w0*(growth - 1.0)/lambda;
+    return {z.real(), z.imag(), 0.5, w.real(), w.imag(), 0};
+}
+
 
 //- A particle of Q/m = 1 C/kg at v = 0.01 m/s across B = omegaDt/dt
 //  along z, dt = 0.1 s, 10 steps, the phi-scheme (phi 0.5) or the
@@ -86,15 +135,19 @@ scene gyration
             c = 'p';
         }
     }
+    // Stokes: 1/tau_p = 9 mu/(2 R^2 rho_p) = 0.9 /s
+    const double omega = omegaDt/dt, rate = drag ? 0.9 : 0;
+    const bool trapezoidal = scheme == "phi";
     return
     {
         tag, "1", "0.1", "",
         "{ position (1 0.5 0.5); U (0.01 0 0); }", charged,
         "integration { "
-      + std::string(scheme == "phi" ? "phi 0.5;" : "scheme exponential;")
+      + std::string(trapezoidal ? "phi 0.5;" : "scheme exponential;")
       + " tolerance 1e-13; maxIterations 20; }\n"
         "forces { lorentz {} " + std::string(drag ? "drag { law Stokes; }" : "")
-      + " }\nmagneticField { type uniform; value constant (0 0 " + B + "); }\n",
+      + " }\nmagneticField { type uniform; value constant (0 0 " + B + "); }\n"
+        "trajectories { interval 1; }\n",
         1,
         // The Cayley rotation keeps |v| (to round-off eps omega dt, the
         // kernel's stated limit); drag only removes energy
@@ -102,10 +155,23 @@ scene gyration
         // Closed form: |v| is kept without drag; with Stokes drag the
         // exponential step is exact, |v| = v0 exp(-t/tau_p), tau_p =
         // 2 R^2 rho_p/(9 mu) = 10/9 s (the phi-scheme only bounds it)
-        drag && scheme == "phi" ? -1 : 0.01*(drag ? std::exp(-0.9) : 1),
-        1e-12*(1 + omegaDt)
+        drag && trapezoidal ? -1 : 0.01*(drag ? std::exp(-0.9) : 1),
+        1e-12*(1 + omegaDt),
+        "",
+        [=](const long n)
+        {
+            return gyrationClosedForm(n, dt, omega, rate, trapezoidal);
+        },
+        // The trajectories' 12 digits of x ~ 1 (their last digit 1e-11
+        // m, measured departures up to 5e-12 m) and of v (1e-14 m/s),
+        // and the step's round-off eps omega dt on v (as above); the
+        // gyration radius v0/omega is 1e-7 m to 1e-2 m, a wrong turn
+        // moves the particle by up to twice that
+        1e-11 + 1e-12*(1 + omegaDt)*0.01/omega,
+        1e-14 + 1e-12*(1 + omegaDt)*0.01
     };
 }
+
 
 const std::vector<scene>& scenes()
 {
@@ -182,10 +248,17 @@ const std::vector<scene>& scenes()
 
         // A 3 x 3 x 3 pack of touching-close spheres (radius 0.05 at
         // spacing 0.1004) moving with alternating velocities into each
-        // other: stiff contact, friction and Stokes drag in still fluid.
-        // Nothing adds energy, so no particle can exceed the speed that
-        // would hold the whole initial kinetic energy (equal masses:
-        // sqrt(27) 0.05)
+        // other: stiff contact, friction and Stokes drag in still fluid,
+        // rebound walls at e = 1. Energy: the contact forces derive from
+        // a potential (Eq. 5.2 along n_ij, equal and opposite), friction
+        // and drag only dissipate, the walls reflect, and at t = 0 no
+        // pair touches, so the kinetic energy plus the contact potential
+        // never exceeds the initial kinetic energy: with equal masses,
+        // sum |v|^2 at every step at most the initial sum, up to the
+        // trapezoidal rule's error in the contacts (measured 0; slack
+        // 1e-3, as for the restitution of the stiff head-on contact).
+        // The speed of one particle follows (it could hold it all):
+        // sqrt(27) |v0|, |v0| = 0.05 sqrt(3)
         {
             std::ostringstream ps;
             int k = 0;
@@ -208,8 +281,10 @@ const std::vector<scene>& scenes()
                 "integration { phi 0.5; tolerance 1e-10; maxIterations 50;"
                 " subSteps 20; }\nforces { drag { law Stokes; } }\n"
                 "pairInteractions { contact { model overlap; Kp 1e4; pp 2; }"
-                " friction { Kf 0.01; muS 0.3; muD 0.2; } }\n",
-                27, std::sqrt(27.0)*0.05*std::sqrt(3.0), -1, 0
+                " friction { Kf 0.01; muS 0.3; muD 0.2; } }\n"
+                "trajectories { interval 1; }\n",
+                27, std::sqrt(27.0)*0.05*std::sqrt(3.0), -1, 0, "", {}, 0,
+                0, 1e-3
             });
         }
         // A magnetizable particle (R 5 mm, 5000 kg/m^3, gamma -100, so
@@ -326,6 +401,28 @@ TEST_P(hardScene, staysBounded)
             );
         }
     }
+    if (s.kineticGain > 0)
+    {
+        // sum |v|^2 per written time (keys: t in ps)
+        std::map<long, double> sum;
+        for (const auto& p : trajectories(tc.dir(), 1e-12))
+        {
+            const std::vector<double>& v = p.second;
+            sum[p.first.first] += v[3]*v[3] + v[4]*v[4] + v[5]*v[5];
+        }
+        ASSERT_EQ(sum.size(), rows.size() + 1);
+        const double initial = sum.begin()->second;
+        double gain = 0;
+        for (const auto& e : sum)
+        {
+            gain = std::max(gain, e.second/initial - 1);
+            EXPECT_LE(e.second, (1 + s.kineticGain)*initial)
+                << "t = " << 1e-12*e.first;
+        }
+        std::cout << "    " << s.name << ": largest kinetic energy over"
+            << " the initial 1 + " << gain << ", final "
+            << sum.rbegin()->second/initial << '\n';
+    }
     std::cout << "    " << s.name << ": largest velocity component "
         << largest << " m/s, bound " << s.speedBound << ", " << rows.size()
         << " steps\n";
@@ -340,6 +437,34 @@ TEST_P(hardScene, staysBounded)
           + last[colUmean + 2]*last[colUmean + 2]
         );
         EXPECT_NEAR(speed, s.finalSpeed, s.finalTol*s.finalSpeed);
+    }
+    if (s.closedForm)
+    {
+        const auto steps = trajectories(tc.dir(), std::stod(s.deltaT));
+        EXPECT_EQ(steps.size(), rows.size() + 1);
+        double dx = 0, dU = 0;
+        for (const auto& step : steps)
+        {
+            ASSERT_EQ(step.first.second, 0);
+            const std::vector<double> exact = s.closedForm(step.first.first);
+            for (int c = 0; c < 3; ++c)
+            {
+                dx = std::max(dx, std::abs(step.second[c] - exact[c]));
+                dU = std::max
+                (
+                    dU,
+                    std::abs(step.second[3 + c] - exact[3 + c])
+                );
+                EXPECT_NEAR(step.second[c], exact[c], s.positionTol)
+                    << "x_" << c << " after " << step.first.first
+                    << " steps";
+                EXPECT_NEAR(step.second[3 + c], exact[3 + c], s.velocityTol)
+                    << "U_" << c << " after " << step.first.first
+                    << " steps";
+            }
+        }
+        std::cout << "    " << s.name << ": largest departure from the"
+            << " closed form " << dx << " m, " << dU << " m/s\n";
     }
 }
 

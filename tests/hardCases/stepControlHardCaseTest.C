@@ -15,6 +15,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -312,6 +313,79 @@ TEST(stepControlHardCase, summaryAndOmegaHWarning)
       + s.at("wallTime.pairs") + s.at("wallTime.output")
       + s.at("wallTime.other");
     EXPECT_NEAR(parts, s.at("wallTime.total"), 1e-6 + 1e-6*parts);
+}
+
+
+// The wall-time split against the work it splits: the same solved fluid
+// (the test box, nu 1e-2, at rest) and the same charged particle, once
+// with 1 particle step per fluid step and once with 100000 (the particle
+// phase made 1e5 times the work, the fluid's unchanged). The time the
+// second run takes in addition must appear in its particle part and in
+// no other: that the parts add up to the total says nothing of this,
+// since 'other' is defined as the rest. Tolerances for a loaded machine:
+// at least 80 % of the added time in the particle part, the fluid part
+// within 10 % of it (+ 0.05 s); and the total within the run's time
+// measured around the process
+TEST(stepControlHardCase, wallTimeSplitFollowsTheWork)
+{
+    std::map<std::string, double> s[2];
+    double measured[2];
+    const int subSteps[2] = {1, 100000};
+    for (int k = 0; k < 2; ++k)
+    {
+        testCase tc
+        (
+            "wallTimeSplit" + std::to_string(subSteps[k]),
+            {
+                {"system/controlDict", controlDictFile("1", "0.05")},
+                {"system/fvSolution", fvSolutionFile("")},
+                {"constant/emCloudProperties", {"dictionary",
+                    cloudProperties
+                    (
+                        "dynamic",
+                        "{ position (1 0.5 0.5); U (0.01 0 0); }",
+                        "walls { type rebound; e 1; }",
+                        "radius 1e-3; density 5000; specificCharge 1;"
+                        " gamma 0; species 1;"
+                    )
+                  + "integration { phi 0.5; tolerance 1e-12;"
+                    " maxIterations 20; subSteps "
+                  + std::to_string(subSteps[k]) + "; }\n"
+                    "forces { lorentz {} }\n"
+                    "magneticField { type uniform; value constant"
+                    " (0 0 1); }\n"}}
+            }
+        );
+        const auto start = std::chrono::steady_clock::now();
+        ASSERT_EQ(runInCase(tc.dir(), "emParticleFoam"), 0)
+            << fileText(tc.dir()/"log.test");
+        measured[k] = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
+        s[k] = runSummary(tc.dir());
+        EXPECT_EQ(s[k].at("steps"), 20);
+        EXPECT_LE(s[k].at("wallTime.total"), measured[k]);
+    }
+    const auto added = [&](const std::string& part)
+    {
+        return s[1].at("wallTime." + part) - s[0].at("wallTime." + part);
+    };
+    const double total = added("total");
+    std::cout
+        << "    added wall time " << total << " s: particles "
+        << added("particles") << ", fluid " << added("fluid") << ", pairs "
+        << added("pairs") << ", output " << added("output") << ", other "
+        << added("other") << " (runs of " << measured[0] << " s and "
+        << measured[1] << " s)\n";
+
+    // The added work is large enough to be told from the noise
+    ASSERT_GT(total, 0.5);
+    EXPECT_GE(added("particles"), 0.8*total);
+    EXPECT_LE(std::abs(added("fluid")), 0.1*total + 0.05);
+    EXPECT_LE(std::abs(added("pairs")), 0.1*total + 0.05);
+    EXPECT_LE(std::abs(added("output")), 0.1*total + 0.05);
+    EXPECT_LE(std::abs(added("other")), 0.1*total + 0.05);
 }
 
 
