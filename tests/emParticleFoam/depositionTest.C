@@ -501,15 +501,7 @@ TEST(deposition, badRegionsAreRefused)
         testCase tc("badRegion" + std::to_string(k++), f);
         ASSERT_EQ(runInCase(tc.dir(), "topoSet"), 0);
         foamCase c(tc.dir());
-        std::string msg;
-        try
-        {
-            Foam::emParticleCloud cloud(c.fluid);
-        }
-        catch (const Foam::error& err)
-        {
-            msg = err.message();
-        }
+        const std::string msg = cloudError(c);
         EXPECT_NE(msg.find(bad.second), std::string::npos)
             << bad.first << ": " << msg;
         EXPECT_NE(msg.find("emCloudProperties"), std::string::npos)

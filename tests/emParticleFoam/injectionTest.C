@@ -500,15 +500,7 @@ std::string injectorError(const std::string& name, const std::string& inj)
 {
     testCase tc(name, ductFiles(inj, "0.2", "1"));
     foamCase c(tc.dir());
-    std::string msg;
-    try
-    {
-        Foam::emParticleCloud cloud(c.fluid);
-    }
-    catch (const Foam::error& err)
-    {
-        msg = err.message();
-    }
+    const std::string msg = cloudError(c);
     EXPECT_FALSE(Foam::isDir(tc.dir()/"0.01")) << name;
     return msg;
 }

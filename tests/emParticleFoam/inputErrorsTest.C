@@ -35,15 +35,7 @@ std::string cloudError
         {{"constant/emCloudProperties", {"dictionary", properties}}}
     );
     foamCase c(tc.dir());
-    try
-    {
-        Foam::emParticleCloud cloud(c.fluid);
-    }
-    catch (const Foam::error& err)
-    {
-        return err.message();
-    }
-    return "";
+    return emptest::cloudError(c);
 }
 
 std::string withParticle(const std::string& particle, const std::string& d)

@@ -505,15 +505,7 @@ TEST(pairLaw, nonContactLawAsContactModelIsAnError)
             }
         );
         foamCase c(tc.dir());
-        std::string message;
-        try
-        {
-            Foam::emParticleCloud cloud(c.fluid);
-        }
-        catch (const Foam::error& err)
-        {
-            message = err.message();
-        }
+        const std::string message = cloudError(c);
         EXPECT_NE(message.find("contact model"), std::string::npos)
             << message;
         EXPECT_NE(message.find(model), std::string::npos) << message;

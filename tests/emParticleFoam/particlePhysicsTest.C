@@ -954,15 +954,7 @@ TEST(particlePhysics, reinsertOntoNonPlanarPatchIsAnError)
         }
     );
     foamCase c(tc.dir());
-    std::string message;
-    try
-    {
-        Foam::emParticleCloud cloud(c.fluid);
-    }
-    catch (const Foam::error& err)
-    {
-        message = err.message();
-    }
+    const std::string message = cloudError(c);
     EXPECT_NE(message.find("walls"), std::string::npos) << message;
     EXPECT_NE(message.find("not planar"), std::string::npos) << message;
 }

@@ -146,16 +146,9 @@ TEST(settling, gravityIsReadFromConstantG)
     testCase tc("gravityMissing", files);
     foamCase c(tc.dir());
     Foam::FatalError.throwExceptions();
-    try
-    {
-        Foam::emParticleCloud cloud(c.fluid);
-        ADD_FAILURE() << "no error without constant/g";
-    }
-    catch (const Foam::error& err)
-    {
-        EXPECT_NE(std::string(err.message()).find("constant/g"),
-            std::string::npos) << err.message();
-    }
+    const std::string msg = cloudError(c);
+    EXPECT_NE(msg.find("constant/g"), std::string::npos)
+        << "no error naming constant/g: '" << msg << "'";
 }
 
 

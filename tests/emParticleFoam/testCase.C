@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "testCase.H"
+#include "emParticleCloud.H"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <cmath>
@@ -222,6 +223,20 @@ emptest::foamCase::foamCase(const Foam::fileName& dir)
     meshCase(dir),
     fluid(mesh)
 {}
+
+
+std::string emptest::cloudError(foamCase& c)
+{
+    try
+    {
+        Foam::emParticleCloud cloud(c.fluid);
+    }
+    catch (const Foam::error& err)
+    {
+        return err.message();
+    }
+    return "";
+}
 
 
 std::pair<std::string, std::string> emptest::controlDictFile

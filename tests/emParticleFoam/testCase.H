@@ -134,6 +134,11 @@ struct foamCase
 };
 
 
+//- The message that building the case's cloud stops with (a FatalError or
+//  FatalIOError, thrown as the tests' main asks), "" if it is built
+std::string cloudError(foamCase& c);
+
+
 //- Write the field F0 + G (x - x0) at the cell and face centres of the
 //  case's mesh as <instance>/<name> (not registered: it may be the
 //  fluid's U), fixed values on its non-coupled patches
