@@ -13,7 +13,9 @@ Description
 
     Q E is explicit; Q v x B is linear in v and solved exactly in the
     particle update, so that a strong field (large omega dt, omega = Q|B|/m)
-    limits neither stability nor the convergence of the iteration.
+    limits neither stability nor the convergence of the iteration. The
+    force is built by the kernels emp::addElectric and emp::addMagnetic
+    (kernels/lorentzForce.H, tested in tests/kernels/lorentzForceTest.C).
     Uses the cloud's electricField and/or magneticField (at least one).
 
     Reference: T. I. Zohdi, Comp. Part. Mech. 1 (2014) 27-45, Sec. 2.
