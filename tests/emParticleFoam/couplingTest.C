@@ -515,12 +515,13 @@ const int colK = 2, colW = 3, colSolves = 27, colSkipped = 28, colWhy = 29,
 
 //- The periodic box with the given particles and fluid density, to 0.3 s
 //  at dt 0.02, TOL 1e-3; skip: the staggered dictionary's
-//  skipConfirmingSolve
+//  skipConfirmingSolve; staggered: more of its keys
 caseFiles confirmingSolveFiles
 (
     const std::string& rhoFluid,
     const std::string& particles,
-    const std::string& skip
+    const std::string& skip,
+    const std::string& staggered = ""
 )
 {
     return
@@ -530,7 +531,7 @@ caseFiles confirmingSolveFiles
         {"system/fvSolution", fvSolutionFile
         (
             "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02;"
-            " skipConfirmingSolve " + skip + "; }\n"
+            " skipConfirmingSolve " + skip + "; " + staggered + "}\n"
         )},
         {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
             "(0 0 0)")},
@@ -554,18 +555,21 @@ void runSkipAndFull
     const std::string& rhoFluid,
     const std::string& particles,
     std::vector<std::vector<double>>& a,
-    std::vector<std::vector<double>>& b
+    std::vector<std::vector<double>>& b,
+    const std::string& staggered = ""
 )
 {
     testCase ta
     (
-        name + "Skip", confirmingSolveFiles(rhoFluid, particles, "yes")
+        name + "Skip",
+        confirmingSolveFiles(rhoFluid, particles, "yes", staggered)
     );
     ASSERT_EQ(runInCase(ta.dir(), "emParticleFoam"), 0)
         << fileText(ta.dir()/"log.test");
     testCase tb
     (
-        name + "Full", confirmingSolveFiles(rhoFluid, particles, "no")
+        name + "Full",
+        confirmingSolveFiles(rhoFluid, particles, "no", staggered)
     );
     ASSERT_EQ(runInCase(tb.dir(), "emParticleFoam"), 0)
         << fileText(tb.dir()/"log.test");
@@ -630,6 +634,21 @@ int expectBoundHolds
     return checked;
 }
 
+//- Ten small particles (R = 0.01 m, 0.02 kg each) started at 0.3 m/s
+std::string tenParticles()
+{
+    std::string particles = " particles (\n";
+    for (int i = 0; i < 10; ++i)
+    {
+        std::ostringstream p;
+        p   << "  { position (" << 0.1 + 0.18*i << ' ' << 0.15 + 0.07*i
+            << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
+            << " -0.1); radius 0.01; }\n";
+        particles += p.str();
+    }
+    return particles + " ); }\n";
+}
+
 } // End anonymous namespace
 
 
@@ -678,18 +697,8 @@ TEST(coupling, skipConfirmingSolveBoundHolds)
 // skipConfirmingSolveBoundHolds (N_p = 10).
 TEST(coupling, skipConfirmingSolveInWeakCoupling)
 {
-    std::string particles = " particles (\n";
-    for (int i = 0; i < 10; ++i)
-    {
-        std::ostringstream p;
-        p   << "  { position (" << 0.1 + 0.18*i << ' ' << 0.15 + 0.07*i
-            << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
-            << " -0.1); radius 0.01; }\n";
-        particles += p.str();
-    }
-    particles += " ); }\n";
     std::vector<std::vector<double>> a, b;
-    runSkipAndFull("weakCoupling", "1000", particles, a, b);
+    runSkipAndFull("weakCoupling", "1000", tenParticles(), a, b);
     double solvesA = 0, solvesB = 0;
     int skipped = 0;
     const std::size_t half = a.size()/2;
@@ -712,4 +721,95 @@ TEST(coupling, skipConfirmingSolveInWeakCoupling)
         << " (full " << solvesB/n << "), " << skipped << " steps without"
         << " their confirming solve, momentum difference " << d
         << " of the largest\n";
+}
+
+
+// The particle part of the bound decides (doc/numerics.md Sec. 13): the
+// scene of skipConfirmingSolveInWeakCoupling with wf 0, so that w_K is
+// the particles' change alone and the bound of w_(K+1) its particle part
+// alone, sqrt(N_p m) times the drag's response times the fluid's change
+// bound over sum_p |v_p|. The fluid's change still moves the particles
+// by more than TOL in the first steps (the fluid starts from rest): those
+// must iterate (the bound above TOL), every iterate solved after a bound
+// has its w_K below it, and the full iteration's w of the first iterate
+// skipped is below its bound (expectBoundHolds). A particle part taken
+// too small (0.01 of itself: measured, it then lies below the w it
+// bounds) fails these.
+TEST(coupling, skipConfirmingSolveParticlePartOfTheBound)
+{
+    std::vector<std::vector<double>> a, b;
+    runSkipAndFull
+    (
+        "particlePartOfBound", "1000", tenParticles(), a, b, "wf 0; "
+    );
+    int iteratedByBound = 0, skipped = 0;
+    double tightest = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        skipped += a[r][colSkipped];
+        if (a[r][colWhy] == 1 && !a[r][colSkipped])
+        {
+            ++iteratedByBound;
+            tightest = std::max(tightest, a[r][colW]/a[r][colBound]);
+        }
+    }
+    EXPECT_GE(iteratedByBound, 2);
+    EXPECT_GE(skipped, 2);
+    EXPECT_GE(expectBoundHolds(a, b), 3);
+    std::cout << "    " << iteratedByBound << " steps iterated by the"
+        << " bound (the largest w_K over its bound " << tightest << "), "
+        << skipped << " skipped\n";
+}
+
+
+// Inexact inner fluid solves in the strongly coupled scene of
+// skipConfirmingSolveBoundHolds (doc/numerics.md Sec. 15): with the full
+// iteration (skipConfirmingSolve no), once with inexactInnerSolves (the
+// iterates before the one the last step was accepted at solve the
+// pressure to relTol 0.1 min(w_(K-1), 1)) and once without. The last
+// iterate of every step is solved to the case's tolerances (its inexact
+// solves fewer than its fluid solves), the steps iterate, and the momenta
+// agree with the exact run's within 2 s TOL N_p of the largest, s the
+// steps with an inexact iterate: an accepted iterate is the exact map of
+// the one before, so either run's is within q/(1 - q) TOL of the step's
+// fixed point (q <= 1/2 the iteration's contraction), whatever path led
+// there; the drag damps what follows.
+TEST(coupling, inexactInnerSolvesConvergeToTheFullIteration)
+{
+    testCase ta
+    (
+        "inexactStrong",
+        confirmingSolveFiles
+        (
+            "1", threeParticles, "no", "inexactInnerSolves yes; "
+        )
+    );
+    ASSERT_EQ(runInCase(ta.dir(), "emParticleFoam"), 0)
+        << fileText(ta.dir()/"log.test");
+    testCase tb
+    (
+        "inexactStrongExact",
+        confirmingSolveFiles("1", threeParticles, "no")
+    );
+    ASSERT_EQ(runInCase(tb.dir(), "emParticleFoam"), 0)
+        << fileText(tb.dir()/"log.test");
+    const auto a = timeSeries(ta.dir()), b = timeSeries(tb.dir());
+    ASSERT_GT(a.size(), 10u);
+    ASSERT_EQ(a.size(), b.size());
+    const int colInexact = 31;
+    int steps = 0, solvesA = 0, solvesB = 0;
+    for (std::size_t r = 0; r < a.size(); ++r)
+    {
+        EXPECT_LT(a[r][colInexact], a[r][colSolves]) << "t = " << a[r][0];
+        EXPECT_TRUE(r == 0 || a[r][colK] >= 2) << "t = " << a[r][0];
+        steps += a[r][colInexact] > 0;
+        solvesA += a[r][colSolves];
+        solvesB += b[r][colSolves];
+    }
+    EXPECT_GE(steps, 5) << "too few inexact iterates: a weak test";
+    const double d = momentumDifference(a, b);
+    EXPECT_LE(d, 2*steps*1e-3*3);
+    std::cout << "    " << a.size() << " steps, " << steps << " with an"
+        << " inexact iterate; fluid solves " << solvesA << " (exact "
+        << solvesB << "); momentum difference " << d << " of the largest\n";
 }

@@ -14,6 +14,7 @@ Description
 
 #include <gtest/gtest.h>
 #include "testCase.H"
+#include "seriesDifference.H"
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -1127,6 +1128,221 @@ TEST(restart, killedRunsResumeToTheUninterruptedRun)
             ) << format << ' ' << file;
         }
     }
+}
+
+
+namespace
+{
+
+//- Columns of timeSeries.dat (0-based): fluid solves, skipped, why
+//  iterated, the bound of w, the inexact solves
+const std::size_t colSolves = 27, colSkipped = 28, colWhy = 29,
+    colBound = 30, colInexact = 31;
+
+//- Ten small particles in fluid of density 1000 in the periodic box (the
+//  weak coupling of couplingTest's skipConfirmingSolveInWeakCoupling):
+//  steps without their confirming fluid solve once the fluid has started,
+//  steps iterated by the bound before (none starts on a cell face, where
+//  serial and parallel could find different cells). The fluid velocity
+//  of the particle's cell: cellPoint differs between serial and 2 ranks
+//  by 1e-6 of the particle velocity in this periodic box, skipping or
+//  not (measured; cell: 1e-15). Writes every 0.1 s to endTime
+caseFiles skippingFiles(const std::string& endTime, const std::string& more)
+{
+    std::ostringstream particles;
+    for (int i = 0; i < 10; ++i)
+    {
+        particles
+            << "  { position (" << 0.11 + 0.18*i << ' ' << 0.15 + 0.07*i
+            << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
+            << " -0.1); radius 0.01; }\n";
+    }
+    caseFiles f
+    {
+        {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
+        {"system/controlDict", {"dictionary",
+            "application emParticleFoam; startFrom latestTime;"
+            " startTime 0;\nstopAt endTime; endTime " + endTime
+          + "; deltaT 0.02;\nwriteControl adjustableRunTime;"
+            " writeInterval 0.1;\nwriteFormat ascii; writePrecision 17;"
+            " timeFormat general;\ntimePrecision 10;"
+            " runTimeModifiable false;\n"}},
+        {"system/fvSolution", fvSolutionFile
+        (
+            "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02; " + more
+          + "}\n"
+        )},
+        {"system/decomposeParDict", {"dictionary",
+            "numberOfSubdomains 2; method simple;\n"
+            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
+        {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
+            "(0 0 0)")},
+        {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
+        {"constant/transportProperties", {"dictionary",
+            "nu 1e-2; rho 1000;"}},
+        {"constant/emCloudProperties", {"dictionary",
+            "motion dynamic; coupling twoWay;\n"
+            "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+            "fluidVelocity { interpolation cell; }\n"
+            "forces { drag { law Chow; } }\n"
+            "initialParticles { density 5000; charge 0; gamma 0;"
+            " species 1;\n particles (\n" + particles.str() + " ); }\n"
+            "patchInteraction {}\n"}}
+    };
+    return f;
+}
+
+
+//- Rows of a time series that skipped their confirming solve, that
+//  iterated because the bound was above TOL, and that solved inexactly
+std::vector<int> decisions(const std::vector<std::vector<double>>& rows)
+{
+    std::vector<int> n(3, 0);
+    for (const auto& row : rows)
+    {
+        n[0] += row[colSkipped] != 0;
+        n[1] += row[colWhy] == 1;
+        n[2] += row[colInexact] != 0;
+    }
+    return n;
+}
+
+
+//- Every row of b has a's fluid solves, skip decision and reason to
+//  iterate exactly (their number of rows checked by the caller)
+void expectSameDecisions
+(
+    const std::vector<std::vector<double>>& a,
+    const std::vector<std::vector<double>>& b
+)
+{
+    for (std::size_t r = 0; r < a.size() && r < b.size(); ++r)
+    {
+        for
+        (
+            const std::size_t c : {colSolves, colSkipped, colWhy, colInexact}
+        )
+        {
+            EXPECT_EQ(a[r][c], b[r][c]) << "t = " << a[r][0] << ", column "
+                << c;
+        }
+    }
+}
+
+
+//- The run to 0.3 s in one go (a) and stopped at 0.1, restarted from its
+//  time 0.1 to 0.3 (b), both serial: b's rows equal a's after 0.1 in
+//  every column (the skip decisions and the bound included), the fields
+//  and particles at 0.3 to round-off; at least 3 steps after the restart
+//  have the decision 'weak' of decisions() (else the test is weak)
+void expectRestartEqualsContinuous
+(
+    const std::string& name,
+    const std::string& more,
+    const int weak
+)
+{
+    testCase a(name + "Continuous", skippingFiles("0.3", more));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    testCase b(name + "Restarted", skippingFiles("0.1", more));
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+    writeFoamFile
+    (
+        b.dir()/"system/controlDict", "dictionary",
+        skippingFiles("0.3", more).at("system/controlDict").second
+    );
+    ASSERT_EQ(runInCase(b.dir(), "emParticleFoam"), 0)
+        << fileText(b.dir()/"log.test");
+
+    expectSameRun(a.dir(), b.dir(), "", "0.3");
+    std::vector<std::vector<double>> tail;
+    for (const auto& row : series(a.dir(), "0"))
+    {
+        if (row[0] > 0.1 + 1e-9)
+        {
+            tail.push_back(row);
+        }
+    }
+    const auto restarted = series(b.dir(), "0.1");
+    ASSERT_EQ(tail.size(), restarted.size());
+    const std::vector<int> n = decisions(tail);
+    const double worst = seriesDifference(tail, restarted);
+    std::cout << "    after the restart: " << tail.size() << " steps, "
+        << n[0] << " skipped, " << n[1] << " iterated by the bound, " << n[2]
+        << " with inexact solves; largest difference of any column "
+        << worst << " of its largest\n";
+    EXPECT_GE(n[weak], 3) << "decision " << weak << " too rare after the"
+        << " restart: a weak test";
+    expectSameDecisions(tail, restarted);
+    EXPECT_LT(worst, 1e-12);
+}
+
+} // End anonymous namespace
+
+
+// Skipping the confirming solve across a restart (doc/numerics.md Sec. 13,
+// 15): nothing of the skip crosses a step but the particle force of the
+// accepted iterate (written with each time as particleForce) and, with
+// inexactInnerSolves, the last step's K and w_1 (uniform/emParticleFoam).
+// The run stopped at 0.1 and restarted equals the continuous one in every
+// column of the time series after 0.1 (the skip decisions, the bound and
+// the inexact solves included) and in its fields at 0.3: with the skip
+// (skipConfirmingSolve yes, the default) and with the skip off and the
+// inner iterates inexact (whose choice of iterates reads K and w_1 of
+// the step before the restart).
+TEST(restart, skippedConfirmingSolvesRestartAsContinuous)
+{
+    expectRestartEqualsContinuous("restartSkip", "", 0);
+    expectRestartEqualsContinuous
+    (
+        "restartInexact", "skipConfirmingSolve no; inexactInnerSolves yes; ",
+        2
+    );
+}
+
+
+// The same scene on 2 ranks (decomposed along x, particles on both
+// sides) against serial: the same steps, and every step the same fluid
+// solves, skip decision and reason to iterate. The bound of w is the same
+// to round-off (the momentum matrix's coefficients across processor faces
+// taken from the other side, as an interior face's, doc/numerics.md Sec.
+// 13), so a decision can flip only where the bound is within round-off of
+// TOL, as a w_K at TOL can. Every column within 1e-9 of its largest.
+TEST(parallel, skippedConfirmingSolvesEqualSerial)
+{
+    testCase a("skipSerial", skippingFiles("0.3", ""));
+    ASSERT_EQ(runInCase(a.dir(), "emParticleFoam"), 0)
+        << fileText(a.dir()/"log.test");
+    testCase b("skipParallel", skippingFiles("0.3", ""));
+    ASSERT_EQ(runParallel(b.dir(), 2), 0) << fileText(b.dir()/"log.test");
+    const auto rowsA = series(a.dir(), "0"), rowsB = series(b.dir(), "0");
+    ASSERT_EQ(rowsA.size(), rowsB.size());
+    const std::vector<int> n = decisions(rowsA);
+    EXPECT_GE(n[0], 5) << "too few skips: a weak test";
+    EXPECT_GE(n[1], 1) << "no step iterated by the bound: a weak test";
+    expectSameDecisions(rowsA, rowsB);
+    const double worst = seriesDifference(rowsA, rowsB);
+    double bound = 0;
+    for (std::size_t r = 0; r < rowsA.size(); ++r)
+    {
+        if (rowsA[r][colBound] > 0)
+        {
+            bound = std::max
+            (
+                bound,
+                std::abs(rowsA[r][colBound] - rowsB[r][colBound])
+               /rowsA[r][colBound]
+            );
+        }
+    }
+    std::cout << "    serial vs 2 ranks: " << rowsA.size() << " steps, "
+        << n[0] << " skipped, " << n[1] << " iterated by the bound;"
+        << " largest difference " << worst << " of a column's largest,"
+        << " of the bound " << bound << " of itself\n";
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(bound, 1e-9);
 }
 
 

@@ -47,7 +47,24 @@ Foam::Time& checkedDeltaT(Foam::Time& runTime)
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-Foam::scalar Foam::coupledSolver::iterate()
+Foam::scalar Foam::coupledSolver::innerTolerance
+(
+    const label K,
+    const scalar wLast
+) const
+{
+    // Sec. 15: an iterate before the one the last step accepted at is
+    // solved only as accurately as the change it is to resolve, w_(K-1)
+    // (the last step's w_1 for K = 1); the rest to the case's tolerances
+    if (!staggered_.inexactInnerSolves || K >= lastK_ || !(wLast > 0))
+    {
+        return 0;
+    }
+    return staggered_.inexactFactor*min(wLast, scalar(1));
+}
+
+
+Foam::scalar Foam::coupledSolver::iterate(const scalar relTol)
 {
     // 1. the fluid, with the particle force of iterate K-1; its change
     // only where the staggered iteration reads w (sequential coupling
@@ -55,9 +72,10 @@ Foam::scalar Foam::coupledSolver::iterate()
     std::pair<scalar, scalar> fc(0, 0);
     {
         const scopedTimer timer(fluidTime_);
-        if (fluid_.solveIterate())
+        if (fluid_.solveIterate(relTol))
         {
             ++nFluidSolves_;
+            nInexactSolves_ += (relTol > 0);
         }
         if (staggered_.enabled)
         {
@@ -146,7 +164,9 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
     report.why = iterated::no;
     for (report.K = 1; ; ++report.K)
     {
-        const scalar w = iterate();
+        const scalar relTol =
+            innerTolerance(report.K, report.K == 1 ? lastW1_ : report.w);
+        const scalar w = iterate(relTol);
         const scalar dt = runTime_.deltaTValue();
 
         // The fluid-particle iteration's verdict, Eq. (7.14); sequential
@@ -161,12 +181,24 @@ emp::StepVerdict Foam::coupledSolver::attempt(stepReport& report)
             if (report.K == 1)
             {
                 w0 = report.w;
+                stepW1_ = w0;
             }
             verdict = emp::stepVerdict
             (
                 staggered_.coeffs, w0, report.w, int(report.K), dt
             );
-            if (verdict.decision == emp::StepDecision::iterate)
+            if (relTol > 0)
+            {
+                // An inexact iterate is never accepted: the next one is
+                // solved to the case's tolerances
+                report.why = iterated::inexact;
+                if (verdict.decision == emp::StepDecision::accept)
+                {
+                    verdict.decision = emp::StepDecision::iterate;
+                    verdict.dt = dt;
+                }
+            }
+            else if (verdict.decision == emp::StepDecision::iterate)
             {
                 verdict = withoutConfirmingSolve(verdict, w0, report);
             }
@@ -258,6 +290,8 @@ void Foam::coupledSolver::readState()
     {
         const IOdictionary state(io);
         nextDeltaT_ = state.get<scalar>("nextDeltaT");
+        lastK_ = state.getOrDefault<label>("lastK", 1);
+        lastW1_ = state.getOrDefault<scalar>("lastW1", 0);
         const scalar interval =
             runTime_.controlDict().getOrDefault<scalar>("writeInterval", 0);
         if (state.getOrDefault<scalar>("writeInterval", -1) == interval)
@@ -333,6 +367,8 @@ void Foam::coupledSolver::writeState() const
     );
     state.add("nextDeltaT", nextDeltaT_);
     state.add("writeOrigin", writeOrigin_);
+    state.add("lastK", lastK_);
+    state.add("lastW1", lastW1_);
     state.add
     (
         "writeInterval",
@@ -384,7 +420,8 @@ void Foam::coupledSolver::writeSeries(const stepReport& report)
     writeVector(os, s.momentum);
     writeVector(os, s.meanUstep);
     os  << ' ' << report.fluidSolves << ' ' << label(report.skipped) << ' '
-        << label(report.why) << ' ' << report.wBound;
+        << label(report.why) << ' ' << report.wBound << ' '
+        << report.inexactSolves;
     os  << nl;
     os.flush();
 }
@@ -400,6 +437,10 @@ void Foam::coupledSolver::log(const stepReport& report) const
         << "  K " << report.K << "  w " << report.w << "  restarts "
         << report.restarts << "  Co " << fluid_.CourantNumber() << nl
         << "    fluid solves " << report.fluidSolves;
+    if (report.inexactSolves)
+    {
+        Info<< " (" << report.inexactSolves << " inexact)";
+    }
     if (report.skipped)
     {
         Info<< ", the confirming one skipped (bound of w_K+1 "
@@ -413,6 +454,10 @@ void Foam::coupledSolver::log(const stepReport& report) const
     else if (report.why == iterated::full)
     {
         Info<< ", iterated (skipConfirmingSolve no)";
+    }
+    else if (report.why == iterated::inexact)
+    {
+        Info<< ", iterated: the iterate before was inexact";
     }
     Info<< nl
         << "    wall " << seconds(elapsed).c_str() << " s: fluid "
@@ -468,6 +513,10 @@ Foam::coupledSolver::coupledSolver
     nSkipped_(0),
     nIteratedByBound_(0),
     nIteratedFull_(0),
+    nInexactSolves_(0),
+    lastK_(1),
+    lastW1_(0),
+    stepW1_(0),
     nCellsTotal_(returnReduce(fluid.mesh().nCells(), sumOp<label>())),
     fluidMagnitude_(0),
     particles_(),
@@ -495,6 +544,12 @@ Foam::coupledSolver::coupledSolver
                  : "always solved (skipConfirmingSolve no)"
                )
             << nl;
+        if (staggered_.inexactInnerSolves)
+        {
+            Info<< "    inexact inner fluid solves: the iterates before the"
+                << " last step's last, pressure relTol "
+                << staggered_.inexactFactor << " min(w_(K-1), 1)" << nl;
+        }
     }
     else
     {
@@ -523,7 +578,8 @@ void Foam::coupledSolver::start()
             << " Up_mean(3) Up_min(3) Up_max(3) Uf_mean(3) nParticles"
             << " momentumFluid(3) momentumParticles(3) Up_stepMean(3)"
             << " fluidSolves skipped iterated(0 no, 1 bound > TOL,"
-            << " 2 skipConfirmingSolve no) wBound" << nl;
+            << " 2 skipConfirmingSolve no, 3 inexact iterate) wBound"
+            << " inexactSolves" << nl;
     }
     cloud_.start();
 }
@@ -534,9 +590,10 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
     stepReport report
     {
         0, 0, 0, 0, {emp::StepDecision::accept, 0, 1, 0}, 0, 0, false,
-        iterated::no
+        iterated::no, 0
     };
     const label solvesBefore = nFluidSolves_;
+    const label inexactBefore = nInexactSolves_;
     fluid_.beginStep();
     for (;;)
     {
@@ -570,6 +627,9 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
 
     report.dt = runTime_.deltaTValue();
     report.fluidSolves = nFluidSolves_ - solvesBefore;
+    report.inexactSolves = nInexactSolves_ - inexactBefore;
+    lastK_ = report.K;
+    lastW1_ = stepW1_;
     {
         const scopedTimer timer(particleTime_);
         cloud_.endStep();
@@ -733,6 +793,7 @@ void Foam::coupledSolver::writeSummary() const
         << "fluidSolvesSkipped  " << nSkipped_ << ';' << nl
         << "iteratedByBound     " << nIteratedByBound_ << ';' << nl
         << "iteratedFull        " << nIteratedFull_ << ';' << nl
+        << "fluidSolvesInexact  " << nInexactSolves_ << ';' << nl
         << "errorEstimates      " << s.errorEstimates << ';' << nl
         << "maxPositionError    " << s.positionError << ';' << nl
         << "maxVelocityError    " << s.velocityError << ';' << nl
@@ -786,7 +847,8 @@ void Foam::coupledSolver::summary() const
             << scalar(nFluidSolves_)/max(nSteps_, 1) << ": " << nSkipped_
             << " confirming solves skipped (bound <= TOL), "
             << nIteratedByBound_ << " steps iterated (bound > TOL), "
-            << nIteratedFull_ << " (skipConfirmingSolve no)" << nl;
+            << nIteratedFull_ << " (skipConfirmingSolve no), "
+            << nInexactSolves_ << " solves inexact" << nl;
     }
     if (s.acceptedAtKd)
     {

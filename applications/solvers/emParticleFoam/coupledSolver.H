@@ -46,8 +46,9 @@ class coupledSolver
 public:
 
     //- Why a step iterated: not at all (accepted on w_1), the bound of
-    //  the next iterate's w was above TOL, or skipConfirmingSolve is off
-    enum class iterated { no = 0, bound = 1, full = 2 };
+    //  the next iterate's w was above TOL, skipConfirmingSolve is off, or
+    //  the iterate before the accepted one was solved inexactly
+    enum class iterated { no = 0, bound = 1, full = 2, inexact = 3 };
 
     //- What one accepted step did
     struct stepReport
@@ -71,6 +72,10 @@ public:
 
         //- Why the accepted attempt iterated
         iterated why;
+
+        //- Fluid solves of the step to a loosened pressure tolerance
+        //  (inexactInnerSolves, doc/numerics.md Sec. 15)
+        label inexactSolves;
     };
 
 
@@ -112,6 +117,19 @@ private:
     //  bound was above TOL and because skipConfirmingSolve is off
     label nSkipped_, nIteratedByBound_, nIteratedFull_;
 
+    //- Fluid solves to a loosened pressure tolerance (doc/numerics.md
+    //  Sec. 15)
+    label nInexactSolves_;
+
+    //- The last accepted step's K and w_1, which decide which iterates
+    //  of the next step are solved inexactly; written with each time
+    //  (uniform/emParticleFoam)
+    label lastK_;
+    scalar lastW1_;
+
+    //- w_1 of the current attempt
+    scalar stepW1_;
+
     //- The fluid cells of all processors and sum |U^K| of the last
     //  iterate (the bound's relative fluid part)
     const label nCellsTotal_;
@@ -152,9 +170,16 @@ private:
 
     // Private Member Functions
 
-        //- Iterate K: the fluid with the particle forces of iterate K-1,
-        //  the particles with the fluid of iterate K; returns w_K
-        scalar iterate();
+        //- The pressure relTol of iterate K's fluid solve: 0 (the case's
+        //  tolerances) or, for an inner iterate with inexactInnerSolves,
+        //  inexactFactor min(wLast, 1), wLast the w of the iterate
+        //  before (doc/numerics.md Sec. 15)
+        scalar innerTolerance(const label K, const scalar wLast) const;
+
+        //- Iterate K: the fluid with the particle forces of iterate K-1
+        //  (its pressure to relTol when > 0), the particles with the
+        //  fluid of iterate K; returns w_K
+        scalar iterate(const scalar relTol);
 
         //- Collective: the bound of w_(K+1) after iterate K, from the
         //  fluid's bound of its next change (doc/numerics.md Sec. 13)

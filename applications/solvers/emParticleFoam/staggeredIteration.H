@@ -30,6 +30,12 @@ Usage
                                 // iterate's w when it is <= TOL, without
                                 // its fluid solve (doc/numerics.md
                                 // Sec. 13); no: iterate until w_K <= TOL
+        inexactInnerSolves no;  // yes: the iterates before the one the
+                                // last step was accepted at solve the
+                                // pressure to relTol inexactFactor
+                                // min(w_(K-1), 1) at most, never accepted
+                                // themselves (doc/numerics.md Sec. 15)
+        inexactFactor   0.1;    // c of that relTol, (0, 1]
     }
     \endverbatim
 
@@ -56,13 +62,20 @@ struct staggeredIteration
     //  solving it (doc/numerics.md Sec. 13)
     bool skipConfirmingSolve;
 
+    //- Solve the fluid of an inner iterate to a pressure relTol of
+    //  inexactFactor min(w_(K-1), 1) (doc/numerics.md Sec. 15)
+    bool inexactInnerSolves;
+    scalar inexactFactor;
+
     explicit staggeredIteration(const fvMesh& mesh)
     :
         enabled(false),
         coeffs(),
         wf(1),
         wp(1),
-        skipConfirmingSolve(true)
+        skipConfirmingSolve(true),
+        inexactInnerSolves(false),
+        inexactFactor(0.1)
     {
         // controlDict's deltaT, not the time's: a restart's time carries
         // the step the run had reached (uniform/time)
@@ -85,7 +98,7 @@ struct staggeredIteration
             {
                 "tolerance", "Kd", "p", "wf", "wp", "maxDeltaT", "minDeltaT",
                 "maxGrowth", "minShrink", "maxRestartRatio",
-                "skipConfirmingSolve"
+                "skipConfirmingSolve", "inexactInnerSolves", "inexactFactor"
             }
         );
         enabled = true;
@@ -106,6 +119,8 @@ struct staggeredIteration
             dict, "maxRestartRatio", coeffs.shrinkMin, 1 - SMALL, 0.9
         );
         skipConfirmingSolve = readYesNo(dict, "skipConfirmingSolve", true);
+        inexactInnerSolves = readYesNo(dict, "inexactInnerSolves", false);
+        inexactFactor = readInRange(dict, "inexactFactor", SMALL, 1, 0.1);
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)

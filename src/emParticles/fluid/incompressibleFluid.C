@@ -15,6 +15,9 @@
 #include "adjustPhi.H"
 #include "findRefCell.H"
 #include "fvOptions.H"
+#include "syncTools.H"
+#include "processorPolyPatch.H"
+#include "cyclicPolyPatch.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -127,6 +130,7 @@ Foam::incompressibleFluid::incompressibleFluid(fvMesh& mesh)
     Uprev_(U_.primitiveField()),
     forceSolved_(),
     solvedThisStep_(false),
+    solvedInexactly_(false),
     rAU_(),
     offDiagonal_(GREAT),
     projection_(GREAT),
@@ -167,7 +171,26 @@ Foam::scalar Foam::incompressibleFluid::CourantNumber() const
 }
 
 
-void Foam::incompressibleFluid::solve()
+Foam::dictionary Foam::incompressibleFluid::pressureSolver
+(
+    const bool final,
+    const scalar relTol
+) const
+{
+    dictionary controls(mesh_.solver(p_.select(final)));
+    if (relTol > 0)
+    {
+        controls.set
+        (
+            "relTol",
+            max(controls.getOrDefault<scalar>("relTol", 0), relTol)
+        );
+    }
+    return controls;
+}
+
+
+void Foam::incompressibleFluid::solve(const scalar relTol)
 {
     if (flow_ == flowType::prescribed)
     {
@@ -216,7 +239,7 @@ void Foam::incompressibleFluid::solve()
                 fvm::laplacian(rAU, p_) == fvc::div(phiHbyA)
             );
             pEqn.setReference(pRefCell_, pRefValue_);
-            pEqn.solve(mesh_.solver(p_.select(piso_.finalInnerIter())));
+            pEqn.solve(pressureSolver(piso_.finalInnerIter(), relTol));
 
             if (piso_.finalNonOrthogonalIter())
             {
@@ -228,6 +251,38 @@ void Foam::incompressibleFluid::solve()
         U_.correctBoundaryConditions();
         fvOptions.correct(U_);
     }
+}
+
+
+Foam::scalarField Foam::incompressibleFluid::neighbourColumnTerms
+(
+    const fvVectorMatrix& UEqn,
+    const scalarField& d
+) const
+{
+    // Each coupled face's |N_(c' c)|/d_c' seen from the other side: the
+    // other side's coefficient of this cell over its own diagonal, swapped
+    // across processor and cyclic faces; -1 where no swap reaches (a
+    // patch coupled otherwise, e.g. cyclicAMI)
+    const label nInternal = mesh_.nInternalFaces();
+    scalarField terms(mesh_.nFaces() - nInternal, -1);
+    forAll(mesh_.boundary(), patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        if (!isA<processorPolyPatch>(pp) && !isA<cyclicPolyPatch>(pp))
+        {
+            continue;
+        }
+        const labelUList& cells = mesh_.boundary()[patchi].faceCells();
+        const vectorField& bc = UEqn.boundaryCoeffs()[patchi];
+        forAll(cells, i)
+        {
+            terms[pp.start() - nInternal + i] =
+                cmptMax(cmptMag(bc[i]))/d[cells[i]];
+        }
+    }
+    syncTools::swapBoundaryFaceList(mesh_, terms);
+    return terms;
 }
 
 
@@ -256,6 +311,7 @@ void Foam::incompressibleFluid::boundOperator(const fvVectorMatrix& UEqn)
         columnSum[n] += mag(upper[facei])/d[o];
         columnSum[o] += mag(lower[facei])/d[n];
     }
+    const scalarField fromNeighbour(neighbourColumnTerms(UEqn, d));
     forAll(mesh_.boundary(), patchi)
     {
         const labelUList& cells = mesh_.boundary()[patchi].faceCells();
@@ -269,6 +325,8 @@ void Foam::incompressibleFluid::boundOperator(const fvVectorMatrix& UEqn)
           : scalarField(cells.size(), GREAT)
         );
         const scalarField& phi = phi_.boundaryField()[patchi];
+        const label start =
+            mesh_.boundaryMesh()[patchi].start() - mesh_.nInternalFaces();
         forAll(cells, i)
         {
             const label c = cells[i];
@@ -278,15 +336,20 @@ void Foam::incompressibleFluid::boundOperator(const fvVectorMatrix& UEqn)
                 cmptMax(cmptMag(ic[i] - vector::one*cmptAv(ic[i])));
             rowSum[c] += anisotropic;
             columnSum[c] += anisotropic/d[c];
-            if (coupled)
+            if (!coupled)
             {
-                // The other side's coefficient of this cell differs from
-                // this side's by at most the face flux (a convection
-                // scheme's upper - lower = phi)
-                const scalar toNeighbour = cmptMax(cmptMag(bc[i]));
-                rowSum[c] += toNeighbour;
-                columnSum[c] += (toNeighbour + mag(phi[i]))/dNeighbour[i];
+                continue;
             }
+            rowSum[c] += cmptMax(cmptMag(bc[i]));
+            const scalar swapped = fromNeighbour[start + i];
+            // The other side's coefficient of this cell as it is (the
+            // same sums as an interior face's, serial or parallel), or,
+            // where no swap reaches, bounded by this side's plus the
+            // face flux (a convection scheme's upper - lower = phi)
+            columnSum[c] +=
+                swapped < 0
+              ? (cmptMax(cmptMag(bc[i])) + mag(phi[i]))/dNeighbour[i]
+              : swapped;
         }
     }
     offDiagonal_ = Foam::sqrt(gMax(rowSum/d)*gMax(columnSum));
@@ -350,17 +413,20 @@ void Foam::incompressibleFluid::restoreStepStart()
 }
 
 
-bool Foam::incompressibleFluid::solveIterate()
+bool Foam::incompressibleFluid::solveIterate(const scalar relTol)
 {
     // solve() is collective: skip it only when the force is unchanged on
-    // every rank (a rank without particles sees no change of its own)
+    // every rank (a rank without particles sees no change of its own) and
+    // the last solve was to the case's tolerances (the same on all ranks)
     const bool unchanged =
-        solvedThisStep_ && particleForce_.primitiveField() == forceSolved_;
+        solvedThisStep_ && !solvedInexactly_
+     && particleForce_.primitiveField() == forceSolved_;
     if (returnReduce(unchanged, andOp<bool>()))
     {
         return false;
     }
-    solve();
+    solve(relTol);
+    solvedInexactly_ = relTol > 0;
     forceSolved_ = particleForce_.primitiveField();
     solvedThisStep_ = true;
     return true;

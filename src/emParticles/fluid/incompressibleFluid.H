@@ -141,6 +141,9 @@ private:
         //- Has solve() run in this step?
         bool solvedThisStep_;
 
+        //- Was the last solve's pressure loosened (solveIterate's relTol)?
+        bool solvedInexactly_;
+
         // What the last solve's operator says of the next solve's change
         // (changeBound, doc/numerics.md Sec. 13)
 
@@ -159,6 +162,19 @@ private:
 
 
     // Private Member Functions
+
+        //- Per boundary face (from nInternalFaces on): |N_(c' c)|/d_c' of
+        //  the coupled face's other side, -1 where no swap reaches
+        scalarField neighbourColumnTerms
+        (
+            const fvVectorMatrix& UEqn,
+            const scalarField& d
+        ) const;
+
+        //- The pressure solver's controls of the case (p, or pFinal for
+        //  the final corrector), relTol raised to at least relTol > 0
+        dictionary pressureSolver(const bool final, const scalar relTol)
+            const;
 
         //- rAU_, offDiagonal_ and projection_ of the momentum matrix
         void boundOperator(const fvVectorMatrix& UEqn);
@@ -216,8 +232,10 @@ public:
         scalar CourantNumber() const;
 
         //- Advance U, p and phi over the current time step (prescribed
-        //  flow: only the boundary conditions are re-evaluated)
-        void solve();
+        //  flow: only the boundary conditions are re-evaluated); relTol >
+        //  0: every pressure solve stops at that relative tolerance at the
+        //  latest (an inexact iterate, doc/numerics.md Sec. 15)
+        void solve(const scalar relTol = 0);
 
         // The staggered iteration of a step
 
@@ -228,9 +246,10 @@ public:
             void restoreStepStart();
 
             //- Solve again only if the particle force changed since the
-            //  last solve of this step (else the result is identical);
-            //  returns whether it solved
-            bool solveIterate();
+            //  last solve of this step or that solve was inexact (else the
+            //  result is identical); relTol as solve()'s; returns whether
+            //  it solved
+            bool solveIterate(const scalar relTol = 0);
 
             //- sum |U^K - U^(K-1)| and sum |U^K| over the cells, U^0 the
             //  state at t; updates U^(K-1) (and the 2-norm changeBound
