@@ -768,7 +768,8 @@ TEST(coupling, skipConfirmingSolveParticlePartOfTheBound)
 // iterates before the one the last step was accepted at solve the
 // pressure to relTol 0.1 min(w_(K-1), 1)) and once without. The last
 // iterate of every step is solved to the case's tolerances (its inexact
-// solves fewer than its fluid solves), the steps iterate, and the momenta
+// solves fewer than its fluid solves), the steps iterate, the run takes
+// at most 10 % more fluid solves than the exact one, and the momenta
 // agree with the exact run's within 2 s TOL N_p of the largest, s the
 // steps with an inexact iterate: an accepted iterate is the exact map of
 // the one before, so either run's is within q/(1 - q) TOL of the step's
@@ -807,6 +808,8 @@ TEST(coupling, inexactInnerSolvesConvergeToTheFullIteration)
         solvesB += b[r][colSolves];
     }
     EXPECT_GE(steps, 5) << "too few inexact iterates: a weak test";
+    // and they cost no iterate of their own (measured: the same solves)
+    EXPECT_LE(solvesA, 1.1*solvesB);
     const double d = momentumDifference(a, b);
     EXPECT_LE(d, 2*steps*1e-3*3);
     std::cout << "    " << a.size() << " steps, " << steps << " with an"
