@@ -1157,37 +1157,32 @@ caseFiles skippingFiles(const std::string& endTime, const std::string& more)
             << ' ' << 0.85 - 0.07*i << "); U (0.3 " << 0.01*i
             << " -0.1); radius 0.01; }\n";
     }
-    caseFiles f
+    caseFiles f(periodicBoxFiles());
+    f["system/controlDict"] =
     {
-        {"system/blockMeshDict", {"dictionary", periodicBlockMesh}},
-        {"system/controlDict", {"dictionary",
-            "application emParticleFoam; startFrom latestTime;"
-            " startTime 0;\nstopAt endTime; endTime " + endTime
-          + "; deltaT 0.02;\nwriteControl adjustableRunTime;"
-            " writeInterval 0.1;\nwriteFormat ascii; writePrecision 17;"
-            " timeFormat general;\ntimePrecision 10;"
-            " runTimeModifiable false;\n"}},
-        {"system/fvSolution", fvSolutionFile
-        (
-            "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02; " + more
-          + "}\n"
-        )},
-        {"system/decomposeParDict", {"dictionary",
-            "numberOfSubdomains 2; method simple;\n"
-            "simpleCoeffs { n (2 1 1); delta 0.001; }\n"}},
-        {"0/U", periodicField("volVectorField", "[0 1 -1 0 0 0 0]",
-            "(0 0 0)")},
-        {"0/p", periodicField("volScalarField", "[0 2 -2 0 0 0 0]", "0")},
-        {"constant/transportProperties", {"dictionary",
-            "nu 1e-2; rho 1000;"}},
-        {"constant/emCloudProperties", {"dictionary",
-            "motion dynamic; coupling twoWay;\n"
-            "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
-            "fluidVelocity { interpolation cell; }\n"
-            "forces { drag { law Chow; } }\n"
-            "initialParticles { density 5000; charge 0; gamma 0;"
-            " species 1;\n particles (\n" + particles.str() + " ); }\n"
-            "patchInteraction {}\n"}}
+        "dictionary",
+        "application emParticleFoam; startFrom latestTime; startTime 0;\n"
+        "stopAt endTime; endTime " + endTime + "; deltaT 0.02;\n"
+        "writeControl adjustableRunTime; writeInterval 0.1;\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n"
+    };
+    f["system/fvSolution"] = fvSolutionFile
+    (
+        "staggered { tolerance 1e-3; Kd 10; maxDeltaT 0.02; " + more + "}\n"
+    );
+    f["system/decomposeParDict"] =
+        files(endTime, walls)["system/decomposeParDict"];
+    f["constant/transportProperties"] = {"dictionary", "nu 1e-2; rho 1000;"};
+    f["constant/emCloudProperties"] =
+    {
+        "dictionary",
+        "motion dynamic; coupling twoWay;\n"
+        "integration { phi 0.5; tolerance 1e-12; maxIterations 50; }\n"
+        "fluidVelocity { interpolation cell; }\n"
+        "forces { drag { law Chow; } }\n"
+        "initialParticles { density 5000; charge 0; gamma 0; species 1;\n"
+        " particles (\n" + particles.str() + " ); }\npatchInteraction {}\n"
     };
     return f;
 }
