@@ -772,6 +772,12 @@ const std::vector<malformedInput> malformedInputs
         "minShrink 0;", {FS, "'minShrink'"}),
     box("staggeredRestartRatioOne", fvSolution, "maxRestartRatio 0.9;",
         "maxRestartRatio 1;", {FS, "'maxRestartRatio'"}),
+    box("staggeredInexactFactorZero", fvSolution, "maxRestartRatio 0.9;",
+        "maxRestartRatio 0.9; inexactInnerSolves yes; inexactFactor 0;",
+        {FS, "'inexactFactor'"}),
+    box("staggeredInexactNotSwitch", fvSolution, "maxRestartRatio 0.9;",
+        "maxRestartRatio 0.9; inexactInnerSolves maybe;",
+        {FS, "'inexactInnerSolves'"}),
 
     // system/controlDict
     box("deltaTZero", controlDict, "deltaT          0.05;", "deltaT 0;",
