@@ -16,7 +16,10 @@ Description
     one fluid solve and one particle solve and returns w_K. An iterate
     whose next iterate's w is bounded by TOL is accepted without that
     iterate's fluid solve (withoutConfirmingSolve, doc/numerics.md
-    Sec. 13; skipConfirmingSolve in the 'staggered' dictionary). record() writes
+    Sec. 13; skipConfirmingSolve in the 'staggered' dictionary). With
+    inexactInnerSolves the iterates before the one the last step ended at
+    solve the pressure only to a relTol tied to the last w (innerTolerance,
+    doc/numerics.md Sec. 15) and are never accepted. record() writes
     the time series row and the log; setNextDeltaT() applies the step
     control. Without a 'staggered' dictionary a step is one fluid and one
     particle solve at the fixed deltaT.
