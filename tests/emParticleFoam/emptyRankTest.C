@@ -122,11 +122,12 @@ TEST(emptyRank, everyCouplingModeEndsAndEqualsSerial)
         ASSERT_GT(a.size(), 30u);
         EXPECT_EQ(a.front()[17], 1);
         EXPECT_EQ(a.back()[17], 0) << "the particle did not escape";
-        // not w_K (column 3): at convergence a round-off residual; not
-        // the bound of the next w_K (column 30), which sums the momentum
-        // matrix's processor-face coefficients as well (a few 1e-6 apart
-        // from serial); the skip decisions (column 28) are compared
-        const double worst = seriesDifference(a, b, {3, 30});
+        // not w_K (column 3): at convergence a round-off residual; the
+        // bound of the next w_K (column 30) takes the other side's
+        // coefficients across processor faces, as serial takes the
+        // interior face's (doc/numerics.md Sec. 15), and is compared
+        // with the skip decisions (column 28)
+        const double worst = seriesDifference(a, b, {3});
         std::cout << "    " << m.name << ": serial vs 2 ranks, largest"
             << " difference " << worst << " of the column's largest over "
             << a.size() << " steps\n";
