@@ -258,6 +258,19 @@ void Foam::coupledSolver::readState()
     {
         const IOdictionary state(io);
         nextDeltaT_ = state.get<scalar>("nextDeltaT");
+        if (staggered_.coeffs.ladder > 0)
+        {
+            // The rung written with the step, if it is the step's rung on
+            // this ladder (dtLadder and maxDeltaT as then); else the rung
+            // below the step
+            const emp::StepControlCoeffs& c = staggered_.coeffs;
+            label rung = -1;
+            dtRung_ =
+                state.readIfPresent("dtRung", rung)
+             && rung >= 0 && emp::ladderValue(c, rung) == nextDeltaT_
+              ? int(rung)
+              : emp::rungBelow(c, nextDeltaT_);
+        }
         const scalar interval =
             runTime_.controlDict().getOrDefault<scalar>("writeInterval", 0);
         if (state.getOrDefault<scalar>("writeInterval", -1) == interval)
@@ -332,6 +345,7 @@ void Foam::coupledSolver::writeState() const
         )
     );
     state.add("nextDeltaT", nextDeltaT_);
+    state.add("dtRung", label(dtRung_));
     state.add("writeOrigin", writeOrigin_);
     state.add
     (
@@ -455,6 +469,7 @@ Foam::coupledSolver::coupledSolver
     series_(),
     tStart_(runTime.value()),
     nextDeltaT_(runTime.deltaTValue()),
+    dtRung_(0),
     writeOrigin_(runTime.startTime().value()),
     started_(wallClock::now()),
     fluidTime_(0),
@@ -476,6 +491,10 @@ Foam::coupledSolver::coupledSolver
     warnedKd_(false),
     warnedReject_(false)
 {
+    if (staggered_.coeffs.ladder > 0)
+    {
+        dtRung_ = emp::rungBelow(staggered_.coeffs, nextDeltaT_);
+    }
     readState();
     if (staggered_.enabled || nextDeltaT_ < staggered_.coeffs.dtMax)
     {
@@ -487,7 +506,13 @@ Foam::coupledSolver::coupledSolver
             << ", K_d " << staggered_.coeffs.Kd << ", p "
             << staggered_.coeffs.p << ", wf " << staggered_.wf << ", wp "
             << staggered_.wp << ", dt in [" << staggered_.coeffs.dtMin
-            << ", " << staggered_.coeffs.dtMax << "]" << nl
+            << ", " << staggered_.coeffs.dtMax << "]";
+        if (staggered_.coeffs.ladder > 0)
+        {
+            Info<< " on the ladder maxDeltaT 2^(-n/"
+                << staggered_.coeffs.ladder << ")";
+        }
+        Info<< nl
             << "    confirming fluid solve "
             << (
                    staggered_.skipConfirmingSolve
@@ -540,7 +565,10 @@ Foam::coupledSolver::stepReport Foam::coupledSolver::advance()
     fluid_.beginStep();
     for (;;)
     {
-        report.verdict = attempt(report);
+        // On the ladder (dtLadder > 0): the step no longer follows the
+        // round-off of w_K
+        report.verdict =
+            emp::onLadder(staggered_.coeffs, attempt(report), dtRung_);
         if (report.verdict.decision == emp::StepDecision::accept)
         {
             break;

@@ -94,6 +94,11 @@ private:
     //  the end time; written with each time (uniform/emParticleFoam)
     scalar nextDeltaT_;
 
+    //- The ladder rung of nextDeltaT_ (stepControl.H onLadder; with
+    //  dtLadder > 0), whose hysteresis the next verdict starts from;
+    //  written with each time (uniform/emParticleFoam, dtRung)
+    int dtRung_;
+
     //- The time the write times count from: the start of the run that
     //  began the schedule, carried across restarts (uniform/emParticleFoam)
     //  while writeInterval stays, so that a restart lands where the

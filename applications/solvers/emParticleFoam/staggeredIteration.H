@@ -30,6 +30,10 @@ Usage
                                 // iterate's w when it is <= TOL, without
                                 // its fluid solve (doc/numerics.md
                                 // Sec. 13); no: iterate until w_K <= TOL
+        dtLadder        8;      // rungs per factor 2 of the step sizes
+                                // maxDeltaT 2^(-n/dtLadder) every step
+                                // takes (doc/numerics.md Sec. 15), in
+                                // [0, 1024]; 0: dt as Eq. (7.14) gives it
     }
     \endverbatim
 
@@ -70,6 +74,7 @@ struct staggeredIteration
             mesh.time().controlDict().get<scalar>("deltaT");
         coeffs.dtMax = deltaT;
         coeffs.dtMin = 1e-6*deltaT;
+        coeffs.ladder = 8;
         const dictionary* dictPtr =
             mesh.solutionDict().findDict("staggered");
         if (!dictPtr)
@@ -85,7 +90,7 @@ struct staggeredIteration
             {
                 "tolerance", "Kd", "p", "wf", "wp", "maxDeltaT", "minDeltaT",
                 "maxGrowth", "minShrink", "maxRestartRatio",
-                "skipConfirmingSolve"
+                "skipConfirmingSolve", "dtLadder"
             }
         );
         enabled = true;
@@ -106,6 +111,15 @@ struct staggeredIteration
             dict, "maxRestartRatio", coeffs.shrinkMin, 1 - SMALL, 0.9
         );
         skipConfirmingSolve = readYesNo(dict, "skipConfirmingSolve", true);
+        const scalar rungs = readInRange(dict, "dtLadder", 0, 1024, 8);
+        coeffs.ladder = int(rungs);
+        if (scalar(coeffs.ladder) != rungs)
+        {
+            FatalIOErrorInFunction(dict)
+                << "dtLadder in " << dict.name() << " must be a whole"
+                << " number of rungs per factor 2 in [0, 1024], not "
+                << rungs << exit(FatalIOError);
+        }
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)

@@ -33,10 +33,20 @@ Description
         'fail', for the caller to stop with a clear error instead of
         grinding.
 
+    The ladder (onLadder, doc/numerics.md Sec. 15): with ladder = N > 0
+    every step size is a rung dtMax 2^(-n/N), so that the round-off of w_K
+    (a parallel sum's order) cannot reach dt: the verdict's dt is replaced
+    by the largest rung at or below it, and a step grows only when that dt
+    clears the next rung up by ladderHysteresis of a rung. A step is at
+    most 2^((1 + ladderHysteresis)/N) below the one Eq. (7.14) asked for,
+    never above it.
+
 Usage
     \verbatim
-    emp::StepControlCoeffs c;   // tol, Kd, p, dtMax, dtMin, ...
-    const emp::StepVerdict v = emp::stepVerdict(c, w0, wK, K, dt);
+    emp::StepControlCoeffs c;   // tol, Kd, p, dtMax, dtMin, ladder, ...
+    int rung = emp::rungBelow(c, dt);   // with c.ladder > 0
+    emp::StepVerdict v = emp::stepVerdict(c, w0, wK, K, dt);
+    v = emp::onLadder(c, v, rung);  // c.ladder > 0: dt on the ladder
     switch (v.decision) { case emp::StepDecision::accept: ... }
     \endverbatim
 
@@ -78,6 +88,14 @@ struct StepControlCoeffs
 
     //- Largest factor of a restart: a restart shrinks dt at least this much
     double restartMax = 0.9;
+
+    //- Rungs of the step-size ladder per factor 2: every step a rung
+    //  dtMax 2^(-n/ladder), n = 0, 1, ... (onLadder); 0: dt as Eq. (7.14)
+    //  gives it
+    int ladder = 0;
+
+    //- The fraction of a rung a step must clear before it grows a rung
+    double ladderHysteresis = 0.25;
 };
 
 
@@ -204,6 +222,79 @@ inline StepVerdict withParticles
         v.decision =
             v.dt < c.dtMin ? StepDecision::fail : StepDecision::restart;
     }
+    return v;
+}
+
+
+//- Rung n of the ladder: dtMax 2^(-n/ladder)
+inline double ladderValue(const StepControlCoeffs& c, const int n)
+{
+    return c.dtMax*std::exp2(-double(n)/c.ladder);
+}
+
+
+//- The rung of the largest ladder value at or below dt (a dt within 1e-9
+//  of a rung of it, e.g. a growth by exactly 2, is that rung); 0 for dt >=
+//  dtMax
+inline int rungBelow(const StepControlCoeffs& c, const double dt)
+{
+    const double x =
+        dt > 0 ? c.ladder*std::log2(c.dtMax/dt) : double(c.ladder)*2048;
+    return int(std::max(0.0, std::ceil(std::min(x, 1e6) - 1e-9)));
+}
+
+
+//- The rung of a step asking for dt, from the rung 'current' of the step
+//  before: the rung at or below dt when that is current or smaller (the
+//  accuracy Eq. 7.14 asks for); a larger one only when dt clears the rung
+//  above current by the hysteresis, so that a dt hovering at that rung
+//  settles on one side of it
+inline int nextRung
+(
+    const StepControlCoeffs& c,
+    const double dt,
+    const int current
+)
+{
+    const int below = rungBelow(c, dt);
+    if (below >= current)
+    {
+        return below;
+    }
+    return
+        dt >= ladderValue(c, current - 1)*std::exp2(c.ladderHysteresis/c.ladder)
+      ? below
+      : current;
+}
+
+
+//- The verdict with its step on the ladder, for ladder > 0 (accept,
+//  restart; iterate and fail unchanged); 'rung' the rung of the step before,
+//  updated. A restarted step on the ladder below dtMin fails.
+inline StepVerdict onLadder
+(
+    const StepControlCoeffs& c,
+    StepVerdict v,
+    int& rung
+)
+{
+    if
+    (
+        c.ladder <= 0
+     || v.decision == StepDecision::iterate
+     || v.decision == StepDecision::fail
+    )
+    {
+        return v;
+    }
+    const int n = nextRung(c, v.dt, rung);
+    v.dt = ladderValue(c, n);
+    if (v.decision == StepDecision::restart && v.dt < c.dtMin)
+    {
+        v.decision = StepDecision::fail;
+        return v;
+    }
+    rung = n;
     return v;
 }
 
