@@ -6,7 +6,8 @@
 Description
     The step controller of Eq. (7.14) on synthetic contractions
     w_K = w_0 rho^(K-1): the decisions, the step ratio to round-off, and the
-    guards (exact iterates, divergence, the dt floor).
+    guards (exact iterates, divergence, the dt floor); the step-size
+    ladder (onLadder, doc/numerics.md Sec. 15).
 
 \*---------------------------------------------------------------------------*/
 
@@ -229,6 +230,114 @@ TEST(stepControl, particlesRejectAndLimit)
     floor.dtMin = 0.009;
     v = emp::withParticles(floor, accept, 0.5, false, 0.01);
     EXPECT_EQ(v.decision, emp::StepDecision::fail);
+}
+
+
+// The ladder (doc/numerics.md Sec. 15), 8 rungs per factor 2 from dtMax 1,
+// hysteresis 1/4 rung: every step a rung dtMax 2^(-n/8), never above the
+// dt Eq. (7.14) asked for and at most 2^(1.25/8) below it; a growth by
+// exactly 2 is 8 rungs; a dt at a rung boundary +-1e-9 (round-off of w_K
+// far above a parallel sum's) gives one step from the rung below it; a
+// restart whose rung falls below dtMin fails.
+TEST(stepControl, ladderRungsBoundsAndHysteresis)
+{
+    emp::StepControlCoeffs c = coeffs();
+    c.ladder = 8;
+    const double r = std::exp2(1.0/8);
+    const emp::StepVerdict accept{emp::StepDecision::accept, 0.5, 1, 0};
+
+    // Sweep the asked dt over four factors of 2, from every rung below it
+    for (int current = 1; current < 40; ++current)
+    {
+        for (double asked = 0.05; asked < 0.8; asked *= 1.0137)
+        {
+            emp::StepVerdict v = accept;
+            v.dt = asked;
+            int rung = current;
+            v = emp::onLadder(c, v, rung);
+            EXPECT_EQ(v.dt, emp::ladderValue(c, rung));
+            EXPECT_EQ(v.dt, c.dtMax*std::exp2(-rung/8.0));
+            EXPECT_LE(v.dt, asked);
+            EXPECT_GT(v.dt*std::pow(r, 1.25)*(1 + 1e-12), asked)
+                << "asked " << asked << " from rung " << current;
+            if (asked < emp::ladderValue(c, current))
+            {
+                EXPECT_GT(v.dt*r, asked) << "a shrink goes to the rung below";
+            }
+        }
+    }
+
+    // Growth by exactly 2 from a rung: 8 rungs
+    {
+        int rung = 20;
+        emp::StepVerdict v = accept;
+        v.dt = 2*emp::ladderValue(c, 20);
+        v = emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 12);
+        EXPECT_EQ(v.dt, emp::ladderValue(c, 12));
+    }
+
+    // A dt hovering at rung 9 (round-off +-1e-9): from rung 10 it stays at
+    // 10 either way (the hysteresis); from rung 9 it stays or shrinks to
+    // 10, and from 10 it does not come back
+    for (const double e : {-1e-9, 1e-9})
+    {
+        const double asked = emp::ladderValue(c, 9)*(1 + e);
+        int rung = 10;
+        emp::StepVerdict v = accept;
+        v.dt = asked;
+        emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 10) << e;
+    }
+    {
+        int rung = 9;
+        emp::StepVerdict v = accept;
+        v.dt = emp::ladderValue(c, 9)*(1 - 1e-6);
+        emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 10);
+        v.dt = emp::ladderValue(c, 9)*std::pow(r, 0.3);
+        emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 9) << "clears the rung above by 0.3 rungs: grows";
+    }
+
+    // dtMax itself is rung 0, and nothing grows above it
+    {
+        int rung = 3;
+        emp::StepVerdict v = accept;
+        v.dt = c.dtMax;
+        v = emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 0);
+        EXPECT_EQ(v.dt, c.dtMax);
+    }
+
+    // Restarts: strictly smaller; below the floor: fail, rung unchanged
+    {
+        int rung = 5;
+        emp::StepVerdict v{emp::StepDecision::restart, 2, 0.9, 0};
+        v.dt = 0.9*emp::ladderValue(c, 5);
+        v = emp::onLadder(c, v, rung);
+        EXPECT_EQ(v.decision, emp::StepDecision::restart);
+        EXPECT_EQ(rung, 7);
+        emp::StepControlCoeffs floor = c;
+        floor.dtMin = 0.52;     // 0.53 passes it, its rung 0.5 does not
+        rung = 7;
+        v.dt = 0.53;
+        v = emp::onLadder(floor, v, rung);
+        EXPECT_EQ(v.decision, emp::StepDecision::fail);
+        EXPECT_EQ(rung, 7);
+    }
+
+    // ladder 0: the verdict as Eq. (7.14) gives it
+    {
+        emp::StepControlCoeffs off = c;
+        off.ladder = 0;
+        int rung = 4;
+        emp::StepVerdict v = accept;
+        v.dt = 0.123456789;
+        v = emp::onLadder(off, v, rung);
+        EXPECT_EQ(v.dt, 0.123456789);
+        EXPECT_EQ(rung, 4);
+    }
 }
 
 
