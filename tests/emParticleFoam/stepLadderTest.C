@@ -113,6 +113,36 @@ std::map<std::string, std::pair<std::string, std::string>> rveFiles
 }
 
 
+//- The rows of postProcessing/emParticleFoam/<start>/timeSeries.dat
+std::vector<std::vector<double>> seriesFrom
+(
+    const Foam::fileName& dir,
+    const std::string& start
+)
+{
+    std::istringstream is
+    (
+        fileText(dir/"postProcessing/emParticleFoam"/start/"timeSeries.dat")
+    );
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (!line.empty() && line[0] != '#')
+        {
+            std::istringstream ls(line);
+            rows.emplace_back();
+            double x;
+            while (ls >> x)
+            {
+                rows.back().push_back(x);
+            }
+        }
+    }
+    return rows;
+}
+
+
 struct runDifference
 {
     double dt;          // largest |dt_a - dt_b|/dt_a over the steps
@@ -216,6 +246,62 @@ TEST(stepLadder, reducedRveOnTwoAndThreeRanksTakesTheSerialSteps)
         // 2-way split's crossings of x1 = 1 agree to 1e-13): bounded here
         // by the 3 ranks' run of the same case, not by the ladder
         EXPECT_LE(d.U, nProcs == 2 ? 1e-10 : 1e-4) << nProcs << " ranks";
+    }
+}
+
+
+
+// A restart from t = 0.5 (written with its ladder rung, uniform/
+// emParticleFoam dtRung) takes the continuous run's steps to the bit:
+// every row of the time series from 0.5 on (t, dt, K, w, velocities,
+// momenta; 17 digits) equal, serial.
+TEST(stepLadder, restartTakesTheContinuousSteps)
+{
+    auto files = rveFiles(2, "");
+    const std::string controls =
+        "application emParticleFoam; startFrom latestTime; startTime 0;\n"
+        "stopAt endTime; endTime 1; deltaT 0.005;\n"
+        "writeControl adjustableRunTime; writeInterval 0.5;\n"
+        "writeFormat ascii; writePrecision 17; timeFormat general;\n"
+        "timePrecision 10; runTimeModifiable false;\n";
+    files["system/controlDict"] = {"dictionary", controls};
+    testCase continuous("ladderContinuous", files);
+    testCase restarted("ladderRestarted", files);
+    ASSERT_EQ(runInCase(continuous.dir(), "emParticleFoam"), 0)
+        << fileText(continuous.dir()/"log.test");
+    ASSERT_EQ
+    (
+        runInCase
+        (
+            restarted.dir(),
+            "sed -i 's/endTime 1;/endTime 0.5;/' system/controlDict"
+            " && emParticleFoam > log.first 2>&1"
+            " && sed -i 's/endTime 0.5;/endTime 1;/' system/controlDict"
+            " && emParticleFoam"
+        ),
+        0
+    ) << fileText(restarted.dir()/"log.first")
+      << fileText(restarted.dir()/"log.test");
+    EXPECT_NE
+    (
+        fileText(restarted.dir()/"0.5/uniform/emParticleFoam").find("dtRung"),
+        std::string::npos
+    );
+
+    const auto a = timeSeries(continuous.dir());
+    const auto b = seriesFrom(restarted.dir(), "0.5");
+    ASSERT_GT(b.size(), 5u);
+    ASSERT_GT(a.size(), b.size());
+    const std::size_t offset = a.size() - b.size();
+    EXPECT_EQ(a[offset - 1][0], 0.5);
+    for (std::size_t r = 0; r < b.size(); ++r)
+    {
+        ASSERT_EQ(a[offset + r].size(), b[r].size());
+        for (std::size_t c = 0; c < b[r].size(); ++c)
+        {
+            EXPECT_EQ(a[offset + r][c], b[r][c])
+                << "row " << r << " column " << c;
+        }
     }
 }
 
