@@ -30,7 +30,7 @@ const Foam::IOdictionary& checkedProperties(const Foam::IOdictionary& dict)
         "motion", "integration", "coupling", "forces", "pairInteractions",
         "electricField", "magneticField", "initialParticles",
         "patchInteraction", "writeForces", "fluidVelocity", "tracking",
-        "injectors"
+        "injectors", "initialOverlaps"
     });
     valid.append
     (
@@ -70,7 +70,7 @@ void Foam::emParticleCloud::createParticles()
         checkInitialOverlaps
         (
             *this, mesh_, patchInteraction_.periodicDirections(),
-            properties_.objectPath()
+            properties_.objectPath(), readInitialOverlapsMode(properties_)
         );
         Info<< "Cloud " << name() << ": injected " << nTotal()
             << " particles from " << properties_.name() << endl;

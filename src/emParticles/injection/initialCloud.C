@@ -167,7 +167,8 @@ void Foam::checkInitialCloud
     checkInitialOverlaps
     (
         cloud, mesh, periodic,
-        cloud.db().time().timePath()/cloud::prefix/cloud.name()
+        cloud.db().time().timePath()/cloud::prefix/cloud.name(),
+        readInitialOverlapsMode(properties)
     );
 }
 

@@ -9,14 +9,33 @@
 #include "volMesh.H"
 #include "eigenVector.H"
 #include "neighbourSearch.H"
+#include "checkedRead.H"
 #include <sstream>
+
+Foam::initialOverlapsMode Foam::readInitialOverlapsMode
+(
+    const dictionary& properties
+)
+{
+    static const Enum<initialOverlapsMode> names
+    ({
+        { initialOverlapsMode::error, "error" },
+        { initialOverlapsMode::allow, "allow" },
+    });
+    return readChoice
+    (
+        properties, "initialOverlaps", names, initialOverlapsMode::error
+    );
+}
+
 
 void Foam::checkInitialOverlaps
 (
     const Cloud<emParticle>& cloud,
     const fvMesh& mesh,
     const Vector<bool>& periodic,
-    const fileName& source
+    const fileName& source,
+    const initialOverlapsMode mode
 )
 {
     // This processor's particles first, then (in parallel) the halo: the
@@ -84,6 +103,7 @@ void Foam::checkInitialOverlaps
     // A pair of an own and a halo particle is found on both processors:
     // counted on the one whose particle has the smaller id
     label nOverlaps = 0;
+    scalar deepest = 0;
     OStringStream pairs;
     auto visit = [&](const int i, const int j, const Eigen::Vector3d& rij)
     {
@@ -99,6 +119,10 @@ void Foam::checkInitialOverlaps
             return;
         }
         const scalar d = rij.norm();
+        if (d < R[i] + R[j])
+        {
+            deepest = max(deepest, (R[i] + R[j] - d)/(R[i] + R[j]));
+        }
         if (d < R[i] + R[j] && nOverlaps++ < 10)
         {
             pairs<< "    particles " << id[i] << " and " << id[j]
@@ -149,9 +173,21 @@ void Foam::checkInitialOverlaps
                 ++nListed;
             }
         }
+        if (mode == initialOverlapsMode::allow)
+        {
+            Info<< "Warning: " << total << " overlapping pairs of initial"
+                << " particles in " << source << ", the deepest by "
+                << returnReduce(deepest, maxOp<scalar>()) << " of R_i + R_j;"
+                << " started from them (initialOverlaps allow): the contact"
+                << " law pushes them apart" << nl << listed.c_str() << endl;
+            return;
+        }
         FatalErrorInFunction
             << total << " overlapping pairs of initial particles in "
-            << source << nl << listed.c_str() << exit(FatalError);
+            << source << nl << listed.c_str()
+            << "(a packing with small overlaps can start from them with"
+            << " 'initialOverlaps allow;' in the cloud properties)"
+            << exit(FatalError);
     }
 }
 

@@ -15,6 +15,20 @@ Description
     kernels/neighbourSearch.H for more than 1000 particles (own and
     halo), else the direct sum.
 
+    With 'initialOverlaps allow;' in the cloud properties (a packing
+    generator's small overlaps) the overlapping pairs are reported as a
+    warning (their count, the deepest relative overlap, up to ten pairs)
+    and the run starts from them: the contact law pushes each pair apart,
+    and the particles' iteration and the step control resolve the push
+    (doc/numerics.md Sec. 16), so the kinetic energy the pairs gain is
+    their overlaps' potential energy.
+
+Usage
+    \verbatim
+    // constant/emCloudProperties
+    initialOverlaps allow;      // error (default): overlaps stop the run
+    \endverbatim
+
 SourceFiles
     initialOverlaps.C
 
@@ -30,15 +44,23 @@ SourceFiles
 namespace Foam
 {
 
+//- How overlapping initial particles are met
+enum class initialOverlapsMode { error, allow };
+
+//- The 'initialOverlaps' entry of the cloud properties: error (default)
+//  or allow; any other name stops naming the file, the key and the names
+initialOverlapsMode readInitialOverlapsMode(const dictionary& properties);
+
 //- Stop with an error naming (up to ten of) the overlapping pairs, and the
 //  file the particles came from (the cloud properties, or the folder of an
-//  initial cloud)
+//  initial cloud); with mode allow, warn with the same list and go on
 void checkInitialOverlaps
 (
     const Cloud<emParticle>& cloud,
     const fvMesh& mesh,
     const Vector<bool>& periodic,
-    const fileName& source
+    const fileName& source,
+    const initialOverlapsMode mode
 );
 
 } // End namespace Foam
