@@ -117,6 +117,34 @@ TEST(inputErrors, overlappingParticles)
 }
 
 
+// initialOverlaps takes error or allow: another name stops naming the
+// key, the file and the names; allow starts from the overlap of the test
+// above (overlapStartTest.C: the energy of the release)
+TEST(inputErrors, initialOverlapsChoice)
+{
+    const std::string overlap =
+        "{ position (1 0.5 0.5); U (0 0 0); }\n"
+        "{ position (1.0015 0.5 0.5); U (0 0 0); }";
+    const std::string msg = cloudError
+    (
+        "overlapMode",
+        "initialOverlaps maybe;\n" + withParticle(overlap, defaults)
+    );
+    EXPECT_NE(msg.find("'initialOverlaps'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("emCloudProperties"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("allow"), std::string::npos) << msg;
+    EXPECT_EQ
+    (
+        cloudError
+        (
+            "overlapAllowed",
+            "initialOverlaps allow;\n" + withParticle(overlap, defaults)
+        ),
+        ""
+    );
+}
+
+
 // An overlap across the cyclic pair x1 = 0 | 2 is one too (minimum image):
 // centres 2 - 1.9995 + 0.0008 = 0.0013 m apart, R_i + R_j = 0.002 m
 TEST(inputErrors, overlapAcrossPeriodicPatch)
