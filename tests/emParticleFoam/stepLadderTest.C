@@ -113,36 +113,6 @@ std::map<std::string, std::pair<std::string, std::string>> rveFiles
 }
 
 
-//- The rows of postProcessing/emParticleFoam/<start>/timeSeries.dat
-std::vector<std::vector<double>> seriesFrom
-(
-    const Foam::fileName& dir,
-    const std::string& start
-)
-{
-    std::istringstream is
-    (
-        fileText(dir/"postProcessing/emParticleFoam"/start/"timeSeries.dat")
-    );
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(is, line))
-    {
-        if (!line.empty() && line[0] != '#')
-        {
-            std::istringstream ls(line);
-            rows.emplace_back();
-            double x;
-            while (ls >> x)
-            {
-                rows.back().push_back(x);
-            }
-        }
-    }
-    return rows;
-}
-
-
 struct runDifference
 {
     double dt;          // largest |dt_a - dt_b|/dt_a over the steps
@@ -289,7 +259,7 @@ TEST(stepLadder, restartTakesTheContinuousSteps)
     );
 
     const auto a = timeSeries(continuous.dir());
-    const auto b = seriesFrom(restarted.dir(), "0.5");
+    const auto b = timeSeries(restarted.dir(), "0.5");
     ASSERT_GT(b.size(), 5u);
     ASSERT_GT(a.size(), b.size());
     const std::size_t offset = a.size() - b.size();

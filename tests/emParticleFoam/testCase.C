@@ -141,9 +141,13 @@ std::map<std::pair<long, int>, std::vector<double>> emptest::trajectories
 }
 
 
-std::vector<std::vector<double>> emptest::timeSeries(const Foam::fileName& dir)
+std::vector<std::vector<double>> emptest::timeSeries
+(
+    const Foam::fileName& dir,
+    const std::string& start
+)
 {
-    std::ifstream is(dir/"postProcessing/emParticleFoam/0/timeSeries.dat");
+    std::ifstream is(dir/"postProcessing/emParticleFoam"/start/"timeSeries.dat");
     std::vector<std::vector<double>> rows;
     std::string line;
     while (std::getline(is, line))

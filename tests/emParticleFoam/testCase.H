@@ -69,8 +69,13 @@ int runParallel
     const int limit = mpirunLimit
 );
 
-//- The rows of the solver's postProcessing/emParticleFoam/0/timeSeries.dat
-std::vector<std::vector<double>> timeSeries(const Foam::fileName& dir);
+//- The rows of the solver's postProcessing/emParticleFoam/<start>/
+//  timeSeries.dat, of the run that started at 'start'
+std::vector<std::vector<double>> timeSeries
+(
+    const Foam::fileName& dir,
+    const std::string& start = "0"
+);
 
 //- The rows t id x y z Ux Uy Uz of the cloud's trajectories function
 //  object (postProcessing/emCloud/0/trajectories.dat) as (x y z Ux Uy Uz),
