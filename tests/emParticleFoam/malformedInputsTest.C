@@ -431,6 +431,9 @@ const std::vector<malformedInput> malformedInputs
         "trajectory          {", {CP, "'trajectory'", "trajectories"}),
     box("topLevelUnknown", cloud, "coupling        oneWay;",
         "coupling oneWay; gravity (0 0 -9.81);", {CP, "'gravity'", "motion"}),
+    box("initialOverlapsUnknown", cloud, "coupling        oneWay;",
+        "coupling oneWay; initialOverlaps maybe;",
+        {CP, "'initialOverlaps'", "allow"}),
     box("motionMissing", cloud, "motion          dynamic;", "",
         {CP, "motion"}),
     box("motionUnknown", cloud, "motion          dynamic;",
@@ -772,6 +775,10 @@ const std::vector<malformedInput> malformedInputs
         "minShrink 0;", {FS, "'minShrink'"}),
     box("staggeredRestartRatioOne", fvSolution, "maxRestartRatio 0.9;",
         "maxRestartRatio 1;", {FS, "'maxRestartRatio'"}),
+    box("staggeredDtLadderNegative", fvSolution, "maxRestartRatio 0.9;",
+        "maxRestartRatio 0.9; dtLadder -1;", {FS, "'dtLadder'", "[0, 1024]"}),
+    box("staggeredDtLadderFraction", fvSolution, "maxRestartRatio 0.9;",
+        "maxRestartRatio 0.9; dtLadder 8.5;", {FS, "dtLadder", "whole"}),
 
     // system/controlDict
     box("deltaTZero", controlDict, "deltaT          0.05;", "deltaT 0;",
