@@ -300,7 +300,17 @@ TEST(stepControl, ladderRungsBoundsAndHysteresis)
         EXPECT_EQ(rung, 9) << "clears the rung above by 0.3 rungs: grows";
     }
 
-    // dtMax itself is rung 0, and nothing grows above it
+    // dtMax itself is rung 0, and nothing grows above it; a dt clipped to
+    // dtMax reaches rung 0 from rung 1 (the hysteresis stops at the top)
+    for (const int from : {1, 3})
+    {
+        int rung = from;
+        emp::StepVerdict v = accept;
+        v.dt = c.dtMax;
+        v = emp::onLadder(c, v, rung);
+        EXPECT_EQ(rung, 0) << "from rung " << from;
+        EXPECT_EQ(v.dt, c.dtMax);
+    }
     {
         int rung = 3;
         emp::StepVerdict v = accept;

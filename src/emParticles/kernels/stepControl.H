@@ -247,8 +247,8 @@ inline int rungBelow(const StepControlCoeffs& c, const double dt)
 //- The rung of a step asking for dt, from the rung 'current' of the step
 //  before: the rung at or below dt when that is current or smaller (the
 //  accuracy Eq. 7.14 asks for); a larger one only when dt clears the rung
-//  above current by the hysteresis, so that a dt hovering at that rung
-//  settles on one side of it
+//  above current by the hysteresis (or reaches dtMax, to which the verdict
+//  clips it), so that a dt hovering at that rung settles on one side of it
 inline int nextRung
 (
     const StepControlCoeffs& c,
@@ -261,10 +261,14 @@ inline int nextRung
     {
         return below;
     }
-    return
-        dt >= ladderValue(c, current - 1)*std::exp2(c.ladderHysteresis/c.ladder)
-      ? below
-      : current;
+    // At the top the verdict's dt is clipped to dtMax: reaching it is
+    // clearing rung 0
+    const double threshold = std::min
+    (
+        ladderValue(c, current - 1)*std::exp2(c.ladderHysteresis/c.ladder),
+        c.dtMax
+    );
+    return dt >= threshold ? below : current;
 }
 
 
