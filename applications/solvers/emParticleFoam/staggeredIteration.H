@@ -36,6 +36,10 @@ Usage
                                 // min(w_(K-1), 1) at most, never accepted
                                 // themselves (doc/numerics.md Sec. 15)
         inexactFactor   0.1;    // c of that relTol, (0, 1]
+        dtLadder        8;      // rungs per factor 2 of the step sizes
+                                // maxDeltaT 2^(-n/dtLadder) every step
+                                // takes (doc/numerics.md Sec. 16), in
+                                // [0, 1024]; 0: dt as Eq. (7.14) gives it
     }
     \endverbatim
 
@@ -83,6 +87,7 @@ struct staggeredIteration
             mesh.time().controlDict().get<scalar>("deltaT");
         coeffs.dtMax = deltaT;
         coeffs.dtMin = 1e-6*deltaT;
+        coeffs.ladder = 8;
         const dictionary* dictPtr =
             mesh.solutionDict().findDict("staggered");
         if (!dictPtr)
@@ -98,7 +103,8 @@ struct staggeredIteration
             {
                 "tolerance", "Kd", "p", "wf", "wp", "maxDeltaT", "minDeltaT",
                 "maxGrowth", "minShrink", "maxRestartRatio",
-                "skipConfirmingSolve", "inexactInnerSolves", "inexactFactor"
+                "skipConfirmingSolve", "inexactInnerSolves", "inexactFactor",
+                "dtLadder"
             }
         );
         enabled = true;
@@ -121,6 +127,15 @@ struct staggeredIteration
         skipConfirmingSolve = readYesNo(dict, "skipConfirmingSolve", true);
         inexactInnerSolves = readYesNo(dict, "inexactInnerSolves", false);
         inexactFactor = readInRange(dict, "inexactFactor", SMALL, 1, 0.1);
+        const scalar rungs = readInRange(dict, "dtLadder", 0, 1024, 8);
+        coeffs.ladder = int(rungs);
+        if (scalar(coeffs.ladder) != rungs)
+        {
+            FatalIOErrorInFunction(dict)
+                << "dtLadder in " << dict.name() << " must be a whole"
+                << " number of rungs per factor 2 in [0, 1024], not "
+                << rungs << exit(FatalIOError);
+        }
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)
