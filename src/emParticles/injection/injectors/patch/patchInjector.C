@@ -6,6 +6,7 @@
 
 #include "patchInjector.H"
 #include "injectionSeed.H"
+#include "overlapGrid.H"
 #include "checkedRead.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
@@ -47,23 +48,10 @@ Foam::wordList injectorKeys()
 }
 
 
-//- Is a centre at x with radius R clear of the particles (y, r)?
-bool clearOf
-(
-    const Foam::point& x,
-    const Foam::scalar R,
-    const Foam::UList<Foam::point>& y,
-    const Foam::UList<Foam::scalar>& r
-)
+//- A point as the overlap grid takes it
+emp::OverlapGrid::Point gridPoint(const Foam::point& x)
 {
-    forAll(y, j)
-    {
-        if (Foam::magSqr(x - y[j]) < Foam::sqr(R + r[j]))
-        {
-            return false;
-        }
-    }
-    return true;
+    return {{x.x(), x.y(), x.z()}};
 }
 
 } // End anonymous namespace
@@ -413,8 +401,8 @@ Foam::patchInjector::patchInjector
     velocity_(Zero),
     rndGen_(0),
     sizes_(),
-    seed_(label(readInRange(dict, "seed", 0, labelMax))),
-    maxAttempts_(label(readInRange(dict, "maxAttempts", 1, labelMax, 10))),
+    seed_(readWholeInRange(dict, "seed", 0, labelMax)),
+    maxAttempts_(readWholeInRange(dict, "maxAttempts", 1, labelMax, 10)),
     properties_(),
     Rmax_(0.5*cmptMin(mesh.bounds().span())),
     density_(readPositive(dict, "density")),
@@ -485,14 +473,23 @@ Foam::label Foam::patchInjector::inject
     DynamicList<scalar> nearR;
     nearPatch(cloud, nearX, nearR);
 
+    // The overlap tests: against the particles near the patch, and against
+    // those placed in this step (cells of the largest contact distance)
+    const scalar Rnew = 0.5*sizes_->maxValue();
+    const scalar h = Rnew + max(Rnew, nearR.size() ? max(nearR) : 0);
+    emp::OverlapGrid near(h);
+    forAll(nearX, j)
+    {
+        near.insert(gridPoint(nearX[j]), nearR[j]);
+    }
+    emp::OverlapGrid placed(h);
+
     // Rounds of draws; all processors hold the same pending list, so enter
     // the same reductions
     const label n = d.size();
     List<point> x(n);
     labelList owner(n, -1);
     labelList cell(n, -1);
-    DynamicList<point> placedX;
-    DynamicList<scalar> placedR;
     labelList pending(identity(n));
     for (label attempt = 0; attempt < maxAttempts_ && pending.size(); ++attempt)
     {
@@ -510,7 +507,7 @@ Foam::label Foam::patchInjector::inject
             vector normal(Zero);
             const point onPatch(drawOnPatch(normal));
             x[k] = onPatch - 0.5*d[k]*normal;
-            if (!clearOf(x[k], 0.5*d[k], nearX, nearR))
+            if (!near.clear(gridPoint(x[k]), 0.5*d[k]))
             {
                 verdict[j] = -1;
             }
@@ -533,12 +530,11 @@ Foam::label Foam::patchInjector::inject
             if
             (
                 verdict[j] >= 0 && verdict[j] < Pstream::nProcs()
-             && clearOf(x[k], 0.5*d[k], placedX, placedR)
+             && placed.clear(gridPoint(x[k]), 0.5*d[k])
             )
             {
                 owner[k] = verdict[j];
-                placedX.append(x[k]);
-                placedR.append(0.5*d[k]);
+                placed.insert(gridPoint(x[k]), 0.5*d[k]);
             }
             else
             {

@@ -40,7 +40,9 @@ Description
     Overlaps. A position whose particle overlaps a particle in the domain
     or one injected earlier in the step is drawn again, up to maxAttempts
     times; a particle still without room is refused: counted (nRefused,
-    written with the state and in the log), never added.
+    written with the state and in the log), never added. The tests look
+    only at the particles in the neighbouring cells of a hash grid
+    (kernels/overlapGrid.H): O(1) a draw, not O(particles near the patch).
 
     OpenFOAM's patchInjectionBase draws its positions with one random
     generator shared over the run and its processors' faces in the
