@@ -440,16 +440,13 @@ Foam::coupledSolver::coupledSolver
     staggered_(fluid.mesh()),
     logInterval_
     (
-        label(readInRange(runTime.controlDict(), "logInterval", 1, labelMax, 1))
+        readWholeInRange(runTime.controlDict(), "logInterval", 1, labelMax, 1)
     ),
     seriesInterval_
     (
-        label
+        readWholeInRange
         (
-            readInRange
-            (
-                runTime.controlDict(), "timeSeriesInterval", 1, labelMax, 1
-            )
+            runTime.controlDict(), "timeSeriesInterval", 1, labelMax, 1
         )
     ),
     series_(),

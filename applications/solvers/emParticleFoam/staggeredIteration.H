@@ -90,7 +90,7 @@ struct staggeredIteration
         );
         enabled = true;
         coeffs.tol = readInRange(dict, "tolerance", VSMALL, 1 - SMALL);
-        coeffs.Kd = int(readInRange(dict, "Kd", 2, 1000));
+        coeffs.Kd = int(readWholeInRange(dict, "Kd", 2, 1000));
         coeffs.p = readInRange(dict, "p", SMALL, 100, 2);
         wf = readInRange(dict, "wf", 0, GREAT, 1);
         wp = readInRange(dict, "wp", 0, GREAT, 1);

@@ -21,6 +21,7 @@ Description
 #include "FlatOutput.H"
 #include "Enum.H"
 #include "ITstream.H"
+#include <cmath>
 
 namespace Foam
 {
@@ -89,6 +90,58 @@ inline scalar readInRange
 )
 {
     return checkInRange
+    (
+        dict, key, dict.getOrDefault<scalar>(key, deflt), lower, upper
+    );
+}
+
+
+//- Require value to be a whole number in [lower, upper] (a count, an
+//  interval of steps, a seed): 2.5 stops instead of being truncated to 2
+inline label checkWholeInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const label lower,
+    const label upper
+)
+{
+    if (!(value >= lower && value <= upper && value == std::floor(value)))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in " << dict.name()
+            << " is " << value << ", valid values are the whole numbers in ["
+            << lower << ", " << upper << "]" << exit(FatalIOError);
+    }
+    return label(value);
+}
+
+
+//- Read the whole number 'key' and require lower <= value <= upper
+inline label readWholeInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const label lower,
+    const label upper
+)
+{
+    return checkWholeInRange(dict, key, dict.get<scalar>(key), lower, upper);
+}
+
+
+//- As readWholeInRange, with a default for an absent key
+inline label readWholeInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const label lower,
+    const label upper,
+    const label deflt
+)
+{
+    return checkWholeInRange
     (
         dict, key, dict.getOrDefault<scalar>(key, deflt), lower, upper
     );

@@ -274,7 +274,7 @@ Foam::depositionFunctionObject::depositionFunctionObject
 )
 :
     cloudFunctionObject(cloud),
-    interval_(label(readInRange(dict, "interval", 1, labelMax, 1))),
+    interval_(readWholeInRange(dict, "interval", 1, labelMax, 1)),
     writeLandings_(readYesNo(dict, "landings", true)),
     stickPatches_(),
     escapePatches_(),

@@ -30,7 +30,7 @@ Foam::trajectoriesFunctionObject::trajectoriesFunctionObject
 )
 :
     cloudFunctionObject(cloud),
-    interval_(label(readInRange(dict, "interval", 1, labelMax))),
+    interval_(readWholeInRange(dict, "interval", 1, labelMax)),
     file_()
 {
     checkKeys(dict, {"interval"});

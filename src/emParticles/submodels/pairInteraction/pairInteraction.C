@@ -554,7 +554,7 @@ Foam::pairInteraction::pairInteraction
         range = max(range, law.range(Rmax));
     }
     const scalar skin = readInRange(dict, "skin", 0, 10, 0.2)*Rmax;
-    refresh_ = label(readInRange(dict, "refreshInterval", 0, labelMax, 0));
+    refresh_ = readWholeInRange(dict, "refreshInterval", 0, labelMax, 0);
     const emp::Box box(searchBox(mesh, dict, translations));
     try
     {

@@ -52,18 +52,17 @@ Foam::phiSchemeMotion::readControls(const dictionary& dict)
     c.scheme = {scheme, exponential ? 0.5 : readInRange(dict, "phi", 0, 1)};
     c.tolerance = readInRange(dict, "tolerance", SMALL*SMALL, 0.1);
     // One iterate cannot show that the iteration converged
-    c.maxIterations = label(readInRange(dict, "maxIterations", 2, labelMax));
-    c.desiredIterations = label
+    c.maxIterations = readWholeInRange(dict, "maxIterations", 2, labelMax);
+    c.desiredIterations = readWholeInRange
     (
-        readInRange
-        (
-            dict, "desiredIterations", 2, c.maxIterations,
-            min(10, c.maxIterations)
-        )
+        dict, "desiredIterations", 2, c.maxIterations,
+        min(10, c.maxIterations)
     );
-    c.subSteps = label(readInRange(dict, "subSteps", 1, 1e6, 1));
-    c.errorInterval = label(readInRange(dict, "errorInterval", 0, 1e9, 10));
-    c.errorSamples = label(readInRange(dict, "errorSamples", 1, 1e9, 8));
+    c.subSteps = readWholeInRange(dict, "subSteps", 1, 1000000, 1);
+    c.errorInterval =
+        readWholeInRange(dict, "errorInterval", 0, 1000000000, 10);
+    c.errorSamples =
+        readWholeInRange(dict, "errorSamples", 1, 1000000000, 8);
     return c;
 }
 
