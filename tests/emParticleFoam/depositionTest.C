@@ -184,6 +184,14 @@ struct fate
     std::string patch;
 };
 
+//- Particle k's start: its height and its velocity along x
+std::pair<double, double> heightAndUx(const int k)
+{
+    double x[3], U[3];
+    particle(k, x, U);
+    return {x[1], U[0]};
+}
+
 std::vector<fate> predictedFates()
 {
     std::vector<fate> fates;
@@ -288,7 +296,8 @@ void run(const testCase& tc, const int nProcs)
 // counts per patch and per region (the floor's faces with x < 1, as a
 // box and as a face zone) over time, each landing's id, time and x, and
 // the areal densities (number per face / face area) are checked against
-// these paths; every row balances (lost = 0).
+// these paths, as is each escape's id, time, position, velocity and
+// patch; every row balances (lost = 0).
 TEST(deposition, countsAndLandingsFollowStraightPaths)
 {
     testCase tc("depositionSerial", files("2.5"));
@@ -360,6 +369,29 @@ TEST(deposition, countsAndLandingsFollowStraightPaths)
     }
     EXPECT_EQ(nFloor, end.at("deposited_floor"));
 
+    // One escape per particle that leaves, when and where its path crosses
+    // the inlet (x = 0) or the outlet (x = 2), with its velocity
+    const csvRows escapes = csv(post/"escapes.csv");
+    ASSERT_FALSE(escapes.empty());
+    EXPECT_EQ(escapes[0], landings[0]);
+    int nOut = 0;
+    for (std::size_t r = 1; r < escapes.size(); ++r)
+    {
+        const int id = std::stoi(escapes[r][0]);
+        ASSERT_TRUE(id >= 0 && id < 24);
+        const fate& f = fates[id];
+        const std::pair<double, double> start = heightAndUx(id);
+        EXPECT_EQ(escapes[r][8], f.patch) << "particle " << id;
+        EXPECT_NEAR(std::stod(escapes[r][1]), f.t, 1e-9) << id;
+        EXPECT_NEAR(std::stod(escapes[r][2]), f.patch == "inlet" ? 0 : 2,
+            1e-9) << id;
+        EXPECT_NEAR(std::stod(escapes[r][3]), start.first + vy*f.t, 1e-9)
+            << id;
+        EXPECT_NEAR(std::stod(escapes[r][5]), start.second, 1e-12) << id;
+        ++nOut;
+    }
+    EXPECT_EQ(nOut, end.at("escaped_inlet") + end.at("escaped_outlet"));
+
     // Areal densities: number and mass per face over the face's area
     meshCase m(tc.dir());
     using Foam::volScalarField;
@@ -394,8 +426,8 @@ TEST(deposition, countsAndLandingsFollowStraightPaths)
 
 
 // The same case on 2 ranks (split at x = 1, particles crossing it), and
-// restarted at 1.0 on 2 ranks: every row of the counts and every landing
-// equal the serial continuous run's (the counts are read back from the
+// restarted at 1.0 on 2 ranks: every row of the counts, every landing and
+// every escape equal the serial continuous run's (the counts are read back from the
 // per-face fields written with each time).
 TEST(deposition, parallelAndRestartedRunsEqualSerial)
 {
@@ -417,6 +449,9 @@ TEST(deposition, parallelAndRestartedRunsEqualSerial)
     ASSERT_GT(reference.size(), 50u);
     EXPECT_EQ(inParallel, reference);
     expectSameLandings(csv(parallel.dir()/post/"0/landings.csv"), landings);
+    const csvRows escapes = csv(serial.dir()/post/"0/escapes.csv");
+    ASSERT_GT(escapes.size(), 1u);
+    expectSameLandings(csv(parallel.dir()/post/"0/escapes.csv"), escapes);
 
     // The restarted part: rows from t = 1 on, and its landings
     const csvRows after = csv(restarted.dir()/post/"1/deposition.csv");
@@ -437,6 +472,14 @@ TEST(deposition, parallelAndRestartedRunsEqualSerial)
     const csvRows second = csv(restarted.dir()/post/"1/landings.csv");
     landingsAfter.insert(landingsAfter.end(), second.begin() + 1, second.end());
     expectSameLandings(landingsAfter, landings);
+    csvRows escapesAfter = csv(restarted.dir()/post/"0/escapes.csv");
+    const csvRows escapesSecond = csv(restarted.dir()/post/"1/escapes.csv");
+    ASSERT_GT(escapesSecond.size(), 1u);
+    escapesAfter.insert
+    (
+        escapesAfter.end(), escapesSecond.begin() + 1, escapesSecond.end()
+    );
+    expectSameLandings(escapesAfter, escapes);
 }
 
 

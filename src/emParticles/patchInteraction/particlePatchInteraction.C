@@ -332,6 +332,25 @@ Foam::volScalarField Foam::particlePatchInteraction::densityField
 }
 
 
+Foam::particlePatchInteraction::landing
+Foam::particlePatchInteraction::atFace
+(
+    const emParticle& p,
+    const label patchi
+) const
+{
+    // The time is t + dt during the step's move
+    const Time& time = mesh_.time();
+    return
+    {
+        p.id(),
+        time.value() - (1 - p.stepFraction())*time.deltaTValue(),
+        p.position(), p.U(), patchi,
+        p.face() - mesh_.boundaryMesh()[patchi].start(), p.mass()
+    };
+}
+
+
 void Foam::particlePatchInteraction::deposit(const landing& l)
 {
     const scalar A = mesh_.magSf().boundaryField()[l.patch][l.face];
@@ -372,7 +391,8 @@ Foam::particlePatchInteraction::particlePatchInteraction
     depositedMassDensity_(densityField("depositedMassDensity", depositedMass_)),
     escapedNumber_(depositField("escapedNumber", dimless)),
     recordLandings_(false),
-    landings_()
+    landings_(),
+    escapes_()
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     wordList missing, named, byOpenFOAM;
@@ -547,22 +567,18 @@ bool Foam::particlePatchInteraction::correct(emParticle& p, bool& keepParticle)
         }
         case interactionType::escape:
         {
-            escapedNumber_.boundaryFieldRef()[patchi]
-                [p.face() - mesh_.boundaryMesh()[patchi].start()] += 1;
+            const landing l(atFace(p, patchi));
+            escapedNumber_.boundaryFieldRef()[patchi][l.face] += 1;
+            if (recordLandings_)
+            {
+                escapes_.append(l);
+            }
             keepParticle = false;
             return true;
         }
         case interactionType::stick:
         {
-            // The time is t + dt during the step's move
-            const Time& time = mesh_.time();
-            deposit
-            ({
-                p.id(),
-                time.value() - (1 - p.stepFraction())*time.deltaTValue(),
-                p.position(), p.U(), patchi,
-                p.face() - mesh_.boundaryMesh()[patchi].start(), p.mass()
-            });
+            deposit(atFace(p, patchi));
             keepParticle = false;
             return true;
         }

@@ -225,6 +225,10 @@ private:
         //- The landings on this processor since the last takeLandings()
         DynamicList<landing> landings_;
 
+        //- The escapes on this processor since the last takeEscapes()
+        //  (recorded with the landings)
+        DynamicList<landing> escapes_;
+
 
     // Private Member Functions
 
@@ -268,6 +272,10 @@ private:
             const word& name,
             const volScalarField& perFace
         ) const;
+
+        //- Particle p on the face of patchi it hits: its id, the time in
+        //  the step, position, velocity and mass
+        landing atFace(const emParticle& p, const label patchi) const;
 
         //- Count a landing on its face (of this processor)
         void deposit(const landing& l);
@@ -318,7 +326,8 @@ public:
             return escapedNumber_;
         }
 
-        //- Record each landing from now on (takeLandings() takes them)
+        //- Record each landing and each escape from now on
+        //  (takeLandings() and takeEscapes() take them)
         void recordLandings()
         {
             recordLandings_ = true;
@@ -329,6 +338,15 @@ public:
         {
             DynamicList<landing> taken;
             taken.transfer(landings_);
+            return taken;
+        }
+
+        //- The escapes on this processor since the last call: as a
+        //  landing, on the escape patch's face it crossed
+        DynamicList<landing> takeEscapes()
+        {
+            DynamicList<landing> taken;
+            taken.transfer(escapes_);
             return taken;
         }
 

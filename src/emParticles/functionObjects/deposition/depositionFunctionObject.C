@@ -175,6 +175,9 @@ void Foam::depositionFunctionObject::openFiles()
         landings_.reset(new OFstream(dir/"landings.csv"));
         landings_().precision(15);
         landings_() << "id,t,x,y,z,Ux,Uy,Uz,patch" << nl;
+        escapes_.reset(new OFstream(dir/"escapes.csv"));
+        escapes_().precision(15);
+        escapes_() << "id,t,x,y,z,Ux,Uy,Uz,patch" << nl;
     }
 }
 
@@ -227,12 +230,12 @@ void Foam::depositionFunctionObject::writeCounts()
 }
 
 
-void Foam::depositionFunctionObject::writeLandings()
+void Foam::depositionFunctionObject::writeRecords
+(
+    const DynamicList<particlePatchInteraction::landing>& mine,
+    autoPtr<OFstream>& file
+) const
 {
-    const DynamicList<particlePatchInteraction::landing> mine
-    (
-        cloud_.patches.takeLandings()
-    );
     if (returnReduce(mine.size(), sumOp<label>()) == 0)
     {
         return;
@@ -254,7 +257,7 @@ void Foam::depositionFunctionObject::writeLandings()
         }
     );
     const polyBoundaryMesh& pbm = cloud_.fluid.mesh().boundaryMesh();
-    OFstream& os = landings_();
+    OFstream& os = file();
     for (const particlePatchInteraction::landing& l : all)
     {
         os  << l.id << ',' << l.t << ',' << l.x.x() << ',' << l.x.y() << ','
@@ -357,7 +360,8 @@ void Foam::depositionFunctionObject::postMove()
 {
     if (writeLandings_)
     {
-        writeLandings();
+        writeRecords(cloud_.patches.takeLandings(), landings_);
+        writeRecords(cloud_.patches.takeEscapes(), escapes_);
     }
     if (cloud_.particles.db().time().timeIndex() % interval_ == 0)
     {

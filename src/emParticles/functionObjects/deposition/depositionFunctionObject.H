@@ -7,7 +7,7 @@ Class
     Foam::depositionFunctionObject
 
 Description
-    Where the particles went, over time. Two files in
+    Where the particles went, over time. Three files in
     postProcessing/<cloudName>/<startTime>/ (master only):
 
       - deposition.csv, a row at the start of the time loop and every
@@ -27,7 +27,10 @@ Description
         id within a step (the same in a serial and a parallel run):
             id, t, x, y, z, Ux, Uy, Uz, patch
         at the time within the step its centre reached the face (at the
-        step's end for 'at surface').
+        step's end for 'at surface');
+      - escapes.csv (with landings.csv), one row per particle that left
+        through an escape patch, as landings.csv: id, t, x, y, z, Ux,
+        Uy, Uz, patch at the time its centre crossed the patch's face.
 
     'introduced' is the cloud's count of particles introduced so far, the
     initial ones and those the injectors fed (particleInjectorList.H),
@@ -46,7 +49,8 @@ Usage
     {
         interval    1;          // steps between rows of deposition.csv,
                                 // >= 1 (default 1)
-        landings    yes;        // landings.csv (default yes)
+        landings    yes;        // landings.csv and escapes.csv
+                                // (default yes)
         regions                 // optional
         {
             damaged { patch wall; faceZone damagedFaces; }
@@ -65,6 +69,7 @@ SourceFiles
 
 #include "cloudFunctionObject.H"
 #include "OFstream.H"
+#include "particlePatchInteraction.H"
 
 namespace Foam
 {
@@ -86,7 +91,7 @@ class depositionFunctionObject
     //- Steps between rows
     const label interval_;
 
-    //- Write landings.csv?
+    //- Write landings.csv and escapes.csv?
     const bool writeLandings_;
 
     //- The stick and the escape patches
@@ -98,6 +103,7 @@ class depositionFunctionObject
     //- The files (master only), opened at the start
     autoPtr<OFstream> counts_;
     autoPtr<OFstream> landings_;
+    autoPtr<OFstream> escapes_;
 
 
     // Private Member Functions
@@ -127,8 +133,13 @@ class depositionFunctionObject
         //- Write the row of the counts
         void writeCounts();
 
-        //- Write the landings since the last call
-        void writeLandings();
+        //- Write records (landings or escapes) of this processor to os
+        //  (master only), gathered and in the order of id
+        void writeRecords
+        (
+            const DynamicList<particlePatchInteraction::landing>& mine,
+            autoPtr<OFstream>& os
+        ) const;
 
 
 public:
