@@ -462,6 +462,12 @@ const std::vector<malformedInput> malformedInputs
         {CP + ".integration", "'maxIterations'"}),
     box("subStepsZero", cloud, "subSteps 2;", "subSteps 0;",
         {CP + ".integration", "'subSteps'"}),
+    // a count with a fractional part is refused, not truncated
+    box("subStepsFraction", cloud, "subSteps 2;", "subSteps 2.5;",
+        {CP + ".integration", "'subSteps'", "2.5", "whole numbers"}),
+    box("maxIterationsFraction", cloud, "maxIterations 20;",
+        "maxIterations 20.5;",
+        {CP + ".integration", "'maxIterations'", "whole numbers"}),
 
     // forces and each force's dictionary
     box("forceUnknown", cloud, "lorentz         {}", "buoyancy {}",
@@ -493,6 +499,9 @@ const std::vector<malformedInput> malformedInputs
         {CP + ".pairInteractions", "'skin'", "[0, 10]"}),
     box("refreshIntervalNegative", cloud, "refreshInterval 0;",
         "refreshInterval -1;", {CP + ".pairInteractions", "'refreshInterval'"}),
+    box("refreshIntervalFraction", cloud, "refreshInterval 0;",
+        "refreshInterval 0.5;",
+        {CP + ".pairInteractions", "'refreshInterval'", "whole numbers"}),
     box("contactMissing", cloud,
         "contact         { model overlap; Kp 0.01; pp 2; }", "",
         {CP + ".pairInteractions", "contact"}),
@@ -737,6 +746,12 @@ const std::vector<malformedInput> malformedInputs
         {CP + ".trajectories", "'format'", "interval"}),
     box("trajectoriesIntervalZero", cloud, "interval 1;", "interval 0;",
         {CP + ".trajectories", "'interval'"}),
+    box("trajectoriesIntervalFraction", cloud, "interval 1;",
+        "interval 2.5;",
+        {CP + ".trajectories", "'interval'", "2.5", "whole numbers"}),
+    box("depositionIntervalFraction", cloud, "interval 1;",
+        "interval 1; }\ndeposition { interval 2.5;",
+        {CP + ".deposition", "'interval'", "2.5", "whole numbers"}),
     box("parityRatioKey", cloud, "coupling        oneWay;",
         "coupling oneWay; parityRatio { velocity 1; }",
         {CP + ".parityRatio", "'velocity'"}),
@@ -758,6 +773,8 @@ const std::vector<malformedInput> malformedInputs
         "tolerance 1;", {FS, "'tolerance'"}),
     box("staggeredKdOne", fvSolution, "Kd 10;", "Kd 1;",
         {FS, "'Kd'", "[2, 1000]"}),
+    box("staggeredKdFraction", fvSolution, "Kd 10;", "Kd 10.5;",
+        {FS, "'Kd'", "whole numbers"}),
     box("staggeredPZero", fvSolution, "p 2;", "p 0;", {FS, "'p'"}),
     box("staggeredWfNegative", fvSolution, "wf 1;", "wf -1;", {FS, "'wf'"}),
     box("staggeredWeightsZero", fvSolution, "wf 1; wp 1;", "wf 0; wp 0;",
@@ -780,6 +797,8 @@ const std::vector<malformedInput> malformedInputs
         {CD, "'deltaT'", "> 0"}),
     box("logIntervalZero", controlDict, "logInterval     1;",
         "logInterval 0;", {CD, "'logInterval'"}),
+    box("logIntervalFraction", controlDict, "logInterval     1;",
+        "logInterval 1.5;", {CD, "'logInterval'", "whole numbers"}),
 };
 
 
