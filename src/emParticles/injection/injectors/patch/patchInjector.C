@@ -468,6 +468,11 @@ Foam::label Foam::patchInjector::inject
 )
 {
     const scalarList d(drawDiameters(step, t1));
+    if (d.empty())
+    {
+        // None due (the same on every processor): no look at the cloud
+        return 0;
+    }
 
     DynamicList<point> nearX;
     DynamicList<scalar> nearR;
