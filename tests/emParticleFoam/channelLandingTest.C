@@ -333,6 +333,22 @@ double timeOrder(const landingScene& sc, const std::vector<std::string>& dts)
     return order;
 }
 
+//- An exponential-step scene: the mesh order over 8 to 32 cells (dt
+//  0.5 s) and the time order over dt 1 to 0.125 s (16 cells) in
+//  [1.7, 2.3], the error on 32 cells below 1 mm
+void expectSecondOrderWithTheExponentialStep(const landingScene& sc)
+{
+    double finest = 0;
+    const double mesh = meshOrder(sc, "0.5", finest);
+    EXPECT_GT(mesh, 1.7);
+    EXPECT_LT(mesh, 2.3);
+    EXPECT_LT(finest, 1e-3);
+
+    const double time = timeOrder(sc, {"1", "0.5", "0.25", "0.125"});
+    EXPECT_GT(time, 1.7);
+    EXPECT_LT(time, 2.3);
+}
+
 } // End anonymous namespace
 
 
@@ -350,16 +366,7 @@ double timeOrder(const landingScene& sc, const std::vector<std::string>& dts)
 // gradient jumps).
 TEST(channelLanding, landingPositionsConvergeToClosedForm)
 {
-    double finest = 0;
-    const double mesh = meshOrder(gravityExponential, "0.5", finest);
-    EXPECT_GT(mesh, 1.7);
-    EXPECT_LT(mesh, 2.3);
-    EXPECT_LT(finest, 1e-3);
-
-    const double time =
-        timeOrder(gravityExponential, {"1", "0.5", "0.25", "0.125"});
-    EXPECT_GT(time, 1.7);
-    EXPECT_LT(time, 2.3);
+    expectSecondOrderWithTheExponentialStep(gravityExponential);
 }
 
 
@@ -399,16 +406,7 @@ TEST(channelLanding, uniformElectricDriftLandsAtTheClosedForm)
 {
     EXPECT_NEAR(electricExponential.vd(), gravityExponential.vd(),
         1e-12*gravityExponential.vd());
-    double finest = 0;
-    const double mesh = meshOrder(electricExponential, "0.5", finest);
-    EXPECT_GT(mesh, 1.7);
-    EXPECT_LT(mesh, 2.3);
-    EXPECT_LT(finest, 1e-3);
-
-    const double time =
-        timeOrder(electricExponential, {"1", "0.5", "0.25", "0.125"});
-    EXPECT_GT(time, 1.7);
-    EXPECT_LT(time, 2.3);
+    expectSecondOrderWithTheExponentialStep(electricExponential);
 }
 
 
