@@ -127,15 +127,7 @@ struct staggeredIteration
         skipConfirmingSolve = readYesNo(dict, "skipConfirmingSolve", true);
         inexactInnerSolves = readYesNo(dict, "inexactInnerSolves", false);
         inexactFactor = readInRange(dict, "inexactFactor", SMALL, 1, 0.1);
-        const scalar rungs = readInRange(dict, "dtLadder", 0, 1024, 8);
-        coeffs.ladder = int(rungs);
-        if (scalar(coeffs.ladder) != rungs)
-        {
-            FatalIOErrorInFunction(dict)
-                << "dtLadder in " << dict.name() << " must be a whole"
-                << " number of rungs per factor 2 in [0, 1024], not "
-                << rungs << exit(FatalIOError);
-        }
+        coeffs.ladder = int(readWholeInRange(dict, "dtLadder", 0, 1024, 8));
         if (!(wf + wp > 0))
         {
             FatalIOErrorInFunction(dict)
