@@ -7,6 +7,7 @@
 #include "particleInjectorList.H"
 #include "IOdictionary.H"
 #include "Time.H"
+#include "writeEveryDigit.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -140,19 +141,7 @@ void Foam::particleInjectorList::write(const Cloud<emParticle>& cloud) const
     state.add("injectors", injectors);
 
     // Every digit of the carried fractions: the continuous run's
-    const unsigned precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision
-    (
-        max(precision, unsigned(std::numeric_limits<scalar>::max_digits10))
-    );
-    state.regIOobject::writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
+    writeEveryDigit(state);
 }
 
 

@@ -8,6 +8,7 @@
 #include "IFstream.H"
 #include "Time.H"
 #include "cloud.H"
+#include "writeEveryDigit.H"
 
 namespace Foam
 {
@@ -159,13 +160,7 @@ bool Foam::contactHistoryIO::writeObject
     );
 
     // All digits: a restart continues with exactly these doubles
-    const unsigned precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(17);
-    const bool ok = regIOobject::writeObject
-    (
-        IOstream::ASCII, ver, IOstream::UNCOMPRESSED, valid
-    );
-    IOstream::defaultPrecision(precision);
+    const bool ok = writeEveryDigit(*this, ver, valid);
 
     forAll(own, l)
     {
