@@ -6,6 +6,7 @@
 
 #include "coupledSolver.H"
 #include "checkedRead.H"
+#include "writeEveryDigit.H"
 #include "OSspecific.H"
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,26 @@ Foam::Time& checkedDeltaT(Foam::Time& runTime)
 {
     Foam::readPositive(runTime.controlDict(), "deltaT");
     return runTime;
+}
+
+//- The unregistered object 'name' of the current time's uniform/ folder
+Foam::IOobject uniformIO
+(
+    const Foam::Time& runTime,
+    const Foam::word& name,
+    const Foam::IOobject::readOption r
+)
+{
+    return Foam::IOobject
+    (
+        name,
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        r,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
 }
 
 } // End anonymous namespace
@@ -276,16 +297,7 @@ Foam::scalar Foam::coupledSolver::landed(const scalar dt) const
 
 void Foam::coupledSolver::readState()
 {
-    IOobject io
-    (
-        "emParticleFoam",
-        runTime_.timeName(),
-        "uniform",
-        runTime_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(uniformIO(runTime_, "emParticleFoam", IOobject::MUST_READ));
     if (io.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary state(io);
@@ -333,16 +345,7 @@ void Foam::coupledSolver::readTimeValue()
     // Time takes its value from the folder's name; uniform/time holds the
     // value itself (18 digits), which differs from the name in its last
     // bits when the steps adapt
-    IOobject io
-    (
-        "time",
-        runTime_.timeName(),
-        "uniform",
-        runTime_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(uniformIO(runTime_, "time", IOobject::MUST_READ));
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
         return;
@@ -367,16 +370,7 @@ void Foam::coupledSolver::writeState() const
 {
     IOdictionary state
     (
-        IOobject
-        (
-            "emParticleFoam",
-            runTime_.timeName(),
-            "uniform",
-            runTime_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
+        uniformIO(runTime_, "emParticleFoam", IOobject::NO_READ)
     );
     state.add("nextDeltaT", nextDeltaT_);
     state.add("dtRung", label(dtRung_));
@@ -390,16 +384,7 @@ void Foam::coupledSolver::writeState() const
     );
 
     // All digits: a restart continues with exactly this step
-    const unsigned precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(17);
-    state.regIOobject::writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
+    writeEveryDigit(state);
 }
 
 
